@@ -1,6 +1,6 @@
 //! The broken designs in `tests/fixtures/bad/` each give their expected error.
 
-use airbag_core::io::{self, LoadError};
+use airbag_core::document::io::{self, LoadError};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 

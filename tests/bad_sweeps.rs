@@ -1,8 +1,8 @@
 //! The broken sweep specs in `tests/fixtures/bad-sweeps/` each give their expected error, and
 //! none panics.
 
-use airbag_core::io::{self, Format};
-use airbag_core::sweep::{Grid, SweepSpec};
+use airbag_core::document::io::{self, Format};
+use airbag_core::study::sweep::{Grid, SweepSpec};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 

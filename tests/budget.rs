@@ -3,11 +3,11 @@
 //! the envelope needs ≈ 110 m without the airbag (Figure 1b), and the JSON the CLI prints has
 //! its documented keys.
 
-use airbag_core::budget::weight_budget;
-use airbag_core::crew::{self, simulate_json_fields};
-use airbag_core::envelope::{Limiter, rescue_envelope};
-use airbag_core::io::{self, Format};
-use airbag_core::presets::{PRESETS, preset};
+use airbag_core::document::io::{self, Format};
+use airbag_core::document::presets::{PRESETS, preset};
+use airbag_core::sizing::budget::weight_budget;
+use airbag_core::sizing::crew::{self, simulate_json_fields};
+use airbag_core::sizing::envelope::{Limiter, rescue_envelope};
 use airbag_core::{Design, simulate};
 
 const TL_STREAM: [&str; 5] = [

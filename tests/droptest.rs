@@ -2,17 +2,17 @@
 //! noise, a logger clock offset, awkward units) written as CSV, read back, aligned, filtered
 //! and compared; and the malformed files of `fixtures/droptest/`.
 
-use airbag_core::atmosphere::STANDARD_GRAVITY;
-use airbag_core::cfc::Cfc;
-use airbag_core::droptest::{
+use airbag_core::document::presets::preset;
+use airbag_core::physics::atmosphere::STANDARD_GRAVITY;
+use airbag_core::validation::cfc::Cfc;
+use airbag_core::validation::droptest::{
     Alignment, ColumnSelector, DropTest, DropTestError, ImportOptions, Quantity, load_csv,
     parse_csv,
 };
-use airbag_core::metrics::{
+use airbag_core::validation::metrics::{
     COMPARE_TRACE_INTERVAL_S, CompareOptions, Comparison, SimulatedChannels, SyntheticSpec,
     compare, format_table, synthetic_test,
 };
-use airbag_core::presets::preset;
 use airbag_core::{Design, simulate};
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -297,7 +297,7 @@ fn time_units_and_order_are_checked() {
     assert!(matches!(e, DropTestError::MissingUnit { .. }), "{e:?}");
     // Giving the unit on the command line's NAME:UNIT form fixes it.
     let o = ImportOptions {
-        mapping: airbag_core::droptest::ColumnMapping {
+        mapping: airbag_core::validation::droptest::ColumnMapping {
             time: Some(ColumnSelector::parse("time:s").unwrap()),
             ..Default::default()
         },

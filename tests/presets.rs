@@ -1,7 +1,7 @@
 //! Every built-in preset loads from `presets/`, validates, simulates and round-trips.
 
-use airbag_core::io::{self, Format};
-use airbag_core::presets::PRESETS;
+use airbag_core::document::io::{self, Format};
+use airbag_core::document::presets::PRESETS;
 use airbag_core::simulate;
 use std::path::Path;
 
@@ -66,7 +66,7 @@ fn saving_is_atomic_and_reloads_identically() {
     let dir = std::env::temp_dir().join(format!("airbag-save-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("design.ron");
-    let d = airbag_core::presets::default_design();
+    let d = airbag_core::document::presets::default_design();
     io::save_design(&path, &d).unwrap();
     assert_eq!(io::load_design(&path).unwrap(), d);
     // No temporary file is left behind.

@@ -2,9 +2,9 @@
 //! closed-form) values. Cases not marked as known discrepancies must pass; cases marked as
 //! known discrepancies must still disagree (so a stale mark is noticed); and the compiled-in
 //! list must be exactly the folder's files, so adding a case is adding a file (and a line in
-//! `core/src/reference.rs` BUILTIN, which this test asks for).
+//! `core/src/validation/reference.rs` BUILTIN, which this test asks for).
 
-use airbag_core::reference::{
+use airbag_core::validation::reference::{
     BUILTIN, CaseStatus, builtin_cases, builtin_report, format_table, load_dir, run_cases,
 };
 use std::path::PathBuf;
@@ -71,7 +71,7 @@ fn the_folder_and_the_compiled_in_cases_agree() {
     built.sort();
     assert_eq!(
         names, built,
-        "every reference/*.ron must be listed in core/src/reference.rs BUILTIN"
+        "every reference/*.ron must be listed in core/src/validation/reference.rs BUILTIN"
     );
     let builtin = builtin_cases();
     for (f, case) in &on_disk {

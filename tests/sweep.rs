@@ -1,8 +1,8 @@
 //! The paper's vent search (`presets/tl-stream-sweep.ron`) against its Table 1 and Table 2.
 
-use airbag_core::io::{Format, parse};
-use airbag_core::presets::preset;
-use airbag_core::sweep::{Grid, Outcome, SweepControl, SweepSpec, run_sweep};
+use airbag_core::document::io::{Format, parse};
+use airbag_core::document::presets::preset;
+use airbag_core::study::sweep::{Grid, Outcome, SweepControl, SweepSpec, run_sweep};
 
 fn spec() -> SweepSpec {
     parse(

@@ -4,7 +4,7 @@
 //! presets' descriptions and the README say what was chosen); the bounds below hold the current
 //! agreement so a change that moves it is noticed.
 
-use airbag_core::presets::preset;
+use airbag_core::document::presets::preset;
 use airbag_core::simulate;
 
 /// `(id, n_max g, p_max Pa, W J, s_end m, v_end m/s)` as printed in Table 2.

@@ -1,25 +1,25 @@
 //! The application: owns the document, history, runs and view, lays out the window and
 //! carries out [`Command`]s at the end of each frame.
 
-use crate::animation::Animation;
-use crate::baselines::{Baseline, PALETTE, SavedBaseline};
 use crate::dialogs::{Answer, Dialogs};
-use crate::document::Document;
-use crate::editor::Editor;
-use crate::files::{DialogOutcome, FileDialogs, Purpose, remember};
 use crate::menu::{self, MenuInput};
-use crate::plots::{PlotInput, Plots};
-use crate::recovery::Recovery;
-use crate::results::{self, ResultsInput};
-use crate::runner::{RunRecord, Runner, run_now};
-use crate::session::Session;
+use crate::state::baselines::{Baseline, PALETTE, SavedBaseline};
+use crate::state::document::Document;
+use crate::state::files::{DialogOutcome, FileDialogs, Purpose, remember};
+use crate::state::recovery::Recovery;
+use crate::state::runner::{RunRecord, Runner, run_now};
+use crate::state::session::Session;
+use crate::state::undo::History;
+use crate::state::view::ViewSettings;
+use crate::state::{Command, export};
 use crate::status::{self, StatusInput};
-use crate::sweep_view::SweepView;
 use crate::tools::Tools;
-use crate::undo::History;
-use crate::view::ViewSettings;
-use crate::{Command, export};
-use airbag_core::presets::{self, PRESETS};
+use crate::tools::sweep::SweepView;
+use crate::widgets::animation::Animation;
+use crate::widgets::editor::Editor;
+use crate::widgets::plots::{PlotInput, Plots};
+use crate::widgets::results::{self, ResultsInput};
+use airbag_core::document::presets::{self, PRESETS};
 use airbag_core::{Design, Problems, Run};
 use egui::{ColorImage, Context, Key, KeyboardShortcut, Modifiers, Rect, Ui, ViewportCommand};
 use std::path::{Path, PathBuf};
@@ -225,7 +225,7 @@ impl WorkbenchApp {
     /// Opens a design file, replacing the current design (unsaved edits are not asked about:
     /// [`Command::OpenPath`] asks). On failure the error is shown and the design stays.
     pub fn open_path(&mut self, path: &Path) -> Result<(), String> {
-        match airbag_core::io::load_design(path) {
+        match airbag_core::document::io::load_design(path) {
             Ok(design) => {
                 self.replace(Document::new(design, Some(path.to_owned()), None));
                 remember(&mut self.recent, path);
@@ -263,7 +263,7 @@ impl WorkbenchApp {
 
     /// Saves the design to `path` atomically and makes it the document's file.
     pub fn save_to(&mut self, path: &Path) -> Result<(), String> {
-        match airbag_core::io::save_design(path, &self.doc.design) {
+        match airbag_core::document::io::save_design(path, &self.doc.design) {
             Ok(()) => {
                 self.doc.mark_saved(path);
                 remember(&mut self.recent, path);

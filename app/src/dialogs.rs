@@ -1,9 +1,9 @@
 //! Modal dialogs: confirm discarding unsaved edits, show an error, type a path when no native
 //! file dialog is available; and the Help windows.
 
-use crate::Command;
-use crate::files::Purpose;
 use crate::help;
+use crate::state::Command;
+use crate::state::files::Purpose;
 use egui::{Context, Id, Modal, RichText};
 use std::path::PathBuf;
 
@@ -86,7 +86,9 @@ impl Dialogs {
             let mut close = false;
             Modal::new(Id::unique("error_modal")).show(ctx, |ui| {
                 ui.set_max_width(640.0);
-                ui.heading(RichText::new(format!("⚠ {title}")).color(crate::param::ERROR_COLOR));
+                ui.heading(
+                    RichText::new(format!("⚠ {title}")).color(crate::widgets::param::ERROR_COLOR),
+                );
                 ui.add_space(4.0);
                 egui::ScrollArea::vertical()
                     .max_height(360.0)

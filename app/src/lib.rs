@@ -9,41 +9,21 @@
 
 #![warn(missing_docs)]
 
-mod animation;
+// The shell: the app, its menu, status bar and dialogs.
 mod app;
-mod baselines;
-pub mod budget_view;
-mod command;
-pub mod crew_view;
 mod dialogs;
-mod document;
-pub mod droptest_view;
-mod editor;
-mod export;
-mod files;
 mod help;
 mod menu;
-mod param;
-mod plots;
-mod recovery;
-mod results;
-mod runner;
-mod sample;
-mod session;
 mod status;
-mod sweep_view;
-mod sweep_worker;
-mod undo;
-mod units;
-pub mod validation_view;
-mod view;
-mod worksheet_view;
+
+// Below it, in layers that import one way, down: tool windows, then widgets, then state.
+mod state;
+pub mod tools;
+mod widgets;
 
 pub use app::WorkbenchApp;
-pub use command::Command;
-pub use document::Document;
-pub use runner::{RunRecord, Runner};
-pub use undo::History;
-pub use view::{Curve, ViewSettings};
-
-pub mod tools;
+pub use state::command::{Command, Tool};
+pub use state::document::Document;
+pub use state::runner::{RunRecord, Runner};
+pub use state::undo::History;
+pub use state::view::{Curve, ViewSettings};

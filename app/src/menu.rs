@@ -1,8 +1,8 @@
 //! The menu bar: File, Edit, View, Help.
 
-use crate::Command;
-use crate::view::{Curve, ViewSettings};
-use airbag_core::presets::PRESETS;
+use crate::state::Command;
+use crate::state::view::{Curve, ViewSettings};
+use airbag_core::document::presets::PRESETS;
 use egui::{Button, Ui};
 use std::path::PathBuf;
 
@@ -149,7 +149,7 @@ pub fn ui(ui: &mut Ui, input: &MenuInput<'_>, view: &mut ViewSettings) -> Vec<Co
             if ui.button("Sweep…").clicked() {
                 commands.push(Command::ShowSweep);
             }
-            for (tool, label) in crate::tools::Tool::ALL {
+            for (tool, label) in crate::state::Tool::ALL {
                 if ui.button(label).clicked() {
                     commands.push(Command::ShowTool(tool));
                 }

@@ -1,7 +1,7 @@
 //! The status bar: the solver's steps and run time, the frame time, and the file.
 
-use crate::param::ERROR_COLOR;
-use crate::runner::{RunRecord, Runner};
+use crate::state::runner::{RunRecord, Runner};
+use crate::widgets::param::ERROR_COLOR;
 use egui::{RichText, Ui};
 use std::time::Duration;
 

@@ -1,7 +1,7 @@
 //! Headless tests of the budget and envelope view, driven through AccessKit queries.
 
 use airbag_core::Design;
-use airbag_workbench::budget_view::{BudgetCommand, BudgetView};
+use airbag_workbench::tools::budget::{BudgetCommand, BudgetView};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
@@ -53,7 +53,7 @@ fn fill_times(h: &Harness<'_, Host>) -> Vec<String> {
 
 #[test]
 fn shows_masses_fill_times_totals_and_the_envelope() {
-    let h = harness(airbag_core::presets::default_design());
+    let h = harness(airbag_core::document::presets::default_design());
     let total = value(&h, "Airbag system mass");
     assert!(total.ends_with(" kg"), "{total}");
     let fills = fill_times(&h);
@@ -69,7 +69,7 @@ fn shows_masses_fill_times_totals_and_the_envelope() {
 
 #[test]
 fn editing_the_fan_power_returns_an_edit_and_recomputes() {
-    let mut h = harness(airbag_core::presets::default_design());
+    let mut h = harness(airbag_core::document::presets::default_design());
     let before = fill_times(&h);
     h.get_by_role_and_label(Role::Slider, "Budget: JP Hobby 120 mm power")
         .set_value_accesskit(5000.0);
@@ -89,7 +89,7 @@ fn editing_the_fan_power_returns_an_edit_and_recomputes() {
 
 #[test]
 fn an_over_limit_mtow_fraction_is_marked() {
-    let mut d = airbag_core::presets::default_design();
+    let mut d = airbag_core::document::presets::default_design();
     d.budget.covers_mass_kg = 200.0;
     let h = harness(d);
     let after = value(&h, "MTOW fraction after");
@@ -105,7 +105,7 @@ fn an_over_limit_mtow_fraction_is_marked() {
 
 #[test]
 fn problems_are_shown_as_text() {
-    let mut d = airbag_core::presets::default_design();
+    let mut d = airbag_core::document::presets::default_design();
     d.budget.fabric.areal_density_kg_m2 = -1.0;
     let h = harness(d);
     let shown = |text: &str| {

@@ -1,7 +1,7 @@
 //! Headless tests of the crew-tolerance view.
 
 use airbag_core::{Design, Run, simulate};
-use airbag_workbench::crew_view::CrewView;
+use airbag_workbench::tools::crew::CrewView;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
@@ -40,7 +40,7 @@ fn value(h: &Harness<'_, Host>, name: &str) -> String {
 
 #[test]
 fn shows_the_dri_and_time_above_the_limit_with_verdicts() {
-    let d = airbag_core::presets::default_design();
+    let d = airbag_core::document::presets::default_design();
     let h = harness(d.clone());
     let dri = value(&h, "DRI");
     let report = airbag_core::crew_tolerance(&d, &h.state().run);
@@ -61,7 +61,7 @@ fn shows_the_dri_and_time_above_the_limit_with_verdicts() {
 
 #[test]
 fn a_tight_dri_limit_fails() {
-    let mut d = airbag_core::presets::default_design();
+    let mut d = airbag_core::document::presets::default_design();
     d.criteria.max_dri = Some(0.5);
     let h = harness(d);
     let dri = value(&h, "DRI");

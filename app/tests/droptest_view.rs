@@ -1,14 +1,14 @@
 //! Headless tests of the drop-test view: a synthetic measurement (made from a simulation, as
 //! in `tests/droptest.rs`) loaded through the path field, and a malformed fixture.
 
-use airbag_core::atmosphere::STANDARD_GRAVITY;
-use airbag_core::droptest::DropTest;
-use airbag_core::metrics::{
+use airbag_core::document::presets::preset;
+use airbag_core::physics::atmosphere::STANDARD_GRAVITY;
+use airbag_core::validation::droptest::DropTest;
+use airbag_core::validation::metrics::{
     COMPARE_TRACE_INTERVAL_S, SimulatedChannels, SyntheticSpec, synthetic_test,
 };
-use airbag_core::presets::preset;
 use airbag_core::{Design, Run, simulate};
-use airbag_workbench::droptest_view::{DropTestCommand, DropTestView};
+use airbag_workbench::tools::droptest::{DropTestCommand, DropTestView};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};

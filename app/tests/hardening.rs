@@ -38,8 +38,10 @@ fn temp_dir(tag: &str) -> PathBuf {
 
 /// Edits the mass to `mass` with autosave in `dir`, then "crashes" (drops without exiting).
 fn crash_with_unsaved_mass(dir: &std::path::Path, mass: f64) -> PathBuf {
-    let mut app =
-        WorkbenchApp::with_recovery_dir(airbag_core::presets::default_design(), dir.to_owned());
+    let mut app = WorkbenchApp::with_recovery_dir(
+        airbag_core::document::presets::default_design(),
+        dir.to_owned(),
+    );
     app.set_autosave_interval(Duration::ZERO);
     let mut h = harness(app);
     let file = h.state().recovery_file().unwrap();
@@ -57,7 +59,7 @@ fn an_unsaved_design_is_offered_for_restoring_at_the_next_start() {
     let dir = temp_dir("restore");
     let file = crash_with_unsaved_mass(&dir, 777.0);
     let mut h = harness(WorkbenchApp::with_recovery_dir(
-        airbag_core::presets::default_design(),
+        airbag_core::document::presets::default_design(),
         dir.clone(),
     ));
     let asked = h
@@ -91,7 +93,7 @@ fn discarding_the_recovered_design_removes_the_file() {
     let dir = temp_dir("discard");
     let file = crash_with_unsaved_mass(&dir, 640.0);
     let mut h = harness(WorkbenchApp::with_recovery_dir(
-        airbag_core::presets::default_design(),
+        airbag_core::document::presets::default_design(),
         dir,
     ));
     h.get_by_label("Discard").click();

@@ -1,7 +1,7 @@
 //! Headless tests of the sweep window: run, cancel, sort/filter, load a row, pin, export.
 
-use airbag_core::param::Split;
-use airbag_core::sweep::{SweepParameter, SweepSpec, Values};
+use airbag_core::document::param::Split;
+use airbag_core::study::sweep::{SweepParameter, SweepSpec, Values};
 use airbag_workbench::WorkbenchApp;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
@@ -165,7 +165,7 @@ fn cancel_stops_a_large_sweep_early() {
         upper: 2400.0,
         points: 20,
     };
-    let base = airbag_core::presets::preset("tl-stream.ron")
+    let base = airbag_core::document::presets::preset("tl-stream.ron")
         .unwrap()
         .unwrap();
     h.state_mut()

@@ -1,7 +1,7 @@
 //! Headless tests of the validation view: the reference cases run on a worker thread.
 
 use airbag_core::Design;
-use airbag_workbench::validation_view::{ValidationCommand, ValidationView};
+use airbag_workbench::tools::validation::{ValidationCommand, ValidationView};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
@@ -17,7 +17,7 @@ struct Host {
 fn runs_every_case_in_the_background_and_loads_one() {
     let host = Host {
         view: ValidationView::new(),
-        design: airbag_core::presets::default_design(),
+        design: airbag_core::document::presets::default_design(),
         commands: Vec::new(),
     };
     let mut h = Harness::builder()

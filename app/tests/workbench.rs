@@ -57,7 +57,7 @@ fn changing_a_vent_area_changes_the_peak_g() {
     let before = result(&h, "Peak deceleration");
     let name = "main/burst: Area";
     let area = slider_value(&h, name);
-    let preset = airbag_core::presets::default_design();
+    let preset = airbag_core::document::presets::default_design();
     assert_eq!(area, preset.bags[0].vents[0].max_area());
     h.get_by_role_and_label(Role::Slider, name)
         .set_value_accesskit(0.1);
@@ -103,7 +103,7 @@ fn loading_a_preset_through_the_open_path_updates_the_editor() {
     assert_eq!(slider_value(&h, "Mass"), 600.0);
     let dir = temp_dir("open");
     let path = dir.join("rig.ron");
-    let text = airbag_core::presets::PRESETS
+    let text = airbag_core::document::presets::PRESETS
         .iter()
         .find(|(n, _)| *n == "drop-rig-variable-vent.ron")
         .unwrap()
@@ -111,7 +111,7 @@ fn loading_a_preset_through_the_open_path_updates_the_editor() {
     std::fs::write(&path, text).unwrap();
     h.state_mut().open_path(&path).unwrap();
     h.run();
-    let rig = airbag_core::io::load_design(&path).unwrap();
+    let rig = airbag_core::document::io::load_design(&path).unwrap();
     assert_eq!(slider_value(&h, "Mass"), rig.payload.mass_kg);
     assert_ne!(rig.payload.mass_kg, 600.0);
     assert_eq!(h.state().document().file_name(), "rig.ron");
@@ -215,7 +215,10 @@ fn saving_is_atomic_and_clears_the_unsaved_mark() {
     h.run();
     assert!(!h.state().document().title().starts_with("● "));
     assert_eq!(
-        airbag_core::io::load_design(&path).unwrap().payload.mass_kg,
+        airbag_core::document::io::load_design(&path)
+            .unwrap()
+            .payload
+            .mass_kg,
         610.0
     );
 }

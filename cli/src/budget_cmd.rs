@@ -4,7 +4,7 @@
 
 use crate::failure::Failure;
 use crate::input::read_design;
-use airbag_core::budget::weight_budget;
+use airbag_core::sizing::budget::weight_budget;
 
 /// Arguments of `airbag budget`.
 #[derive(clap::Args)]

@@ -3,11 +3,11 @@
 use crate::failure::Failure;
 use crate::input::read_design;
 use airbag_core::SimError;
-use airbag_core::cfc::Cfc;
-use airbag_core::droptest::{
+use airbag_core::validation::cfc::Cfc;
+use airbag_core::validation::droptest::{
     Alignment, ColumnSelector, ImportOptions, PressureReference, load_csv,
 };
-use airbag_core::metrics::{CompareError, CompareOptions, compare, format_table};
+use airbag_core::validation::metrics::{CompareError, CompareOptions, compare, format_table};
 use std::path::PathBuf;
 
 /// Arguments of `airbag compare`.

@@ -1,10 +1,10 @@
 //! `airbag envelope FILE [--json]`: the rescue envelope of a design — the minimum activation
 //! height of the parachute rescue system with and without the airbag (past the paper; the model
-//! and its sources are documented in `airbag_core::envelope`).
+//! and its sources are documented in `airbag_core::sizing::envelope`).
 
 use crate::failure::Failure;
 use crate::input::read_design;
-use airbag_core::envelope::rescue_envelope;
+use airbag_core::sizing::envelope::rescue_envelope;
 
 /// Arguments of `airbag envelope`.
 #[derive(clap::Args)]

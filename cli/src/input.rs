@@ -2,7 +2,7 @@
 
 use crate::failure::Failure;
 use airbag_core::Design;
-use airbag_core::io::{self, Format, LoadError};
+use airbag_core::document::io::{self, Format, LoadError};
 use std::io::Read;
 use std::path::Path;
 

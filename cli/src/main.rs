@@ -3,7 +3,7 @@
 //! Exit codes: 0 success, 1 invalid design or failed simulation, 2 usage error (bad
 //! arguments, unreadable or malformed file). Errors go to stderr, one line each.
 
-use airbag_core::io;
+use airbag_core::document::io;
 use airbag_core::{Design, Run, SimError, simulate};
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -100,7 +100,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Simulate { file, json, csv } => {
             let design = read_design(&file)?;
             let mut run = simulate(&design).map_err(sim_failure)?;
-            airbag_core::crew::append_dri_check(&design, &mut run);
+            airbag_core::sizing::crew::append_dri_check(&design, &mut run);
             if let Some(out) = csv {
                 io::write_atomic(&out, run.trace.to_csv().as_bytes())
                     .map_err(|e| Failure::invalid(vec![e.to_string()]))?;
@@ -133,12 +133,12 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Presets { name } => {
             match name {
                 None => {
-                    for (n, _) in airbag_core::presets::PRESETS {
+                    for (n, _) in airbag_core::document::presets::PRESETS {
                         println!("{n}");
                     }
                 }
                 Some(n) => {
-                    let (_, text) = airbag_core::presets::PRESETS
+                    let (_, text) = airbag_core::document::presets::PRESETS
                         .iter()
                         .find(|(p, _)| *p == n)
                         .ok_or_else(|| Failure::usage(format!("no built-in preset named {n}")))?;
@@ -191,7 +191,7 @@ fn summary_json(design: &Design, run: &Run) -> String {
         "stats": s.stats,
     });
     if let Some(o) = v.as_object_mut() {
-        o.extend(airbag_core::crew::simulate_json_fields(design, run));
+        o.extend(airbag_core::sizing::crew::simulate_json_fields(design, run));
     }
     serde_json::to_string_pretty(&v).unwrap_or_default()
 }
@@ -237,7 +237,7 @@ fn print_table(design: &Design, run: &Run) {
         row("rebound speed", format!("{r:.3} m/s"));
     }
     row("lid reopenings", format!("{}", s.lid_reopenings));
-    let crew = airbag_core::crew::crew_tolerance(design, run);
+    let crew = airbag_core::sizing::crew::crew_tolerance(design, run);
     row(
         "DRI (spine model)",
         format!("{:.2} (limit {})", crew.dri, crew.dri_limit),

@@ -1,7 +1,7 @@
 //! `airbag validate-report`: every reference case against its published values.
 
 use crate::failure::Failure;
-use airbag_core::reference::{builtin_cases, format_table, load_dir, run_cases};
+use airbag_core::validation::reference::{builtin_cases, format_table, load_dir, run_cases};
 use std::path::PathBuf;
 
 /// Arguments of `airbag validate-report`.
@@ -40,8 +40,8 @@ pub fn run(args: ValidateReportArgs) -> Result<(), Failure> {
                 .filter(|c| {
                     matches!(
                         c.status,
-                        airbag_core::reference::CaseStatus::Fail
-                            | airbag_core::reference::CaseStatus::Error
+                        airbag_core::validation::reference::CaseStatus::Fail
+                            | airbag_core::validation::reference::CaseStatus::Error
                     )
                 })
                 .map(|c| {

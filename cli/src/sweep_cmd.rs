@@ -3,9 +3,9 @@
 use crate::failure::Failure;
 use crate::input::read_design;
 use airbag_core::Design;
-use airbag_core::io::{self, Format};
-use airbag_core::optimize::{OptimizeSettings, optimize};
-use airbag_core::sweep::{
+use airbag_core::document::io::{self, Format};
+use airbag_core::study::optimize::{OptimizeSettings, optimize};
+use airbag_core::study::sweep::{
     Objective, Outcome, SweepControl, SweepReport, SweepRow, SweepSpec, run_sweep,
 };
 use std::fmt::Write as _;
@@ -282,7 +282,7 @@ pub fn run_sweep_cmd(args: SweepArgs) -> Result<(), Failure> {
         c.write(&h);
     }
     let started = Instant::now();
-    let total = airbag_core::sweep::Grid::new(&base, &spec)
+    let total = airbag_core::study::sweep::Grid::new(&base, &spec)
         .map(|g| g.len())
         .unwrap_or(0);
     let show_progress = args.progress || std::io::stderr().is_terminal();

@@ -68,12 +68,16 @@ fn json_input_and_stdin_work() {
         "/../presets/lee-1991-box.ron"
     ))
     .unwrap();
-    let design =
-        airbag_core::io::parse_design(&ron_text, airbag_core::io::Format::Ron, None).unwrap();
+    let design = airbag_core::document::io::parse_design(
+        &ron_text,
+        airbag_core::document::io::Format::Ron,
+        None,
+    )
+    .unwrap();
     let json_path = dir.join("lee.json");
     std::fs::write(
         &json_path,
-        airbag_core::io::to_string(&design, airbag_core::io::Format::Json),
+        airbag_core::document::io::to_string(&design, airbag_core::document::io::Format::Json),
     )
     .unwrap();
     let from_json = airbag(&["simulate", json_path.to_str().unwrap(), "--json"]);

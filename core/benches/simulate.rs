@@ -4,7 +4,7 @@
 //! (rtol 1e-7) and a looser 1e-5, whose peak pressure is within 0.1 % of a converged run
 //! (checked in `simulation::tests::peaks_do_not_depend_on_the_tolerance`).
 
-use airbag_core::presets::preset;
+use airbag_core::document::presets::preset;
 use airbag_core::{Design, RunOptions, simulate_with};
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -46,9 +46,9 @@ criterion_group!(parts, bench_parts);
 criterion_main!(benches, parts, rhs);
 
 fn bench_rhs(c: &mut Criterion) {
-    use airbag_core::integrator::OdeSystem;
+    use airbag_core::solver::integrator::OdeSystem;
     let d = load("lee-1991-box.ron");
-    let mut m = airbag_core::model::Model::new(&d);
+    let mut m = airbag_core::run::model::Model::new(&d);
     m.open.iter_mut().for_each(|o| *o = true);
     let mut y = m.initial_state();
     y[0] = 0.9;

@@ -2,9 +2,9 @@
 //!
 //! `cargo bench -p airbag_core --bench sweep`.
 
-use airbag_core::io::{Format, parse};
-use airbag_core::presets::preset;
-use airbag_core::sweep::{SweepControl, SweepSpec, run_sweep};
+use airbag_core::document::io::{Format, parse};
+use airbag_core::document::presets::preset;
+use airbag_core::study::sweep::{SweepControl, SweepSpec, run_sweep};
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 

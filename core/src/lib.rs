@@ -11,52 +11,31 @@
 //!
 //! SI units throughout; pressures called "gauge" are relative to ambient.
 
+#![warn(missing_docs)]
 // Numerical kernels index several arrays in step; indexed loops read like the formulas.
 #![allow(clippy::needless_range_loop)]
 
-pub mod atmosphere;
-pub mod bag;
-pub mod budget;
-pub mod cfc;
-pub mod crew;
-pub mod design;
-pub mod discharge;
-pub mod droptest;
-pub mod envelope;
-pub mod gas;
-pub mod impact;
-pub mod integrator;
-pub mod io;
-pub mod metrics;
-pub mod model;
-pub mod optimize;
-pub mod orifice;
-pub mod param;
-pub mod presets;
-pub mod problems;
-pub mod reference;
-pub mod results;
-pub mod rosenbrock;
-pub mod shape;
-pub mod simulation;
-pub mod stepper;
-pub mod sweep;
-pub mod symmetry;
-pub mod validate;
-pub mod vent;
-pub mod worksheet;
+pub mod physics;
+pub mod solver;
 
-pub use bag::Bag;
-pub use budget::{Budget, BudgetReport, weight_budget};
-pub use crew::{CrewReport, crew_tolerance, dri};
-pub use design::{Criteria, Design, Environment, FORMAT_VERSION, SolverSettings};
-pub use discharge::DischargeModel;
-pub use envelope::{EnvelopeReport, Rescue, rescue_envelope};
-pub use gas::Gas;
-pub use impact::{Impact, Payload};
-pub use results::{EndReason, Run, Summary, Trace};
-pub use shape::Shape;
-pub use simulation::{RunOptions, SimError, simulate, simulate_with};
-pub use validate::{Problem, Problems};
-pub use vent::Vent;
-pub use worksheet::{Item, Worksheet};
+pub mod document;
+pub mod run;
+
+pub mod sizing;
+pub mod study;
+pub mod validation;
+
+pub use document::design::{Criteria, Design, Environment, FORMAT_VERSION, SolverSettings};
+pub use document::validate::{Problem, Problems};
+pub use physics::bag::Bag;
+pub use physics::discharge::DischargeModel;
+pub use physics::gas::Gas;
+pub use physics::impact::{Impact, Payload};
+pub use physics::shape::Shape;
+pub use physics::vent::Vent;
+pub use run::results::{EndReason, Run, Summary, Trace};
+pub use run::simulation::{RunOptions, SimError, simulate, simulate_with};
+pub use sizing::budget::{Budget, BudgetReport, weight_budget};
+pub use sizing::crew::{CrewReport, crew_tolerance, dri};
+pub use sizing::envelope::{EnvelopeReport, Rescue, rescue_envelope};
+pub use sizing::worksheet::{Item, Worksheet};

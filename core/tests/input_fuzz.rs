@@ -3,8 +3,8 @@
 //! Properties: no panic, and a design that validates yields a finite summary (or a step-cap or
 //! integrator error, never `Invalid`). `PROPTEST_CASES` raises the case counts.
 
-use airbag_core::io::{self, Format};
-use airbag_core::presets::PRESETS;
+use airbag_core::document::io::{self, Format};
+use airbag_core::document::presets::PRESETS;
 use airbag_core::{RunOptions, SimError, Summary, simulate_with};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, FileFailurePersistence};

@@ -20,9 +20,9 @@
 //!
 //! Case counts are modest for the suite (`PROPTEST_CASES` raises them).
 
-use airbag_core::discharge::DischargeModel;
-use airbag_core::io::{self, Format};
-use airbag_core::results::EventKind;
+use airbag_core::document::io::{self, Format};
+use airbag_core::physics::discharge::DischargeModel;
+use airbag_core::run::results::EventKind;
 use airbag_core::{
     Bag, Design, EndReason, Gas, Impact, Payload, Run, RunOptions, Shape, SimError, Summary, Vent,
     simulate, simulate_with,
@@ -479,7 +479,7 @@ fn vented_box(
     area: f64,
     cd: DischargeModel,
 ) -> Design {
-    let mut d = airbag_core::problems::sealed_box(l * w, h, mass, speed);
+    let mut d = airbag_core::validation::problems::sealed_box(l * w, h, mass, speed);
     d.bags[0].shape = Shape::Box {
         length_m: l,
         width_m: w,

@@ -3,7 +3,7 @@
 
 #![no_main]
 
-use airbag_core::io::{Format, parse_design};
+use airbag_core::document::io::{Format, parse_design};
 use airbag_core::{RunOptions, SimError, simulate_with};
 use libfuzzer_sys::fuzz_target;
 

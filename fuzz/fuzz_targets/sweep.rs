@@ -5,9 +5,9 @@
 #![no_main]
 
 use airbag_core::Design;
-use airbag_core::io::{Format, parse};
-use airbag_core::presets::{PRESETS, preset};
-use airbag_core::sweep::{Grid, Outcome, SweepSpec};
+use airbag_core::document::io::{Format, parse};
+use airbag_core::document::presets::{PRESETS, preset};
+use airbag_core::study::sweep::{Grid, Outcome, SweepSpec};
 use libfuzzer_sys::fuzz_target;
 use std::sync::OnceLock;
 

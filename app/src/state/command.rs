@@ -1,0 +1,101 @@
+//! What the UI asks for. UI functions return commands; the app carries them out at the end of
+//! the frame, so nothing changes under a widget while it is being drawn.
+
+use std::path::PathBuf;
+
+/// Something the user asked the application to do.
+#[must_use]
+#[derive(Clone, Debug, PartialEq)]
+pub enum Command {
+    /// Start a new design (the default design), after confirming unsaved edits.
+    New,
+    /// Show the open dialog.
+    Open,
+    /// Open a design file, after confirming unsaved edits.
+    OpenPath(PathBuf),
+    /// Open a built-in preset by its index in `airbag_core::document::presets::PRESETS`.
+    OpenPreset(usize),
+    /// Save to the current file, or ask where if there is none.
+    Save,
+    /// Show the save dialog.
+    SaveAs,
+    /// Save to this file.
+    SaveTo(PathBuf),
+    /// Show the dialog to export the current trace as CSV.
+    ExportCsv,
+    /// Write the current trace as CSV to this file.
+    ExportCsvTo(PathBuf),
+    /// Show the dialog to export the plots as PNG.
+    ExportPng,
+    /// Take a screenshot of the plots and save it as PNG to this file.
+    ExportPngTo(PathBuf),
+    /// Close the window, after confirming unsaved edits.
+    Quit,
+    /// Undo the last design edit.
+    Undo,
+    /// Redo the last undone edit.
+    Redo,
+    /// Keep the current run as a named baseline overlaid on the plots.
+    PinBaseline,
+    /// Remove the baseline at this index.
+    RemoveBaseline(usize),
+    /// Remove every baseline.
+    ClearBaselines,
+    /// Make the baseline's design the current design again (an undoable edit).
+    RestoreBaseline(usize),
+    /// Remove a path from the recent-files list.
+    ForgetRecent(PathBuf),
+    /// Show the model notes window.
+    ShowNotes,
+    /// Show the About window.
+    ShowAbout,
+    /// Start or pause the animation.
+    TogglePlay,
+    /// Move the time cursor (s).
+    SetCursor(f64),
+    /// Show the sweep window.
+    ShowSweep,
+    /// Show one of the tool windows (budget, crew, validation, drop test).
+    ShowTool(Tool),
+    /// Make this design the current design (an undoable edit, e.g. a sweep row).
+    EditDesign(Box<airbag_core::Design>),
+    /// Simulate this design and pin it as a baseline with this name.
+    PinDesign(Box<airbag_core::Design>, String),
+    /// Restore the design of the crash-recovery file (an undoable edit).
+    RestoreRecovery,
+    /// Delete the crash-recovery file without restoring it.
+    DiscardRecovery,
+}
+
+impl Command {
+    /// True for commands that replace or close the design, so unsaved edits must be confirmed.
+    pub fn discards_design(&self) -> bool {
+        matches!(
+            self,
+            Command::New | Command::OpenPath(_) | Command::OpenPreset(_) | Command::Quit
+        )
+    }
+}
+
+/// Which tool window.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Tool {
+    /// Weight budget and rescue envelope.
+    Budget,
+    /// DRI and time above the g limit.
+    Crew,
+    /// The reference cases against published values.
+    Validation,
+    /// A measured drop test against the simulation.
+    DropTest,
+}
+
+impl Tool {
+    /// Every tool, in menu order, with its menu label.
+    pub const ALL: [(Tool, &'static str); 4] = [
+        (Tool::Budget, "Weight budget and rescue envelope…"),
+        (Tool::Crew, "Crew tolerance (DRI)…"),
+        (Tool::Validation, "Validation report…"),
+        (Tool::DropTest, "Compare with a drop test…"),
+    ];
+}

@@ -1,0 +1,20 @@
+//! The app's state machinery, with no drawing of its own beyond small dialogs: the commands UI
+//! code returns, the open document with its undo history, the session saved between starts,
+//! crash recovery, the simulation runner and the sweep worker (off the UI thread), file
+//! dialogs, baselines, view settings and exports.
+//!
+//! The bottom layer of the app: uses `airbag_core` only.
+
+pub mod baselines;
+pub mod command;
+pub mod document;
+pub mod export;
+pub mod files;
+pub mod recovery;
+pub mod runner;
+pub mod session;
+pub mod sweep_worker;
+pub mod undo;
+pub mod view;
+
+pub use command::{Command, Tool};

@@ -1,0 +1,1173 @@
+//! The design editor (left panel): every design parameter with a slider, an exact field, its
+//! unit, a tooltip saying what it does, and its validation message in place.
+
+use crate::widgets::param::{ERROR_COLOR, Param, message_row};
+use airbag_core::physics::atmosphere::Ambient;
+use airbag_core::{Bag, Design, DischargeModel, Impact, Problems, Shape, Vent};
+use egui::{CollapsingHeader, Grid, RichText, Ui};
+
+/// A change to the design's structure, applied after the editor has drawn its rows.
+enum Structure {
+    AddBag,
+    RemoveBag(usize),
+    DuplicateBag(usize),
+    MoveBag(usize, isize),
+    AddVent(usize, bool),
+    RemoveVent(usize, usize),
+    DuplicateVent(usize, usize),
+}
+
+/// Editor state that is not part of the design: the "set all vents" choice.
+#[derive(Clone, Debug)]
+pub struct Editor {
+    all_vents_model: DischargeModel,
+}
+
+impl Default for Editor {
+    fn default() -> Self {
+        Self {
+            all_vents_model: DischargeModel::Constant(0.8),
+        }
+    }
+}
+
+mod tip {
+    pub const NAME: &str =
+        "A short name for the design, shown in plots' baselines and saved in the file.";
+    pub const MASS: &str = "Decelerated mass m: the aircraft (or the drop rig's plate and weights).\n\nMore mass at the same speed means more energy to absorb (½·m·v²): the bags compress further and the pressure, and so the deceleration, rise. The same vents then look too small.";
+    pub const SPEED: &str = "Downward speed v1 when the bags first touch the ground.\n\nThe energy grows with v²: going from 12 to 15 m/s is 56 % more energy. Expect a higher peak g and a deeper stroke.";
+    pub const DROP: &str = "Free-fall height H before touch-down: v1 = √(2·g·H). The drop rig of the paper falls 0.45–2.95 m (3–7.6 m/s).";
+    pub const RADIUS: &str = "Semicylinder radius R, equal to its inflated height h0 (NOTES.md note 3). A taller bag gives a longer stroke to stop in, so lower g.";
+    pub const LENGTH: &str = "Axial length L of the bag. Volume and effective area scale with L: a longer bag pushes harder at the same pressure, raising early deceleration.";
+    pub const DIAMETER_H: &str = "Diameter D of the horizontal cylinder, equal to its inflated height h0. It sets both the stroke and the volume.";
+    pub const DIAMETER_V: &str = "Diameter D of the vertical cylinder: the footprint is π·D²/4. A bigger footprint gives more force per pascal.";
+    pub const HEIGHT: &str =
+        "Inflated height h0: the stroke the payload has to stop in. More stroke, lower g.";
+    pub const BOX_L: &str =
+        "Footprint length of the box. Footprint × gauge pressure is the force on the payload.";
+    pub const BOX_W: &str =
+        "Footprint width of the box. Footprint × gauge pressure is the force on the payload.";
+    pub const PILLOW_D: &str = "Outer diameter of the pillow; must exceed 1.684 × height so it still pushes at full height.";
+    pub const FABRIC: &str =
+        "Fabric area of the tabulated bag (only reported; it does not change the run).";
+    pub const GAMMA: &str = "Ratio of specific heats γ of the bag gas (1.4 for air). Higher γ makes the gas stiffer: pressure rises faster as the bag is squashed.";
+    pub const R_GAS: &str = "Specific gas constant R (287 J/(kg·K) for air, 2077 for helium). It sets the gas density and the vent's mass flow.";
+    pub const P0: &str = "Gauge pressure in the bag at touch-down. The paper's rig equalises to ambient (0). Pre-pressurising makes the bag stiffer from the start.";
+    pub const T0: &str = "Gas temperature at touch-down; off means the ambient temperature.";
+    pub const A_FIX: &str = "Fixed vent area A_fix: once burst it stays open. More area vents the gas faster: lower peak pressure and g, but less energy absorbed per metre and a risk of bottoming out.";
+    pub const P_FIX: &str = "Burst pressure p_fix-open (gauge) of the fixed vent: the stitches break here (0 = open from the start). A later burst lets pressure, and so g, build first.";
+    pub const A_MAX: &str = "A_Amax: the lid's area when fully open. The lid caps the pressure: more area, a lower pressure plateau.";
+    pub const P_OPEN: &str = "p_A-open (gauge): the membrane holding the lid shut bursts here. Until then the lid vent is closed.";
+    pub const P_MIN: &str = "p_A-min (gauge): at or below it the spring shuts the lid. If pressure falls below it while the bag still strokes, the lid shuts and reopens: the paper's oscillation.";
+    pub const P_MAX: &str = "p_A-max (gauge): at or above it the lid is fully open; between p_A-min and p_A-max the open area is linear in pressure.";
+    pub const CD: &str = "Discharge coefficient model of this vent: how much of the ideal orifice flow gets through. Higher c_D vents more: lower peak pressure.";
+    pub const CD_CONST: &str = "A constant discharge coefficient c_D (0.6 for a sharp incompressible orifice, up to ≈ 0.85 choked). The TL Stream preset uses 0.8, fitted to the paper's Table 2.";
+    pub const ALTITUDE: &str = "Altitude of the landing site in the ISA troposphere. Higher up, the air is thinner: less gas in the bags and less back-pressure at the vents.";
+    pub const P_ATM: &str = "Ambient absolute pressure p_atm. The bag starts at it; the gauge pressure that pushes the payload is p − p_atm.";
+    pub const T_ATM: &str = "Ambient temperature: sets the gas density at touch-down.";
+    pub const GRAVITY: &str = "Gravitational acceleration g. It adds m·g to what the bags must hold, and scales the g readings.";
+    pub const RTOL: &str = "Relative error tolerance of the Dormand–Prince 5(4) integrator. Smaller is more exact and takes more steps (see the status bar).";
+    pub const MAX_STEPS: &str = "Cap on accepted integrator steps; reaching it is an error. Large values may make a run slow (it then runs on a worker thread).";
+    pub const MAX_TIME: &str =
+        "Simulated-time limit: the run ends there with end reason 'time limit'.";
+    pub const BOTTOM: &str = "Bottom-out height: the stroke ends if the payload gets this low (the bags are flat). The workbench never simulates below 0.1 % of h0.";
+    pub const PAST_STOP: &str = "Run on past the first stop to measure the rebound (largest upward speed). Needed for the rebound criterion.";
+    pub const OUTPUT: &str =
+        "Trace spacing of saved runs and the CLI. The workbench always plots at 0.5 ms or finer.";
+    pub const MAX_G: &str =
+        "Largest allowed peak deceleration n_max (15 g in the paper, section 1.10).";
+    pub const MAX_V_END: &str = "Largest allowed speed |v_end| at the end of the stroke (2 m/s: no secondary impact, NOTES.md note 7).";
+    pub const MAX_S_END: &str =
+        "Largest allowed height s_end at the end of the stroke (0.1 m in the paper).";
+    pub const MAX_REBOUND: &str =
+        "Largest allowed upward speed after the stop; needs 'run past stop'.";
+    pub const MIN_G: &str = "Lowest allowed acceleration n_min. The paper prints −1.5 g, which cannot bind in a pressure-only model (NOTES.md note 7).";
+    pub const G_THRESHOLD: &str = "The g level for 'time above limit' in the results.";
+    pub const TIME_ABOVE: &str =
+        "Longest allowed time above the g threshold, e.g. 0.04 s at 15 g (Pesman & Eiband 1956).";
+}
+
+impl Editor {
+    /// Shows the editor for `design`, with `problems` next to their fields.
+    pub fn ui(&mut self, ui: &mut Ui, design: &mut Design, problems: Option<&Problems>) {
+        let Self { all_vents_model } = self;
+        if let Some(problems) = problems {
+            problems_summary(ui, problems);
+        }
+        let mut structure = Vec::new();
+
+        CollapsingHeader::new("Design")
+            .default_open(false)
+            .show(ui, |ui| {
+                Grid::new("design_grid").num_columns(2).show(ui, |ui| {
+                    ui.label("Name").on_hover_text(tip::NAME);
+                    ui.text_edit_singleline(&mut design.name)
+                        .accessible_name("Design name")
+                        .on_hover_text(tip::NAME);
+                    ui.end_row();
+                });
+                ui.label("Description");
+                ui.add(
+                    egui::TextEdit::multiline(&mut design.description)
+                        .desired_rows(4)
+                        .desired_width(f32::INFINITY),
+                )
+                .accessible_name("Design description");
+            });
+
+        CollapsingHeader::new("Aircraft and impact")
+            .default_open(true)
+            .show(ui, |ui| impact_ui(ui, design, problems));
+
+        CollapsingHeader::new(format!("Airbags ({})", design.bags.len()))
+            .id_salt("airbags")
+            .default_open(true)
+            .show(ui, |ui| {
+                let n = design.bags.len();
+                for (i, bag) in design.bags.iter_mut().enumerate() {
+                    ui.push_id(("bag", i), |ui| {
+                        bag_ui(ui, i, n, bag, problems, &mut structure);
+                    });
+                }
+                if ui
+                    .button("➕ Add airbag")
+                    .on_hover_text("Add another bag under the payload; bags' forces add.")
+                    .clicked()
+                {
+                    structure.push(Structure::AddBag);
+                }
+                if let Some(p) = problems.and_then(|p| p.at("bags")) {
+                    ui.colored_label(ERROR_COLOR, format!("⚠ {}", p.message));
+                }
+            });
+
+        CollapsingHeader::new("Environment")
+            .default_open(false)
+            .show(ui, |ui| environment_ui(ui, design, problems));
+
+        CollapsingHeader::new("Discharge coefficient")
+            .default_open(false)
+            .show(ui, |ui| discharge_ui(ui, design, all_vents_model));
+
+        CollapsingHeader::new("Solver and end of stroke")
+            .default_open(false)
+            .show(ui, |ui| solver_ui(ui, design, problems));
+
+        CollapsingHeader::new("Criteria")
+            .default_open(true)
+            .show(ui, |ui| criteria_ui(ui, design, problems));
+
+        for s in structure {
+            apply(design, s);
+        }
+    }
+}
+
+fn problems_summary(ui: &mut Ui, problems: &Problems) {
+    egui::Frame::group(ui.style())
+        .stroke(egui::Stroke::new(1.0, ERROR_COLOR))
+        .show(ui, |ui| {
+            ui.colored_label(
+                ERROR_COLOR,
+                format!(
+                    "⚠ {} problem(s): the plots show the last valid run until they are fixed.",
+                    problems.0.len()
+                ),
+            );
+            for p in &problems.0 {
+                ui.label(RichText::new(format!("{}: {}", p.path, p.message)).small());
+            }
+        });
+}
+
+fn grid(ui: &mut Ui, id: impl egui::AsIdSalt, add: impl FnOnce(&mut Ui)) {
+    Grid::new(id)
+        .num_columns(3)
+        .spacing([8.0, 4.0])
+        .striped(false)
+        .show(ui, |ui| add(ui));
+}
+
+fn impact_ui(ui: &mut Ui, design: &mut Design, problems: Option<&Problems>) {
+    grid(ui, "impact", |ui| {
+        ui.label("Payload");
+        ui.text_edit_singleline(&mut design.payload.name)
+            .accessible_name("Payload name")
+            .on_hover_text("What the payload is, e.g. the aircraft type.");
+        ui.label("");
+        ui.end_row();
+        Param::new("Mass", "payload.mass_kg", 1.0..=5000.0)
+            .unit("kg")
+            .log()
+            .decimals(2)
+            .tooltip(tip::MASS)
+            .show(ui, &mut design.payload.mass_kg, problems);
+
+        ui.label("Impact given as");
+        let g = design.environment.gravity_mps2;
+        let is_speed = matches!(design.impact, Impact::Velocity { .. });
+        ui.horizontal(|ui| {
+            if ui
+                .selectable_label(is_speed, "Speed")
+                .on_hover_text("Give the impact speed v1 directly.")
+                .clicked()
+                && !is_speed
+            {
+                let v = design.impact.speed(g);
+                design.impact = Impact::Velocity { speed_mps: v };
+            }
+            if ui
+                .selectable_label(!is_speed, "Drop height")
+                .on_hover_text("Give a free-fall height; v1 = √(2·g·H).")
+                .clicked()
+                && is_speed
+            {
+                let v = design.impact.speed(g);
+                let h = if g > 0.0 { v * v / (2.0 * g) } else { 1.0 };
+                design.impact = Impact::DropHeight { height_m: h };
+            }
+        });
+        ui.label("");
+        ui.end_row();
+        match &mut design.impact {
+            Impact::Velocity { speed_mps } => {
+                Param::new("Impact speed", "impact.speed_mps", 0.5..=30.0)
+                    .unit("m/s")
+                    .decimals(3)
+                    .tooltip(tip::SPEED)
+                    .show(ui, speed_mps, problems);
+            }
+            Impact::DropHeight { height_m } => {
+                Param::new("Drop height", "impact.height_m", 0.01..=50.0)
+                    .unit("m")
+                    .log()
+                    .decimals(3)
+                    .tooltip(tip::DROP)
+                    .show(ui, height_m, problems);
+            }
+        }
+    });
+    let v = design.impact_speed();
+    let e = 0.5 * design.payload.mass_kg * v * v;
+    ui.label(
+        RichText::new(format!(
+            "v1 = {v:.2} m/s · impact energy ½·m·v1² = {:.1} kJ · initial height h0 = {:.3} m",
+            e / 1e3,
+            design.initial_height()
+        ))
+        .weak()
+        .small(),
+    );
+}
+
+fn bag_ui(
+    ui: &mut Ui,
+    i: usize,
+    n: usize,
+    bag: &mut Bag,
+    problems: Option<&Problems>,
+    structure: &mut Vec<Structure>,
+) {
+    let p = format!("bags[{i}]");
+    let invalid =
+        problems.is_some_and(|pr| pr.0.iter().any(|x| x.path.starts_with(&format!("{p}."))));
+    let title = format!(
+        "{}{} — {}, {:.2} m³",
+        if invalid { "⚠ " } else { "" },
+        bag.name,
+        bag.shape.kind_name(),
+        bag.shape.initial_volume()
+    );
+    CollapsingHeader::new(RichText::new(title).strong())
+        .id_salt(("bag_header", i))
+        .default_open(true)
+        .show(ui, |ui| {
+            ui.horizontal(|ui| {
+                ui.label("Name");
+                ui.add(egui::TextEdit::singleline(&mut bag.name).desired_width(120.0))
+                    .accessible_name(format!("Bag {} name", i + 1))
+                    .on_hover_text("The bag's name, unique within the design (used in plots and results).");
+                if ui.small_button("⬆").on_hover_text("Move up").clicked() && i > 0 {
+                    structure.push(Structure::MoveBag(i, -1));
+                }
+                if ui.small_button("⬇").on_hover_text("Move down").clicked() && i + 1 < n {
+                    structure.push(Structure::MoveBag(i, 1));
+                }
+                if ui
+                    .small_button("🗐")
+                    .on_hover_text("Duplicate this bag")
+                    .clicked()
+                {
+                    structure.push(Structure::DuplicateBag(i));
+                }
+                if ui
+                    .add_enabled(n > 1, egui::Button::new("🗑").small())
+                    .on_hover_text("Remove this bag")
+                    .on_disabled_hover_text("A design needs at least one bag.")
+                    .clicked()
+                {
+                    structure.push(Structure::RemoveBag(i));
+                }
+            });
+            if let Some(pr) = problems.and_then(|pr| pr.at(&format!("{p}.name"))) {
+                ui.colored_label(ERROR_COLOR, format!("⚠ {}", pr.message));
+            }
+            shape_ui(ui, &p, &bag.name.clone(), &mut bag.shape, problems);
+            CollapsingHeader::new("Gas")
+                .id_salt(("gas", i))
+                .default_open(false)
+                .show(ui, |ui| gas_ui(ui, &p, &bag.name.clone(), bag, problems));
+            let bag_name = bag.name.clone();
+            let nv = bag.vents.len();
+            for (j, vent) in bag.vents.iter_mut().enumerate() {
+                ui.push_id(("vent", j), |ui| {
+                    vent_ui(ui, &p, &bag_name, i, j, nv, vent, problems, structure);
+                });
+            }
+            ui.horizontal(|ui| {
+                if ui
+                    .button("➕ Fixed vent")
+                    .on_hover_text("A vent of fixed area that bursts open at a gauge pressure and stays open.")
+                    .clicked()
+                {
+                    structure.push(Structure::AddVent(i, false));
+                }
+                if ui
+                    .button("➕ Variable vent")
+                    .on_hover_text("A spring-loaded lid: held shut by a membrane until p_A-open, then open in proportion to pressure between p_A-min and p_A-max.")
+                    .clicked()
+                {
+                    structure.push(Structure::AddVent(i, true));
+                }
+            });
+        });
+}
+
+/// A shape of `kind` that keeps what it can of `old` (its height and length); converting to a
+/// table samples the old shape's volume law.
+fn convert_shape(old: &Shape, kind: usize) -> Shape {
+    let h0 = old.initial_height().max(0.01);
+    let length = match old {
+        Shape::Box { length_m, .. }
+        | Shape::HorizontalCylinder { length_m, .. }
+        | Shape::Semicylinder { length_m, .. } => *length_m,
+        _ => 2.0,
+    };
+    match kind {
+        0 => Shape::Box {
+            length_m: length,
+            width_m: (old.dvdh(0.0) / length).max(0.1),
+            height_m: h0,
+        },
+        1 => Shape::VerticalCylinder {
+            diameter_m: (4.0 * old.initial_volume() / (std::f64::consts::PI * h0))
+                .sqrt()
+                .max(0.1),
+            height_m: h0,
+        },
+        2 => Shape::HorizontalCylinder {
+            diameter_m: h0,
+            length_m: length,
+        },
+        3 => Shape::Semicylinder {
+            radius_m: h0,
+            length_m: length,
+        },
+        4 => Shape::Pillow {
+            diameter_m: (2.5 * h0).max(old.footprint(0.0).sqrt()),
+            height_m: h0,
+        },
+        _ => {
+            let heights: Vec<f64> = (0..=6).map(|k| h0 * k as f64 / 6.0).collect();
+            let volumes = heights.iter().map(|&h| old.volume(h)).collect();
+            Shape::Table {
+                heights_m: heights,
+                volumes_m3: volumes,
+                fabric_area_m2: old.fabric_area(),
+            }
+        }
+    }
+}
+
+fn shape_ui(ui: &mut Ui, p: &str, bag: &str, shape: &mut Shape, problems: Option<&Problems>) {
+    let sp = format!("{p}.shape");
+    ui.horizontal(|ui| {
+        ui.label("Shape");
+        let current = shape.kind_name();
+        egui::ComboBox::from_id_salt("shape_kind")
+            .selected_text(current)
+            .show_ui(ui, |ui| {
+                for (k, (name, _)) in Shape::kinds().iter().enumerate() {
+                    if ui.selectable_label(current == *name, *name).clicked() && current != *name {
+                        *shape = convert_shape(shape, k);
+                    }
+                }
+            })
+            .response
+            .on_hover_text("The bag's shape family. Each keeps its fabric section's perimeter as it is squashed (NOTES.md note 3); switching keeps the height.");
+    });
+    let name = |label: &str| format!("{bag}: {label}");
+    grid(ui, "shape", |ui| match shape {
+        Shape::Box {
+            length_m,
+            width_m,
+            height_m,
+        } => {
+            length(
+                "Length",
+                format!("{sp}.length_m"),
+                0.05..=10.0,
+                name("Length"),
+                tip::BOX_L,
+            )
+            .show(ui, length_m, problems);
+            length(
+                "Width",
+                format!("{sp}.width_m"),
+                0.05..=10.0,
+                name("Width"),
+                tip::BOX_W,
+            )
+            .show(ui, width_m, problems);
+            length(
+                "Height h0",
+                format!("{sp}.height_m"),
+                0.05..=5.0,
+                name("Height"),
+                tip::HEIGHT,
+            )
+            .show(ui, height_m, problems);
+        }
+        Shape::VerticalCylinder {
+            diameter_m,
+            height_m,
+        } => {
+            length(
+                "Diameter D",
+                format!("{sp}.diameter_m"),
+                0.05..=10.0,
+                name("Diameter"),
+                tip::DIAMETER_V,
+            )
+            .show(ui, diameter_m, problems);
+            length(
+                "Height h0",
+                format!("{sp}.height_m"),
+                0.05..=5.0,
+                name("Height"),
+                tip::HEIGHT,
+            )
+            .show(ui, height_m, problems);
+        }
+        Shape::HorizontalCylinder {
+            diameter_m,
+            length_m,
+        } => {
+            length(
+                "Diameter D = h0",
+                format!("{sp}.diameter_m"),
+                0.05..=5.0,
+                name("Diameter"),
+                tip::DIAMETER_H,
+            )
+            .show(ui, diameter_m, problems);
+            length(
+                "Length L",
+                format!("{sp}.length_m"),
+                0.05..=10.0,
+                name("Length"),
+                tip::LENGTH,
+            )
+            .show(ui, length_m, problems);
+        }
+        Shape::Semicylinder { radius_m, length_m } => {
+            length(
+                "Radius R = h0",
+                format!("{sp}.radius_m"),
+                0.05..=5.0,
+                name("Radius"),
+                tip::RADIUS,
+            )
+            .show(ui, radius_m, problems);
+            length(
+                "Length L",
+                format!("{sp}.length_m"),
+                0.05..=10.0,
+                name("Length"),
+                tip::LENGTH,
+            )
+            .show(ui, length_m, problems);
+        }
+        Shape::Pillow {
+            diameter_m,
+            height_m,
+        } => {
+            length(
+                "Diameter D",
+                format!("{sp}.diameter_m"),
+                0.1..=10.0,
+                name("Diameter"),
+                tip::PILLOW_D,
+            )
+            .show(ui, diameter_m, problems);
+            length(
+                "Height h0",
+                format!("{sp}.height_m"),
+                0.05..=5.0,
+                name("Height"),
+                tip::HEIGHT,
+            )
+            .show(ui, height_m, problems);
+        }
+        Shape::Table {
+            heights_m,
+            volumes_m3,
+            fabric_area_m2,
+        } => {
+            Param::new("Fabric area", format!("{sp}.fabric_area_m2"), 0.1..=200.0)
+                .name(name("Fabric area"))
+                .unit("m²")
+                .log()
+                .decimals(3)
+                .tooltip(tip::FABRIC)
+                .show(ui, fabric_area_m2, problems);
+            table_ui(ui, &sp, bag, heights_m, volumes_m3, problems);
+        }
+    });
+    let h0 = shape.initial_height();
+    if h0.is_finite() && h0 > 0.0 {
+        let footprint_differs = matches!(
+            shape,
+            Shape::Semicylinder { .. } | Shape::Pillow { .. } | Shape::Table { .. }
+        );
+        let mut text = format!(
+            "h0 {:.3} m · V0 {:.3} m³ · fabric {:.2} m² · dV/dh at h0/2 {:.3} m²",
+            h0,
+            shape.initial_volume(),
+            shape.fabric_area(),
+            shape.dvdh(h0 / 2.0)
+        );
+        if footprint_differs {
+            text.push_str(&format!(
+                "\nfootprint at h0/2 {:.3} m² (reported only: the payload is driven by (p − p_atm)·dV/dh; at h0 dV/dh = {:.3} m², footprint {:.3} m²)",
+                shape.footprint(h0 / 2.0),
+                shape.dvdh(h0),
+                shape.footprint(h0)
+            ));
+        }
+        ui.label(RichText::new(text).weak().small());
+    }
+}
+
+fn table_ui(
+    ui: &mut Ui,
+    sp: &str,
+    bag: &str,
+    heights: &mut Vec<f64>,
+    volumes: &mut Vec<f64>,
+    problems: Option<&Problems>,
+) {
+    ui.label("Points (h, V)")
+        .on_hover_text("The bag's volume V at heights h, interpolated by a monotone cubic. The last point is the inflated state.");
+    ui.horizontal(|ui| {
+        if ui.small_button("➕ point").clicked() {
+            let h = heights.last().copied().unwrap_or(0.0) + 0.1;
+            let v = volumes.last().copied().unwrap_or(0.0) + 0.1;
+            heights.push(h);
+            volumes.push(v);
+        }
+        if ui
+            .add_enabled(heights.len() > 2, egui::Button::new("➖ point").small())
+            .clicked()
+        {
+            heights.pop();
+            volumes.pop();
+        }
+    });
+    ui.label("");
+    ui.end_row();
+    // Rows are shown as they are; mismatched lengths are a validation problem, not fixed here.
+    let n = heights.len().max(volumes.len());
+    for k in 0..n {
+        ui.label(format!("  point {}", k + 1));
+        match heights.get_mut(k) {
+            Some(h) => {
+                ui.add(
+                    egui::DragValue::new(h)
+                        .speed(0.005)
+                        .suffix(" m")
+                        .max_decimals(4),
+                )
+                .accessible_name(format!("{bag}: table height {}", k + 1));
+            }
+            None => {
+                ui.label("—");
+            }
+        }
+        match volumes.get_mut(k) {
+            Some(v) => {
+                ui.add(
+                    egui::DragValue::new(v)
+                        .speed(0.005)
+                        .suffix(" m³")
+                        .max_decimals(4),
+                )
+                .accessible_name(format!("{bag}: table volume {}", k + 1));
+            }
+            None => {
+                ui.label("—");
+            }
+        }
+        ui.end_row();
+        for path in [
+            format!("{sp}.heights_m[{k}]"),
+            format!("{sp}.volumes_m3[{k}]"),
+        ] {
+            if let Some(p) = problems.and_then(|pr| pr.at(&path)) {
+                message_row(ui, &p.message);
+            }
+        }
+    }
+    for path in [format!("{sp}.heights_m"), format!("{sp}.volumes_m3")] {
+        if let Some(p) = problems.and_then(|pr| pr.at(&path)) {
+            message_row(ui, &p.message);
+        }
+    }
+}
+
+fn gas_ui(ui: &mut Ui, p: &str, bag_name: &str, bag: &mut Bag, problems: Option<&Problems>) {
+    let gp = format!("{p}.gas");
+    let gas = &mut bag.gas;
+    let name = |label: &str| format!("{bag_name}: {label}");
+    grid(ui, "gas", |ui| {
+        Param::new("γ", format!("{gp}.gamma"), 1.05..=1.7)
+            .name(name("gamma"))
+            .decimals(4)
+            .tooltip(tip::GAMMA)
+            .show(ui, &mut gas.gamma, problems);
+        Param::new("R", format!("{gp}.gas_constant"), 100.0..=5000.0)
+            .name(name("gas constant"))
+            .unit("J/(kg·K)")
+            .log()
+            .decimals(2)
+            .tooltip(tip::R_GAS)
+            .show(ui, &mut gas.gas_constant, problems);
+        Param::new(
+            "Initial gauge p0",
+            format!("{gp}.initial_gauge_pressure_pa"),
+            -5000.0..=50_000.0,
+        )
+        .name(name("initial gauge pressure"))
+        .unit("Pa")
+        .decimals(1)
+        .tooltip(tip::P0)
+        .show(ui, &mut gas.initial_gauge_pressure_pa, problems);
+        Param::new(
+            "Initial T0",
+            format!("{gp}.initial_temperature_k"),
+            200.0..=400.0,
+        )
+        .name(name("initial temperature"))
+        .unit("K")
+        .decimals(2)
+        .tooltip(tip::T0)
+        .show_optional(ui, &mut gas.initial_temperature_k, 288.15, problems);
+    });
+}
+
+#[allow(clippy::too_many_arguments)]
+fn vent_ui(
+    ui: &mut Ui,
+    p: &str,
+    bag: &str,
+    i: usize,
+    j: usize,
+    _n: usize,
+    vent: &mut Vent,
+    problems: Option<&Problems>,
+    structure: &mut Vec<Structure>,
+) {
+    let vp = format!("{p}.vents[{j}]");
+    let kind = match vent {
+        Vent::Fixed { .. } => "Fixed vent",
+        Vent::Variable { .. } => "Variable vent (lid)",
+    };
+    egui::Frame::group(ui.style()).show(ui, |ui| {
+        ui.horizontal(|ui| {
+            ui.label(RichText::new(kind).strong());
+            ui.add(egui::TextEdit::singleline(vent.name_mut()).desired_width(90.0))
+                .accessible_name(format!("{bag} vent {} name", j + 1))
+                .on_hover_text("The vent's name, unique within its bag.");
+            if ui
+                .small_button("🗐")
+                .on_hover_text("Duplicate this vent")
+                .clicked()
+            {
+                structure.push(Structure::DuplicateVent(i, j));
+            }
+            if ui
+                .small_button("🗑")
+                .on_hover_text("Remove this vent")
+                .clicked()
+            {
+                structure.push(Structure::RemoveVent(i, j));
+            }
+        });
+        if let Some(pr) = problems.and_then(|pr| pr.at(&format!("{vp}.name"))) {
+            ui.colored_label(ERROR_COLOR, format!("⚠ {}", pr.message));
+        }
+        let vname = vent.name().to_owned();
+        let name = |label: &str| format!("{bag}/{vname}: {label}");
+        grid(ui, "vent", |ui| {
+            match vent {
+                Vent::Fixed {
+                    area_m2,
+                    open_pressure_pa,
+                    ..
+                } => {
+                    Param::new("Area A_fix", format!("{vp}.area_m2"), 1e-4..=3.0)
+                        .name(name("Area"))
+                        .unit("m²")
+                        .log()
+                        .decimals(5)
+                        .tooltip(tip::A_FIX)
+                        .show(ui, area_m2, problems);
+                    Param::new(
+                        "Burst p_fix-open",
+                        format!("{vp}.open_pressure_pa"),
+                        0.0..=50_000.0,
+                    )
+                    .name(name("Burst pressure"))
+                    .unit("Pa")
+                    .decimals(1)
+                    .tooltip(tip::P_FIX)
+                    .show(ui, open_pressure_pa, problems);
+                }
+                Vent::Variable {
+                    max_area_m2,
+                    open_pressure_pa,
+                    min_pressure_pa,
+                    max_pressure_pa,
+                    ..
+                } => {
+                    Param::new("Max area A_Amax", format!("{vp}.max_area_m2"), 1e-4..=3.0)
+                        .name(name("Max area"))
+                        .unit("m²")
+                        .log()
+                        .decimals(5)
+                        .tooltip(tip::A_MAX)
+                        .show(ui, max_area_m2, problems);
+                    Param::new(
+                        "Membrane p_A-open",
+                        format!("{vp}.open_pressure_pa"),
+                        0.0..=50_000.0,
+                    )
+                    .name(name("Membrane pressure"))
+                    .unit("Pa")
+                    .decimals(1)
+                    .tooltip(tip::P_OPEN)
+                    .show(ui, open_pressure_pa, problems);
+                    Param::new(
+                        "Shut at p_A-min",
+                        format!("{vp}.min_pressure_pa"),
+                        0.0..=50_000.0,
+                    )
+                    .name(name("Min pressure"))
+                    .unit("Pa")
+                    .decimals(1)
+                    .tooltip(tip::P_MIN)
+                    .show(ui, min_pressure_pa, problems);
+                    Param::new(
+                        "Full at p_A-max",
+                        format!("{vp}.max_pressure_pa"),
+                        0.0..=50_000.0,
+                    )
+                    .name(name("Max pressure"))
+                    .unit("Pa")
+                    .decimals(1)
+                    .tooltip(tip::P_MAX)
+                    .show(ui, max_pressure_pa, problems);
+                }
+            }
+            let discharge = match vent {
+                Vent::Fixed { discharge, .. } | Vent::Variable { discharge, .. } => discharge,
+            };
+            discharge_row(
+                ui,
+                &name("c_D"),
+                &format!("{vp}.discharge"),
+                discharge,
+                problems,
+            );
+        });
+    });
+}
+
+/// The discharge model combo and, for a constant, its value.
+fn discharge_row(
+    ui: &mut Ui,
+    name: &str,
+    path: &str,
+    model: &mut DischargeModel,
+    problems: Option<&Problems>,
+) {
+    ui.label("c_D model").on_hover_text(tip::CD);
+    let index = model.index();
+    egui::ComboBox::from_id_salt(("cd", name))
+        .selected_text(DischargeModel::NAMES[index])
+        .width(150.0)
+        .show_ui(ui, |ui| {
+            for (k, label) in DischargeModel::NAMES.iter().enumerate() {
+                if ui.selectable_label(k == index, *label).clicked() && k != index {
+                    *model = discharge_of(k, model);
+                }
+            }
+        })
+        .response
+        .on_hover_text(tip::CD);
+    ui.label("");
+    ui.end_row();
+    if let DischargeModel::Constant(cd) = model {
+        Param::new("c_D", path, 0.3..=1.0)
+            .name(name)
+            .decimals(3)
+            .tooltip(tip::CD_CONST)
+            .show(ui, cd, problems);
+    }
+}
+
+/// The model with index `k` in [`DischargeModel::NAMES`], keeping a constant's value.
+fn discharge_of(k: usize, old: &DischargeModel) -> DischargeModel {
+    match k {
+        0 => DischargeModel::Constant(match old {
+            DischargeModel::Constant(c) => *c,
+            _ => 0.8,
+        }),
+        1 => DischargeModel::Browning,
+        2 => DischargeModel::PerryThinPlate,
+        _ => DischargeModel::PaperEq10,
+    }
+}
+
+fn environment_ui(ui: &mut Ui, design: &mut Design, problems: Option<&Problems>) {
+    let env = &mut design.environment;
+    let isa = matches!(env.ambient, Ambient::Isa { .. });
+    ui.horizontal(|ui| {
+        ui.label("Ambient");
+        if ui
+            .selectable_label(isa, "ISA altitude")
+            .on_hover_text("The International Standard Atmosphere at an altitude.")
+            .clicked()
+            && !isa
+        {
+            env.ambient = Ambient::Isa { altitude_m: 0.0 };
+        }
+        if ui
+            .selectable_label(!isa, "Explicit p, T")
+            .on_hover_text("Give the ambient pressure and temperature.")
+            .clicked()
+            && isa
+        {
+            let (p, t) = env.ambient.conditions();
+            env.ambient = Ambient::Explicit {
+                pressure_pa: p,
+                temperature_k: t,
+            };
+        }
+    });
+    grid(ui, "env", |ui| {
+        match &mut env.ambient {
+            Ambient::Isa { altitude_m } => {
+                Param::new(
+                    "Altitude",
+                    "environment.ambient.altitude_m",
+                    -500.0..=11_000.0,
+                )
+                .unit("m")
+                .decimals(1)
+                .tooltip(tip::ALTITUDE)
+                .show(ui, altitude_m, problems);
+            }
+            Ambient::Explicit {
+                pressure_pa,
+                temperature_k,
+            } => {
+                Param::new(
+                    "Pressure p_atm",
+                    "environment.ambient.pressure_pa",
+                    20_000.0..=120_000.0,
+                )
+                .name("Ambient pressure")
+                .unit("Pa")
+                .decimals(1)
+                .tooltip(tip::P_ATM)
+                .show(ui, pressure_pa, problems);
+                Param::new(
+                    "Temperature",
+                    "environment.ambient.temperature_k",
+                    200.0..=340.0,
+                )
+                .name("Ambient temperature")
+                .unit("K")
+                .decimals(2)
+                .tooltip(tip::T_ATM)
+                .show(ui, temperature_k, problems);
+            }
+        }
+        Param::new("Gravity g", "environment.gravity_mps2", 1.0..=30.0)
+            .name("Gravity")
+            .unit("m/s²")
+            .decimals(5)
+            .tooltip(tip::GRAVITY)
+            .show(ui, &mut env.gravity_mps2, problems);
+    });
+    let (p, t) = env.ambient.conditions();
+    ui.label(
+        RichText::new(format!(
+            "p_atm {:.0} Pa · T {:.2} K · ρ_air {:.4} kg/m³",
+            p,
+            t,
+            p / (287.05 * t)
+        ))
+        .weak()
+        .small(),
+    );
+}
+
+fn discharge_ui(ui: &mut Ui, design: &mut Design, model: &mut DischargeModel) {
+    ui.label(RichText::new(
+        "How much of the ideal isentropic orifice flow a vent passes. Fabric vents are thin plates (Perry 1949); the paper's Eq. (10) is a CFD fit for a 20 mm plywood wall, valid for p_kr/p_u 0.91–0.98 only; Browning (1963) gives c_D = 0.9 − 0.3·p_atm/p. Each vent has its own model (in the Airbags group).",
+    ).small());
+    grid(ui, "all_cd", |ui| {
+        discharge_row(ui, "All vents c_D", "discharge_all", model, None);
+    });
+    let count: usize = design.bags.iter().map(|b| b.vents.len()).sum();
+    if ui
+        .add_enabled(
+            count > 0,
+            egui::Button::new(format!("Apply to all {count} vents")),
+        )
+        .on_hover_text("Set every vent of every bag to this discharge model (one undo step).")
+        .clicked()
+    {
+        for bag in &mut design.bags {
+            for vent in &mut bag.vents {
+                match vent {
+                    Vent::Fixed { discharge, .. } | Vent::Variable { discharge, .. } => {
+                        *discharge = model.clone();
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn solver_ui(ui: &mut Ui, design: &mut Design, problems: Option<&Problems>) {
+    let s = &mut design.solver;
+    grid(ui, "solver", |ui| {
+        Param::new("Tolerance rtol", "solver.rtol", 1e-12..=1e-3)
+            .name("Tolerance")
+            .log()
+            .tooltip(tip::RTOL)
+            .show(ui, &mut s.rtol, problems);
+        let mut steps = s.max_steps as f64;
+        let r = Param::new("Max steps", "solver.max_steps", 100.0..=1_000_000.0)
+            .log()
+            .integer()
+            .tooltip(tip::MAX_STEPS)
+            .show(ui, &mut steps, problems);
+        if r.changed() {
+            s.max_steps = if steps.is_finite() {
+                steps.round().clamp(0.0, 1e12) as usize
+            } else {
+                0
+            };
+        }
+        Param::new("Time limit", "solver.max_time_s", 0.01..=20.0)
+            .unit("s")
+            .log()
+            .decimals(4)
+            .tooltip(tip::MAX_TIME)
+            .show(ui, &mut s.max_time_s, problems);
+        Param::new("Bottom-out height", "solver.bottom_out_height_m", 0.0..=0.5)
+            .unit("m")
+            .decimals(4)
+            .tooltip(tip::BOTTOM)
+            .show(ui, &mut s.bottom_out_height_m, problems);
+        ui.label("Run past stop").on_hover_text(tip::PAST_STOP);
+        ui.checkbox(&mut s.run_past_stop, "measure rebound")
+            .accessible_name("Run past stop")
+            .on_hover_text(tip::PAST_STOP);
+        ui.label("");
+        ui.end_row();
+        Param::new("Trace spacing", "solver.output_interval_s", 1e-5..=1e-2)
+            .unit("s")
+            .log()
+            .tooltip(tip::OUTPUT)
+            .show_optional(ui, &mut s.output_interval_s, 1e-3, problems);
+    });
+}
+
+fn criteria_ui(ui: &mut Ui, design: &mut Design, problems: Option<&Problems>) {
+    let k = &mut design.criteria;
+    grid(ui, "criteria", |ui| {
+        Param::new("Peak g limit", "criteria.max_g", 1.0..=50.0)
+            .unit("g")
+            .decimals(2)
+            .tooltip(tip::MAX_G)
+            .show_optional(ui, &mut k.max_g, 15.0, problems);
+        Param::new("|v_end| limit", "criteria.max_end_speed_mps", 0.0..=10.0)
+            .name("End speed limit")
+            .unit("m/s")
+            .decimals(3)
+            .tooltip(tip::MAX_V_END)
+            .show_optional(ui, &mut k.max_end_speed_mps, 2.0, problems);
+        Param::new("s_end limit", "criteria.max_end_height_m", 0.0..=1.0)
+            .name("End height limit")
+            .unit("m")
+            .decimals(3)
+            .tooltip(tip::MAX_S_END)
+            .show_optional(ui, &mut k.max_end_height_m, 0.1, problems);
+        Param::new(
+            "Rebound limit",
+            "criteria.max_rebound_speed_mps",
+            0.0..=10.0,
+        )
+        .unit("m/s")
+        .decimals(3)
+        .tooltip(tip::MAX_REBOUND)
+        .show_optional(ui, &mut k.max_rebound_speed_mps, 1.0, problems);
+        Param::new("n_min limit", "criteria.min_g", -10.0..=0.0)
+            .name("Lowest g limit")
+            .unit("g")
+            .decimals(2)
+            .tooltip(tip::MIN_G)
+            .show_optional(ui, &mut k.min_g, -1.5, problems);
+        Param::new("g threshold", "criteria.g_threshold", 1.0..=50.0)
+            .unit("g")
+            .decimals(2)
+            .tooltip(tip::G_THRESHOLD)
+            .show(ui, &mut k.g_threshold, problems);
+        Param::new(
+            "Time above threshold",
+            "criteria.max_time_above_threshold_s",
+            0.0..=0.2,
+        )
+        .name("Time above limit")
+        .unit("s")
+        .decimals(4)
+        .tooltip(tip::TIME_ABOVE)
+        .show_optional(ui, &mut k.max_time_above_threshold_s, 0.04, problems);
+    });
+}
+
+/// A name not yet used by `taken`, from `base`: `base`, `base 2`, `base 3`, …
+fn unique_name(base: &str, taken: &[&str]) -> String {
+    if !taken.contains(&base) {
+        return base.to_owned();
+    }
+    (2..)
+        .map(|k| format!("{base} {k}"))
+        .find(|n| !taken.contains(&n.as_str()))
+        .unwrap_or_else(|| base.to_owned())
+}
+
+fn apply(design: &mut Design, s: Structure) {
+    let bags = &mut design.bags;
+    match s {
+        Structure::AddBag => {
+            let taken: Vec<&str> = bags.iter().map(|b| b.name.as_str()).collect();
+            let mut bag = bags.last().cloned().unwrap_or_default();
+            bag.name = unique_name("bag", &taken);
+            bags.push(bag);
+        }
+        Structure::RemoveBag(i) if i < bags.len() && bags.len() > 1 => {
+            bags.remove(i);
+        }
+        Structure::DuplicateBag(i) if i < bags.len() => {
+            let taken: Vec<&str> = bags.iter().map(|b| b.name.as_str()).collect();
+            let mut bag = bags[i].clone();
+            bag.name = unique_name(&format!("{} copy", bag.name), &taken);
+            bags.insert(i + 1, bag);
+        }
+        Structure::MoveBag(i, d) => {
+            let j = i as isize + d;
+            if i < bags.len() && j >= 0 && (j as usize) < bags.len() {
+                bags.swap(i, j as usize);
+            }
+        }
+        Structure::AddVent(i, variable) if i < bags.len() => {
+            let vents = &mut bags[i].vents;
+            let taken: Vec<&str> = vents.iter().map(|v| v.name()).collect();
+            let vent = if variable {
+                Vent::variable(
+                    &unique_name("lid", &taken),
+                    0.1,
+                    12_000.0,
+                    8_000.0,
+                    10_200.0,
+                )
+            } else {
+                Vent::fixed(&unique_name("fixed", &taken), 0.1, 1_000.0)
+            };
+            vents.push(vent);
+        }
+        Structure::RemoveVent(i, j) if i < bags.len() && j < bags[i].vents.len() => {
+            bags[i].vents.remove(j);
+        }
+        Structure::DuplicateVent(i, j) if i < bags.len() && j < bags[i].vents.len() => {
+            let vents = &mut bags[i].vents;
+            let taken: Vec<&str> = vents.iter().map(|v| v.name()).collect();
+            let mut vent = vents[j].clone();
+            *vent.name_mut() = unique_name(&format!("{} copy", vent.name()), &taken);
+            vents.insert(j + 1, vent);
+        }
+        _ => {}
+    }
+}
+
+/// A bag dimension in metres: log slider, four decimals.
+fn length<'a>(
+    label: &'a str,
+    path: String,
+    range: std::ops::RangeInclusive<f64>,
+    name: String,
+    tooltip: &'a str,
+) -> Param<'a> {
+    Param::new(label, path, range)
+        .name(name)
+        .unit("m")
+        .log()
+        .decimals(4)
+        .tooltip(tooltip)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn structure_edits_keep_names_unique() {
+        let mut d = airbag_core::document::presets::default_design();
+        apply(&mut d, Structure::DuplicateBag(0));
+        apply(&mut d, Structure::AddBag);
+        apply(&mut d, Structure::AddVent(0, true));
+        apply(&mut d, Structure::DuplicateVent(0, 0));
+        assert_eq!(d.bags.len(), 5);
+        assert_eq!(d.bags[1].name, "main copy");
+        d.validate().unwrap();
+        apply(&mut d, Structure::RemoveBag(99));
+        apply(&mut d, Structure::RemoveVent(0, 99));
+        assert_eq!(d.bags.len(), 5);
+    }
+
+    #[test]
+    fn every_shape_kind_converts_to_a_valid_shape() {
+        let mut d = airbag_core::document::presets::default_design();
+        for k in 0..6 {
+            let old = d.bags[0].shape.clone();
+            d.bags[0].shape = convert_shape(&old, k);
+            d.validate().unwrap_or_else(|e| panic!("kind {k}: {e}"));
+        }
+    }
+}

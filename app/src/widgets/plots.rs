@@ -1,0 +1,492 @@
+//! The stacked plots: one per quantity, sharing a linked time axis and cursor, with limit
+//! lines, vent opening pressures, event markers, baselines and a hover readout.
+
+use crate::state::Command;
+use crate::state::baselines::Baseline;
+use crate::state::view::{Curve, ViewSettings};
+use crate::widgets::sample;
+use crate::widgets::units::{Unit, format_sig};
+use airbag_core::run::results::EventKind;
+use airbag_core::{Design, Run, Vent};
+use egui::{Color32, Id, Rect, RichText, Ui};
+use egui_plot::{Corner, HLine, Legend, Line, LineStyle, Plot, PlotPoint, PlotPoints, Text, VLine};
+
+/// Colours of the current run's series, in turn.
+const SERIES: [Color32; 8] = [
+    Color32::from_rgb(0x4e, 0xa8, 0xff),
+    Color32::from_rgb(0xff, 0x9f, 0x40),
+    Color32::from_rgb(0x5c, 0xd6, 0x7a),
+    Color32::from_rgb(0xe0, 0x6c, 0xe0),
+    Color32::from_rgb(0xff, 0xd8, 0x4a),
+    Color32::from_rgb(0x4a, 0xe0, 0xd8),
+    Color32::from_rgb(0xff, 0x6b, 0x8a),
+    Color32::from_rgb(0xa8, 0x9c, 0xff),
+];
+
+/// Colour of limit lines.
+const LIMIT: Color32 = Color32::from_rgb(0xff, 0x55, 0x44);
+/// Colour of the time cursor.
+const CURSOR: Color32 = Color32::from_rgb(0xff, 0xff, 0xff);
+
+/// One named series of a run, in display units.
+struct Series {
+    name: String,
+    points: Vec<[f64; 2]>,
+}
+
+/// The plots' persistent state: a pending zoom reset.
+#[derive(Default, Debug)]
+pub struct Plots {
+    reset: bool,
+}
+
+/// The y unit of each plot.
+fn unit_of(curve: Curve) -> Unit {
+    match curve {
+        Curve::Height => Unit::M,
+        Curve::Velocity => Unit::MPS,
+        Curve::Acceleration => Unit::G,
+        Curve::Pressure => Unit::KPA,
+        Curve::VentArea => Unit::M2,
+        Curve::MassFlow => Unit::KGPS,
+        Curve::Force => Unit::KN,
+        Curve::Volume => Unit::M3,
+        Curve::Temperature => Unit::K,
+    }
+}
+
+/// `(name, SI values)` of each series of `curve` in `run`.
+fn columns(curve: Curve, run: &Run) -> Vec<(String, &[f64])> {
+    let tr = &run.trace;
+    match curve {
+        Curve::Height => vec![("h".into(), &tr.height_m[..])],
+        Curve::Velocity => vec![("v (up +)".into(), &tr.velocity_mps[..])],
+        Curve::Acceleration => vec![("n".into(), &tr.accel_g[..])],
+        Curve::Force => vec![("F".into(), &tr.force_n[..])],
+        Curve::Pressure => tr
+            .bags
+            .iter()
+            .map(|b| (b.name.clone(), &b.gauge_pressure_pa[..]))
+            .collect(),
+        Curve::Volume => tr
+            .bags
+            .iter()
+            .map(|b| (b.name.clone(), &b.volume_m3[..]))
+            .collect(),
+        Curve::Temperature => tr
+            .bags
+            .iter()
+            .map(|b| (b.name.clone(), &b.temperature_k[..]))
+            .collect(),
+        Curve::VentArea => tr
+            .bags
+            .iter()
+            .flat_map(|b| {
+                b.vents
+                    .iter()
+                    .map(move |v| (format!("{}/{}", b.name, v.name), &v.area_m2[..]))
+            })
+            .collect(),
+        Curve::MassFlow => tr
+            .bags
+            .iter()
+            .flat_map(|b| {
+                b.vents
+                    .iter()
+                    .map(move |v| (format!("{}/{}", b.name, v.name), &v.mass_flow_kgps[..]))
+            })
+            .collect(),
+    }
+}
+
+fn series(curve: Curve, run: &Run) -> Vec<Series> {
+    let unit = unit_of(curve);
+    let ts = &run.trace.time_s;
+    columns(curve, run)
+        .into_iter()
+        .map(|(name, ys)| Series {
+            name,
+            points: ts
+                .iter()
+                .zip(ys)
+                .map(|(t, y)| [t * 1e3, unit.show(*y)])
+                .collect(),
+        })
+        .collect()
+}
+
+/// Horizontal reference lines of a plot: `(label, y in display units, dashed)`.
+fn references(curve: Curve, design: &Design) -> Vec<(String, f64, bool)> {
+    let mut out: Vec<(String, f64, bool)> = Vec::new();
+    match curve {
+        Curve::Acceleration => {
+            if let Some(g) = design.criteria.max_g {
+                out.push((format!("limit {g} g"), g, false));
+            }
+            let thr = design.criteria.g_threshold;
+            if design.criteria.max_g != Some(thr) {
+                out.push((format!("threshold {thr} g"), thr, true));
+            }
+        }
+        Curve::Height => {
+            if let Some(s) = design.criteria.max_end_height_m {
+                out.push((format!("s_end limit {s} m"), s, true));
+            }
+        }
+        Curve::Velocity => {
+            if let Some(v) = design.criteria.max_end_speed_mps {
+                out.push((format!("|v_end| limit {v} m/s"), -v, true));
+            }
+        }
+        Curve::Pressure => {
+            let mut add = |label: String, pa: f64, dashed: bool| {
+                let y = Unit::KPA.show(pa);
+                if !out.iter().any(|(_, v, _)| (v - y).abs() < 1e-9) {
+                    out.push((label, y, dashed));
+                }
+            };
+            for bag in &design.bags {
+                for vent in &bag.vents {
+                    match vent {
+                        Vent::Fixed {
+                            open_pressure_pa, ..
+                        } if *open_pressure_pa > 0.0 => {
+                            add(
+                                format!(
+                                    "{} p_fix-open {}",
+                                    vent.name(),
+                                    Unit::KPA.format(*open_pressure_pa)
+                                ),
+                                *open_pressure_pa,
+                                false,
+                            );
+                        }
+                        Vent::Variable {
+                            open_pressure_pa,
+                            min_pressure_pa,
+                            max_pressure_pa,
+                            ..
+                        } => {
+                            add(
+                                format!(
+                                    "{} p_A-open {}",
+                                    vent.name(),
+                                    Unit::KPA.format(*open_pressure_pa)
+                                ),
+                                *open_pressure_pa,
+                                false,
+                            );
+                            add(
+                                format!(
+                                    "{} p_A-min {}",
+                                    vent.name(),
+                                    Unit::KPA.format(*min_pressure_pa)
+                                ),
+                                *min_pressure_pa,
+                                true,
+                            );
+                            add(
+                                format!(
+                                    "{} p_A-max {}",
+                                    vent.name(),
+                                    Unit::KPA.format(*max_pressure_pa)
+                                ),
+                                *max_pressure_pa,
+                                true,
+                            );
+                        }
+                        Vent::Fixed { .. } => {}
+                    }
+                }
+            }
+        }
+        _ => {}
+    }
+    out
+}
+
+/// What the plots need to draw.
+pub struct PlotInput<'a> {
+    /// The current run and the design that made it.
+    pub current: Option<(&'a Design, &'a Run)>,
+    /// Pinned baselines.
+    pub baselines: &'a [Baseline],
+    /// The time cursor (s).
+    pub cursor_s: f64,
+    /// True when the current run is not of the design being edited (invalid or running).
+    pub stale: bool,
+    /// Measured drop-test curves to overlay (from the drop-test window), SI units.
+    pub measured: &'a [airbag_core::validation::metrics::Overlay],
+}
+
+/// The measured curves that belong on a plot, in its display units (time in ms).
+fn measured_series(
+    curve: Curve,
+    measured: &[airbag_core::validation::metrics::Overlay],
+) -> Vec<Series> {
+    use airbag_core::validation::droptest::Quantity;
+    let g = airbag_core::physics::atmosphere::STANDARD_GRAVITY;
+    measured
+        .iter()
+        .filter_map(|o| {
+            // Pressure in Pa → kPa; acceleration m/s² → g (the plot's unit).
+            let scale = match (curve, o.quantity) {
+                (Curve::Pressure, Quantity::Pressure) => 1e-3,
+                (Curve::Acceleration, Quantity::Acceleration) => 1.0 / g,
+                _ => return None,
+            };
+            let points = o
+                .measured
+                .time_s
+                .iter()
+                .zip(&o.measured.values)
+                .map(|(t, v)| [t * 1e3, v * scale])
+                .collect();
+            Some(Series {
+                name: format!("measured {}", o.quantity.label()),
+                points,
+            })
+        })
+        .collect()
+}
+
+impl Plots {
+    /// Asks for the zoom to be reset on the next frame.
+    pub fn reset_zoom(&mut self) {
+        self.reset = true;
+    }
+
+    /// Draws the plots; returns commands and the screen rectangle they cover.
+    pub fn ui(
+        &mut self,
+        ui: &mut Ui,
+        view: &ViewSettings,
+        input: &PlotInput<'_>,
+    ) -> (Vec<Command>, Rect) {
+        let Self { reset } = self;
+        let mut commands = Vec::new();
+        let top = ui.cursor().min;
+        let Some((design, run)) = input.current else {
+            ui.centered_and_justified(|ui| {
+                ui.label("No run yet: fix the design's problems (left) to see its plots.");
+            });
+            return (commands, Rect::from_min_size(top, ui.available_size()));
+        };
+        readout(ui, run, input.cursor_s, input.stale);
+        let curves = &view.curves;
+        if curves.is_empty() {
+            ui.label("No plots selected (View > Plots).");
+            return (commands, Rect::from_min_size(top, egui::Vec2::ZERO));
+        }
+        let group = Id::unique("airbag_plots");
+        let n = curves.len() as f32;
+        let spacing = ui.spacing().item_spacing.y;
+        let height = ((ui.available_height() - spacing * (n - 1.0)) / n).max(120.0);
+        let t_end_ms = run.summary.end_time_s.max(1e-6) * 1e3;
+        let mut rect = Rect::NOTHING;
+        let do_reset = std::mem::take(reset);
+        egui::ScrollArea::vertical()
+            .id_salt("plots_scroll")
+            .auto_shrink([false, false])
+            .show(ui, |ui| {
+                for (k, &curve) in curves.iter().enumerate() {
+                    let last = k + 1 == curves.len();
+                    let unit = unit_of(curve);
+                    let current = series(curve, run);
+                    let measured = measured_series(curve, input.measured);
+                    let base: Vec<(&Baseline, Vec<Series>)> = if view.baselines {
+                        input
+                            .baselines
+                            .iter()
+                            .filter(|b| b.visible)
+                            .map(|b| (b, series(curve, &b.run)))
+                            .collect()
+                    } else {
+                        Vec::new()
+                    };
+                    let refs = if view.limit_lines {
+                        references(curve, design)
+                    } else {
+                        Vec::new()
+                    };
+                    let mut plot = Plot::new(("plot", curve))
+                        .height(height)
+                        .link_axis(group, [true, false])
+                        .link_cursor(group, [true, false])
+                        .allow_drag(false)
+                        .allow_scroll(false)
+                        .allow_zoom([true, false])
+                        .include_x(0.0)
+                        .include_x(t_end_ms)
+                        .y_axis_label(format!("{} [{}]", curve.axis_label(), unit.symbol))
+                        .y_axis_min_width(56.0)
+                        .label_formatter(move |hover| {
+                            use egui_plot::HoverPosition;
+                            Some(match hover {
+                                HoverPosition::NearDataPoint {
+                                    plot_name,
+                                    position,
+                                    ..
+                                } => format!(
+                                    "{plot_name}\nt = {} ms\n{} {}",
+                                    format_sig(position.x, 4),
+                                    format_sig(position.y, 4),
+                                    unit.symbol
+                                ),
+                                HoverPosition::Elsewhere { position } => format!(
+                                    "t = {} ms\n{} {}",
+                                    format_sig(position.x, 4),
+                                    format_sig(position.y, 4),
+                                    unit.symbol
+                                ),
+                            })
+                        });
+                    if view.legend && (current.len() > 1 || !base.is_empty()) {
+                        plot = plot.legend(
+                            Legend::default()
+                                .position(Corner::RightTop)
+                                .background_alpha(0.6),
+                        );
+                    }
+                    if last {
+                        plot = plot.x_axis_label("time since touch-down t [ms]");
+                    }
+                    if matches!(curve, Curve::VentArea | Curve::MassFlow | Curve::Pressure) {
+                        plot = plot.include_y(0.0);
+                    }
+                    if do_reset {
+                        plot = plot.reset();
+                    }
+                    let events = &run.events;
+                    let markers = view.event_markers;
+                    let stale = input.stale;
+                    let cursor_ms = input.cursor_s * 1e3;
+                    let response = plot.show(ui, |pui| {
+                        for (bi, (b, list)) in base.into_iter().enumerate() {
+                            for s in list {
+                                pui.line(
+                                    Line::new(b.name.clone(), PlotPoints::new(s.points))
+                                        .color(b.color().gamma_multiply(0.85))
+                                        .style(LineStyle::dashed_dense())
+                                        .width(1.3)
+                                        .id(("baseline", bi, curve, s.name.as_str())),
+                                );
+                            }
+                        }
+                        for s in measured {
+                            pui.line(
+                                Line::new(s.name, PlotPoints::new(s.points))
+                                    .color(Color32::from_rgb(0xf0, 0xf0, 0xf0))
+                                    .style(LineStyle::dotted_dense())
+                                    .width(1.5),
+                            );
+                        }
+                        for (i, s) in current.into_iter().enumerate() {
+                            let color = SERIES[i % SERIES.len()];
+                            let color = if stale {
+                                color.gamma_multiply(0.45)
+                            } else {
+                                color
+                            };
+                            pui.line(
+                                Line::new(s.name, PlotPoints::new(s.points))
+                                    .color(color)
+                                    .width(2.0),
+                            );
+                        }
+                        for (label, y, dashed) in refs {
+                            let color = LIMIT.gamma_multiply(if dashed { 0.6 } else { 0.9 });
+                            let line = HLine::new("", y).color(color).width(1.0).allow_hover(false);
+                            pui.hline(if dashed {
+                                line.style(LineStyle::dashed_loose())
+                            } else {
+                                line
+                            });
+                            pui.text(
+                                Text::new(
+                                    "",
+                                    PlotPoint::new(0.5 * t_end_ms, y),
+                                    RichText::new(label).small().color(color),
+                                )
+                                .anchor(egui::Align2::LEFT_BOTTOM)
+                                .allow_hover(false),
+                            );
+                        }
+                        if markers {
+                            for e in events {
+                                let (color, style) = match e.kind {
+                                    EventKind::VentOpened => (
+                                        Color32::from_rgb(0xff, 0xd8, 0x4a),
+                                        LineStyle::dotted_dense(),
+                                    ),
+                                    EventKind::LidClosed | EventKind::LidReopened => (
+                                        Color32::from_rgb(0x4a, 0xe0, 0xd8),
+                                        LineStyle::dotted_loose(),
+                                    ),
+                                    EventKind::EndOfStroke(_) => (
+                                        Color32::from_rgb(0xe0, 0xe0, 0xe0),
+                                        LineStyle::dashed_loose(),
+                                    ),
+                                    EventKind::EndOfRebound => (
+                                        Color32::from_rgb(0xa0, 0xa0, 0xa0),
+                                        LineStyle::dashed_loose(),
+                                    ),
+                                };
+                                pui.vline(
+                                    VLine::new("", e.t * 1e3)
+                                        .color(color.gamma_multiply(0.7))
+                                        .style(style)
+                                        .width(1.0)
+                                        .allow_hover(false),
+                                );
+                            }
+                        }
+                        pui.vline(
+                            VLine::new("", cursor_ms)
+                                .color(CURSOR.gamma_multiply(0.8))
+                                .width(1.0)
+                                .allow_hover(false),
+                        );
+                        let r = pui.response();
+                        if r.clicked() || r.dragged() {
+                            pui.pointer_coordinate().map(|p| p.x / 1e3)
+                        } else {
+                            None
+                        }
+                    });
+                    rect = rect.union(response.response.rect);
+                    if let Some(t) = response.inner {
+                        commands.push(Command::SetCursor(t.max(0.0)));
+                    }
+                }
+            });
+        (commands, rect)
+    }
+}
+
+/// The values at the time cursor, one line above the plots.
+fn readout(ui: &mut Ui, run: &Run, t: f64, stale: bool) {
+    let tr = &run.trace;
+    let ts = &tr.time_s;
+    let at = |ys: &[f64]| sample::at(ts, ys, t).unwrap_or(f64::NAN);
+    let mut parts = vec![
+        format!("t = {} ms", format_sig(t * 1e3, 4)),
+        format!("h {}", Unit::M.format(at(&tr.height_m))),
+        format!("v {}", Unit::MPS.format(at(&tr.velocity_mps))),
+        format!("n {}", Unit::G.format(at(&tr.accel_g))),
+    ];
+    for b in &tr.bags {
+        parts.push(format!(
+            "{} {}",
+            b.name,
+            Unit::KPA.format(at(&b.gauge_pressure_pa))
+        ));
+    }
+    ui.horizontal_wrapped(|ui| {
+        if stale {
+            ui.label(RichText::new("last valid run").color(crate::widgets::param::ERROR_COLOR).small());
+        }
+        ui.label(RichText::new(format!("Cursor  {}", parts.join("  ·  "))).monospace().small())
+            .on_hover_text("Values at the time cursor. Click or drag in a plot to move it; the animation follows. Hover a curve for its value; box-zoom with the right mouse button, Ctrl+scroll to zoom, double-click to reset.\n\nMarkers: yellow dotted = a vent opened, cyan = a lid shut or reopened, white dashed = end of stroke. Red lines: limits (solid) and vent pressures.");
+    });
+}

@@ -1,0 +1,257 @@
+//! The results panel: summary values, the criteria in green or red, warnings, per-bag and
+//! per-vent figures, events, and the list of pinned baselines.
+
+use crate::state::Command;
+use crate::state::baselines::Baseline;
+use crate::widgets::param::ERROR_COLOR;
+use crate::widgets::units::{Unit, format_sig};
+use airbag_core::run::results::EventKind;
+use airbag_core::{Design, Run, SimError};
+use egui::{Color32, Grid, RichText, Ui};
+
+/// Colour of a passed check.
+const PASS: Color32 = Color32::from_rgb(0x5c, 0xd6, 0x7a);
+
+/// A name / value row whose value label is named by the name label for screen readers (and
+/// for tests: the value is the node's accessible value).
+fn row(ui: &mut Ui, name: &str, value: String, color: Option<Color32>, tooltip: &str) {
+    let name_response = ui.label(name).on_hover_text(tooltip);
+    let text = match color {
+        Some(c) => RichText::new(&value).color(c).strong(),
+        None => RichText::new(&value).strong(),
+    };
+    let value_response = ui
+        .label(text)
+        .on_hover_text(tooltip)
+        .labelled_by(name_response.id);
+    ui.ctx()
+        .accesskit_node_builder(value_response.id, |node| node.set_value(value));
+    ui.end_row();
+}
+
+/// What the results panel shows.
+pub struct ResultsInput<'a> {
+    /// The run on screen and its design.
+    pub current: Option<(&'a Design, &'a Run)>,
+    /// True when that run is not of the design being edited.
+    pub stale: bool,
+    /// Why the latest run failed, if it did.
+    pub error: Option<&'a SimError>,
+    /// The number of validation problems of the edited design.
+    pub problems: usize,
+}
+
+/// Shows the results; returns commands (pin, baseline edits, cursor moves).
+pub fn ui(ui: &mut Ui, input: &ResultsInput<'_>, baselines: &mut [Baseline]) -> Vec<Command> {
+    let mut commands = Vec::new();
+    if input.problems > 0 {
+        ui.colored_label(
+            ERROR_COLOR,
+            format!(
+                "⚠ The design has {} problem(s); these are the results of the last valid run.",
+                input.problems
+            ),
+        );
+    }
+    if let Some(e) = input.error {
+        ui.colored_label(ERROR_COLOR, format!("⚠ The run failed: {e}"));
+    }
+    let Some((design, run)) = input.current else {
+        ui.label("No run yet.");
+        return commands;
+    };
+    let s = &run.summary;
+    let verdict = if s.passes {
+        RichText::new("✔ PASS: every criterion is met")
+            .color(PASS)
+            .strong()
+    } else {
+        RichText::new("✖ FAIL: see the red criteria")
+            .color(ERROR_COLOR)
+            .strong()
+    };
+    ui.horizontal(|ui| {
+        ui.label(verdict);
+        if input.stale {
+            ui.label(RichText::new("(stale)").weak());
+        }
+    });
+    ui.add_space(4.0);
+    Grid::new("summary_grid").num_columns(2).striped(true).show(ui, |ui| {
+        row(ui, "Peak deceleration", format!("{} g at {} ms", format_sig(s.peak_g, 4), format_sig(s.peak_g_time_s * 1e3, 4)), None, "n_max: the largest upward acceleration of the payload, in g. What the occupants feel.");
+        let bag = s.bags.get(s.peak_pressure_bag).map_or("", |b| b.name.as_str());
+        row(ui, "Peak pressure", format!("{} ({bag})", Unit::KPA.format(s.peak_pressure_pa)), None, "The largest gauge pressure in any bag, and which bag.");
+        row(ui, "Work W", Unit::KJ.format(s.work_j), None, "W: the work the airbags did on the payload over the stroke.");
+        row(ui, "W / ideal absorber", format!("{} (ideal {})", format_sig(s.work_ratio, 3), Unit::KJ.format(s.ideal_work_j)), None, "W relative to an ideal absorber holding exactly the g limit over the same stroke: W_ideal = m·g·n_limit·(h0 − h_end) (section 2.4, W_TMAX).");
+        row(ui, "Efficiency", format_sig(s.efficiency, 3), None, "W / (m·g·n_max·stroke): how square the deceleration pulse is against its own peak.");
+        row(ui, "End height s_end", Unit::M.format(s.end_height_m), None, "Payload height when the stroke ended.");
+        row(ui, "End velocity v_end", Unit::MPS.format(s.end_velocity_mps), None, "Payload velocity when the stroke ended (negative is still falling).");
+        row(ui, "End reason", s.end_reason.describe().to_owned(), None, "The workbench's definition of the end of the stroke (the paper gives none, NOTES.md note 7): the payload stops (v = 0), reaches the bottom-out height, or the time limit is reached.");
+        row(ui, "End time", format!("{} ms", format_sig(s.end_time_s * 1e3, 4)), None, "When the stroke ended.");
+        row(ui, &format!("Time above {} g", format_sig(s.g_threshold, 3)), format!("{} ms", format_sig(s.time_above_threshold_s * 1e3, 4)), None, "Time the deceleration spent above the g threshold during the stroke.");
+        if let Some(r) = s.rebound_speed_mps {
+            row(ui, "Rebound speed", Unit::MPS.format(r), None, "The largest upward speed after the stop.");
+        }
+        if s.lid_reopenings > 0 {
+            row(ui, "Lid reopenings", format!("{} (oscillation)", s.lid_reopenings), Some(ERROR_COLOR), "A lid shut and reopened while the bag still stroked (section 1.12).");
+        }
+    });
+    ui.add_space(6.0);
+    ui.strong("Criteria");
+    Grid::new("checks_grid").num_columns(2).striped(true).show(ui, |ui| {
+        for c in &s.checks {
+            let color = if c.passed { PASS } else { ERROR_COLOR };
+            let mark = if c.passed { "✔" } else { "✖" };
+            let op = if c.key == "min_g" { "≥" } else { "≤" };
+            row(
+                ui,
+                &format!("{mark} {}", c.label),
+                format!("{} {op} {} {}", format_sig(c.value, 4), format_sig(c.limit, 4), c.unit),
+                Some(color),
+                &format!("Criterion {}: the run's value against its limit (set in the editor's Criteria group).", c.key),
+            );
+        }
+    });
+    if s.checks.is_empty() {
+        ui.label(RichText::new("No criteria set.").weak());
+    }
+    for w in &s.warnings {
+        ui.colored_label(Color32::from_rgb(0xff, 0xc0, 0x40), format!("⚠ {w}"));
+    }
+    egui::CollapsingHeader::new("Bags and vents")
+        .default_open(false)
+        .show(ui, |ui| {
+            Grid::new("bags_grid")
+                .num_columns(2)
+                .striped(true)
+                .show(ui, |ui| {
+                    for b in &s.bags {
+                        row(
+                            ui,
+                            &format!("{} peak", b.name),
+                            format!(
+                                "{} at {} ms",
+                                Unit::KPA.format(b.peak_pressure_pa),
+                                format_sig(b.peak_pressure_time_s * 1e3, 4)
+                            ),
+                            None,
+                            "The bag's peak gauge pressure.",
+                        );
+                        row(
+                            ui,
+                            &format!("{} vented", b.name),
+                            format!(
+                                "{} of {} kg",
+                                format_sig(b.vented_mass_kg, 3),
+                                format_sig(b.initial_gas_mass_kg, 3)
+                            ),
+                            None,
+                            "Gas mass vented by the end of the run, of the mass at touch-down.",
+                        );
+                        for v in &b.vents {
+                            let burst = v.burst_time_s.map_or("never opened".to_owned(), |t| {
+                                format!("opened {} ms", format_sig(t * 1e3, 4))
+                            });
+                            let lid = if v.lid_closings > 0 {
+                                format!(
+                                    ", shut {}×, reopened {}×",
+                                    v.lid_closings, v.lid_reopenings
+                                )
+                            } else {
+                                String::new()
+                            };
+                            row(
+                                ui,
+                                &format!("  {}/{}", b.name, v.name),
+                                format!("{burst}{lid}"),
+                                None,
+                                "When the vent burst open, and how often a lid shut and reopened.",
+                            );
+                        }
+                    }
+                });
+            let e = &s.energy;
+            ui.label(
+                RichText::new(format!(
+                    "Energy: W {:.0} J · payload ΔKE+ΔPE {:.0} J · gas-side work {:.0} J",
+                    e.work_j, e.payload_energy_lost_j, e.gas_work_j
+                ))
+                .small()
+                .weak(),
+            );
+        });
+    egui::CollapsingHeader::new(format!("Events ({})", run.events.len()))
+        .default_open(false)
+        .show(ui, |ui| {
+            for e in &run.events {
+                let who = match (e.bag, e.vent) {
+                    (Some(b), Some(v)) => design
+                        .bags
+                        .get(b)
+                        .and_then(|bag| {
+                            bag.vents
+                                .get(v)
+                                .map(|vent| format!("{}/{}", bag.name, vent.name()))
+                        })
+                        .unwrap_or_default(),
+                    _ => String::new(),
+                };
+                let what = match &e.kind {
+                    EventKind::VentOpened => format!("{who} opened"),
+                    EventKind::LidClosed => format!("{who} lid shut"),
+                    EventKind::LidReopened => format!("{who} lid reopened"),
+                    EventKind::EndOfStroke(r) => format!("end of stroke: {}", r.describe()),
+                    EventKind::EndOfRebound => "end of rebound".to_owned(),
+                };
+                if ui
+                    .link(format!("{} ms  {what}", format_sig(e.t * 1e3, 4)))
+                    .on_hover_text("Move the time cursor here")
+                    .clicked()
+                {
+                    commands.push(Command::SetCursor(e.t));
+                }
+            }
+        });
+    ui.add_space(6.0);
+    ui.separator();
+    ui.horizontal(|ui| {
+        ui.strong(format!("Baselines ({})", baselines.len()));
+        if ui.button("📌 Pin as baseline").on_hover_text("Keep this run on the plots (dashed) to compare the next changes against it (Ctrl+B).").clicked() {
+            commands.push(Command::PinBaseline);
+        }
+        if !baselines.is_empty() && ui.small_button("Clear").on_hover_text("Remove every baseline").clicked() {
+            commands.push(Command::ClearBaselines);
+        }
+    });
+    for (i, b) in baselines.iter_mut().enumerate() {
+        ui.push_id(("baseline_row", i), |ui| {
+            ui.horizontal(|ui| {
+                ui.checkbox(&mut b.visible, "")
+                    .accessible_name(format!("Show baseline {}", i + 1))
+                    .on_hover_text("Show on the plots");
+                let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, 4.0), egui::Sense::hover());
+                ui.painter().rect_filled(rect, 1.0, b.color());
+                ui.add(egui::TextEdit::singleline(&mut b.name).desired_width(110.0))
+                    .accessible_name(format!("Baseline {} name", i + 1));
+                ui.label(
+                    RichText::new(format!("{} g", format_sig(b.run.summary.peak_g, 3))).small(),
+                );
+                if ui
+                    .small_button("↺")
+                    .on_hover_text("Make this baseline's design the current design (undoable)")
+                    .clicked()
+                {
+                    commands.push(Command::RestoreBaseline(i));
+                }
+                if ui
+                    .small_button("✖")
+                    .on_hover_text("Remove this baseline")
+                    .clicked()
+                {
+                    commands.push(Command::RemoveBaseline(i));
+                }
+            });
+        });
+    }
+    commands
+}

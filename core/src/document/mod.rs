@@ -1,0 +1,13 @@
+//! The design document: the [`design::Design`] a user edits, saves and shares, its validation
+//! with field paths, reading and atomic writing (RON/JSON), the built-in presets and parameter
+//! paths into a design.
+//!
+//! Uses [`crate::physics`] (the parts a design is made of); nothing above it.
+
+pub mod budget_section;
+pub mod design;
+pub mod io;
+pub mod param;
+pub mod presets;
+pub mod rescue_section;
+pub mod validate;

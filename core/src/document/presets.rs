@@ -1,0 +1,55 @@
+//! The built-in presets, compiled in from the repository's `presets/` folder.
+
+use crate::document::design::Design;
+use crate::document::io::{Format, ParseError, parse_design};
+
+/// `(file name, RON text)` of every built-in preset; the first is the default design.
+pub const PRESETS: &[(&str, &str)] = &[
+    (
+        "tl-stream.ron",
+        include_str!("../../../presets/tl-stream.ron"),
+    ),
+    (
+        "tl-stream-2524.ron",
+        include_str!("../../../presets/tl-stream-2524.ron"),
+    ),
+    (
+        "tl-stream-2104.ron",
+        include_str!("../../../presets/tl-stream-2104.ron"),
+    ),
+    (
+        "tl-stream-2581.ron",
+        include_str!("../../../presets/tl-stream-2581.ron"),
+    ),
+    (
+        "tl-stream-2509.ron",
+        include_str!("../../../presets/tl-stream-2509.ron"),
+    ),
+    (
+        "lee-1991-box.ron",
+        include_str!("../../../presets/lee-1991-box.ron"),
+    ),
+    (
+        "drop-rig-fixed-vent.ron",
+        include_str!("../../../presets/drop-rig-fixed-vent.ron"),
+    ),
+    (
+        "drop-rig-variable-vent.ron",
+        include_str!("../../../presets/drop-rig-variable-vent.ron"),
+    ),
+];
+
+/// Parses a built-in preset by file name.
+pub fn preset(name: &str) -> Option<Result<Design, ParseError>> {
+    PRESETS
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map(|(n, text)| parse_design(text, Format::Ron, Some(n)))
+}
+
+/// The default design the workbench opens: `tl-stream.ron`.
+pub fn default_design() -> Design {
+    preset(PRESETS[0].0)
+        .and_then(Result::ok)
+        .unwrap_or_default()
+}

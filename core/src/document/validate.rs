@@ -1,0 +1,577 @@
+//! Physical validation of a design: every problem, each with its field path.
+
+use crate::document::design::{Design, FORMAT_VERSION};
+use crate::physics::atmosphere::Ambient;
+use crate::physics::discharge::DischargeModel;
+use crate::physics::impact::Impact;
+use crate::physics::shape::Shape;
+use crate::physics::vent::Vent;
+use std::fmt;
+
+/// One thing wrong with a design.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Problem {
+    /// Field path, e.g. `bags[0].vents[1].min_pressure_pa`.
+    pub path: String,
+    /// What is wrong, with the offending value.
+    pub message: String,
+}
+
+impl fmt::Display for Problem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.path, self.message)
+    }
+}
+
+/// Every problem found in a design (never empty when returned as an error).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Problems(pub Vec<Problem>);
+
+impl fmt::Display for Problems {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} problem(s) in the design:", self.0.len())?;
+        for p in &self.0 {
+            write!(f, "\n  {p}")?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for Problems {}
+
+impl Problems {
+    /// The problem at exactly this path, if any.
+    pub fn at(&self, path: &str) -> Option<&Problem> {
+        self.0.iter().find(|p| p.path == path)
+    }
+}
+
+/// A field path, rendered only when a problem is reported (validation runs once per
+/// simulation, and a sweep runs thousands).
+pub(crate) trait PathLike: Copy {
+    /// The rendered path.
+    fn render(self) -> String;
+}
+
+impl PathLike for &str {
+    fn render(self) -> String {
+        self.to_owned()
+    }
+}
+
+impl PathLike for &String {
+    fn render(self) -> String {
+        self.clone()
+    }
+}
+
+/// `(prefix, leaf)` renders as `prefix.leaf`.
+impl PathLike for (&str, &str) {
+    fn render(self) -> String {
+        format!("{}.{}", self.0, self.1)
+    }
+}
+
+/// Collects problems; each check records one with its path and returns whether it passed.
+pub(crate) struct Checker(pub(crate) Vec<Problem>);
+
+impl Checker {
+    pub(crate) fn push(&mut self, path: impl Into<String>, message: impl Into<String>) {
+        self.0.push(Problem {
+            path: path.into(),
+            message: message.into(),
+        });
+    }
+
+    /// Finite and strictly positive.
+    pub(crate) fn positive(&mut self, path: impl PathLike, v: f64) -> bool {
+        if !v.is_finite() {
+            self.push(path.render(), format!("must be a finite number, got {v}"));
+            false
+        } else if v <= 0.0 {
+            self.push(path.render(), format!("must be positive, got {v}"));
+            false
+        } else {
+            true
+        }
+    }
+
+    /// Finite, positive and at most `hi`.
+    pub(crate) fn positive_max(
+        &mut self,
+        path: impl PathLike,
+        v: f64,
+        hi: f64,
+        unit: &str,
+    ) -> bool {
+        self.positive(path, v) && self.range(path, v, 0.0, hi, unit)
+    }
+
+    /// Finite, not negative and at most `hi`.
+    pub(crate) fn non_negative_max(
+        &mut self,
+        path: impl PathLike,
+        v: f64,
+        hi: f64,
+        unit: &str,
+    ) -> bool {
+        self.non_negative(path, v) && self.range(path, v, 0.0, hi, unit)
+    }
+
+    /// Finite and not negative.
+    pub(crate) fn non_negative(&mut self, path: impl PathLike, v: f64) -> bool {
+        if !v.is_finite() {
+            self.push(path.render(), format!("must be a finite number, got {v}"));
+            false
+        } else if v < 0.0 {
+            self.push(path.render(), format!("must not be negative, got {v}"));
+            false
+        } else {
+            true
+        }
+    }
+
+    pub(crate) fn finite(&mut self, path: impl PathLike, v: f64) -> bool {
+        if v.is_finite() {
+            true
+        } else {
+            self.push(path.render(), format!("must be a finite number, got {v}"));
+            false
+        }
+    }
+
+    /// Finite and within `[lo, hi]`.
+    pub(crate) fn range(
+        &mut self,
+        path: impl PathLike,
+        v: f64,
+        lo: f64,
+        hi: f64,
+        unit: &str,
+    ) -> bool {
+        if !self.finite(path, v) {
+            return false;
+        }
+        if v < lo || v > hi {
+            self.push(
+                path.render(),
+                format!("must be between {lo} and {hi} {unit}, got {v}"),
+            );
+            return false;
+        }
+        true
+    }
+}
+
+/// Upper bound on any length (m): beyond it, inputs are typos, not airbags.
+const MAX_LENGTH_M: f64 = 1.0e3;
+/// Upper bound on any pressure (Pa).
+const MAX_PRESSURE_PA: f64 = 1.0e8;
+
+impl Design {
+    /// Checks the design and returns every problem with its field path.
+    pub fn validate(&self) -> Result<(), Problems> {
+        let mut c = Checker(Vec::new());
+        if self.format_version > FORMAT_VERSION {
+            c.push(
+                "format_version",
+                format!(
+                    "version {} is newer than this build reads ({FORMAT_VERSION})",
+                    self.format_version
+                ),
+            );
+        } else if self.format_version == 0 {
+            c.push("format_version", "must be at least 1");
+        }
+        if c.positive("payload.mass_kg", self.payload.mass_kg) && self.payload.mass_kg > 1e6 {
+            c.push(
+                "payload.mass_kg",
+                format!("must be at most 1e6 kg, got {}", self.payload.mass_kg),
+            );
+        }
+        match self.impact {
+            Impact::Velocity { speed_mps } => {
+                c.positive_max("impact.speed_mps", speed_mps, 1000.0, "m/s");
+            }
+            Impact::DropHeight { height_m } => {
+                c.positive_max("impact.height_m", height_m, 1e5, "m");
+            }
+        }
+        let g = self.environment.gravity_mps2;
+        c.positive_max("environment.gravity_mps2", g, 1000.0, "m/s²");
+        match self.environment.ambient {
+            Ambient::Isa { altitude_m } => {
+                c.range(
+                    "environment.ambient.altitude_m",
+                    altitude_m,
+                    -500.0,
+                    11_000.0,
+                    "m (the ISA troposphere)",
+                );
+            }
+            Ambient::Explicit {
+                pressure_pa,
+                temperature_k,
+            } => {
+                c.positive_max(
+                    "environment.ambient.pressure_pa",
+                    pressure_pa,
+                    MAX_PRESSURE_PA,
+                    "Pa",
+                );
+                c.positive_max(
+                    "environment.ambient.temperature_k",
+                    temperature_k,
+                    5000.0,
+                    "K",
+                );
+            }
+        }
+        if self.bags.is_empty() {
+            c.push("bags", "at least one bag is needed");
+        }
+        for (i, bag) in self.bags.iter().enumerate() {
+            let p = format!("bags[{i}]");
+            if bag.name.trim().is_empty() {
+                c.push(format!("{p}.name"), "must not be empty");
+            } else if self.bags[..i].iter().any(|b| b.name == bag.name) {
+                c.push(
+                    format!("{p}.name"),
+                    format!(
+                        "\"{}\" is used by an earlier bag; names must be unique",
+                        bag.name
+                    ),
+                );
+            }
+            check_shape(&mut c, &format!("{p}.shape"), &bag.shape);
+            let gp = format!("{p}.gas");
+            c.range((&*gp, "gamma"), bag.gas.gamma, 1.0001, 3.0, "");
+            c.positive_max(
+                (&*gp, "gas_constant"),
+                bag.gas.gas_constant,
+                1e5,
+                "J/(kg·K)",
+            );
+            c.range(
+                (&*gp, "initial_gauge_pressure_pa"),
+                bag.gas.initial_gauge_pressure_pa,
+                -0.99 * self.ambient_pressure_or(1e5),
+                MAX_PRESSURE_PA,
+                "Pa",
+            );
+            if let Some(t) = bag.gas.initial_temperature_k {
+                c.positive_max((&*gp, "initial_temperature_k"), t, 5000.0, "K");
+            }
+            for (j, vent) in bag.vents.iter().enumerate() {
+                let vp = format!("{p}.vents[{j}]");
+                if vent.name().trim().is_empty() {
+                    c.push(format!("{vp}.name"), "must not be empty");
+                } else if bag.vents[..j].iter().any(|v| v.name() == vent.name()) {
+                    c.push(
+                        format!("{vp}.name"),
+                        format!(
+                            "\"{}\" is used by an earlier vent of this bag; names must be unique",
+                            vent.name()
+                        ),
+                    );
+                }
+                check_vent(&mut c, &vp, vent);
+            }
+        }
+        let s = &self.solver;
+        c.range("solver.rtol", s.rtol, 1e-13, 1e-2, "");
+        if s.max_steps == 0 {
+            c.push("solver.max_steps", "must be at least 1");
+        }
+        c.positive_max("solver.max_time_s", s.max_time_s, 1e4, "s");
+        if c.non_negative("solver.bottom_out_height_m", s.bottom_out_height_m) {
+            let h0 = self.initial_height();
+            if h0 > 0.0 && s.bottom_out_height_m >= h0 {
+                c.push(
+                    "solver.bottom_out_height_m",
+                    format!(
+                        "must be below the initial height {h0} m, got {}",
+                        s.bottom_out_height_m
+                    ),
+                );
+            }
+        }
+        if let Some(dt) = s.output_interval_s
+            && c.positive("solver.output_interval_s", dt)
+            && s.max_time_s / dt > 1e6
+        {
+            c.push(
+                "solver.output_interval_s",
+                format!("would give more than a million trace points ({dt} s)"),
+            );
+        }
+        let k = &self.criteria;
+        for (path, v) in [
+            ("criteria.max_g", k.max_g),
+            ("criteria.max_end_speed_mps", k.max_end_speed_mps),
+            ("criteria.max_end_height_m", k.max_end_height_m),
+            ("criteria.max_rebound_speed_mps", k.max_rebound_speed_mps),
+            (
+                "criteria.max_time_above_threshold_s",
+                k.max_time_above_threshold_s,
+            ),
+        ] {
+            if let Some(v) = v {
+                c.non_negative(path, v);
+            }
+        }
+        if let Some(v) = k.min_g {
+            c.finite("criteria.min_g", v);
+        }
+        c.finite("criteria.g_threshold", k.g_threshold);
+        if k.max_rebound_speed_mps.is_some() && !s.run_past_stop {
+            c.push(
+                "criteria.max_rebound_speed_mps",
+                "needs solver.run_past_stop = true to measure the rebound",
+            );
+        }
+        crate::document::budget_section::validate_budget(self, &mut c.0);
+        crate::document::rescue_section::validate_rescue(self, &mut c.0);
+        if let Some(v) = k.max_dri
+            && !(v.is_finite() && v >= 0.0)
+        {
+            c.push(
+                "criteria.max_dri",
+                format!("must be a finite number, not negative, got {v}"),
+            );
+        }
+        if c.0.is_empty() {
+            Ok(())
+        } else {
+            Err(Problems(c.0))
+        }
+    }
+
+    fn ambient_pressure_or(&self, fallback: f64) -> f64 {
+        let (p, _) = self.environment.ambient.conditions();
+        if p.is_finite() && p > 0.0 {
+            p
+        } else {
+            fallback
+        }
+    }
+}
+
+fn check_len(c: &mut Checker, path: impl PathLike, v: f64) -> bool {
+    c.positive_max(path, v, MAX_LENGTH_M, "m")
+}
+
+fn check_shape(c: &mut Checker, p: &str, shape: &Shape) {
+    match shape {
+        Shape::Box {
+            length_m,
+            width_m,
+            height_m,
+        } => {
+            check_len(c, (p, "length_m"), *length_m);
+            check_len(c, (p, "width_m"), *width_m);
+            check_len(c, (p, "height_m"), *height_m);
+        }
+        Shape::VerticalCylinder {
+            diameter_m,
+            height_m,
+        } => {
+            check_len(c, (p, "diameter_m"), *diameter_m);
+            check_len(c, (p, "height_m"), *height_m);
+        }
+        Shape::HorizontalCylinder {
+            diameter_m,
+            length_m,
+        } => {
+            check_len(c, (p, "diameter_m"), *diameter_m);
+            check_len(c, (p, "length_m"), *length_m);
+        }
+        Shape::Semicylinder { radius_m, length_m } => {
+            check_len(c, (p, "radius_m"), *radius_m);
+            check_len(c, (p, "length_m"), *length_m);
+        }
+        Shape::Pillow {
+            diameter_m,
+            height_m,
+        } => {
+            let ok = check_len(c, (p, "diameter_m"), *diameter_m)
+                & check_len(c, (p, "height_m"), *height_m);
+            // dV/dh = π·a² + π·h²·(8 − π²)/16 must stay positive down to h = 0 and at h0;
+            // with a(h0) = (D − h0)/2 that needs a(h0) > 0.342·h0, i.e. D > 1.684·h0.
+            if ok && *diameter_m <= 1.684 * height_m {
+                c.push(
+                    format!("{p}.diameter_m"),
+                    format!(
+                        "must exceed 1.684 × height ({} m) so the pillow still pushes at full height, got {diameter_m}",
+                        1.684 * height_m
+                    ),
+                );
+            }
+        }
+        Shape::Table {
+            heights_m,
+            volumes_m3,
+            fabric_area_m2,
+        } => {
+            if heights_m.len() < 2 {
+                c.push(
+                    format!("{p}.heights_m"),
+                    format!("needs at least 2 points, got {}", heights_m.len()),
+                );
+            }
+            if heights_m.len() != volumes_m3.len() {
+                c.push(
+                    format!("{p}.volumes_m3"),
+                    format!(
+                        "has {} values but heights_m has {}",
+                        volumes_m3.len(),
+                        heights_m.len()
+                    ),
+                );
+            }
+            for (i, h) in heights_m.iter().enumerate() {
+                let path = format!("{p}.heights_m[{i}]");
+                if c.non_negative_max(&path, *h, MAX_LENGTH_M, "m")
+                    && i > 0
+                    && *h <= heights_m[i - 1]
+                {
+                    c.push(
+                        path,
+                        format!("heights must increase, got {h} after {}", heights_m[i - 1]),
+                    );
+                }
+            }
+            for (i, v) in volumes_m3.iter().enumerate() {
+                let path = format!("{p}.volumes_m3[{i}]");
+                if c.non_negative(&path, *v) && i > 0 && *v < volumes_m3[i - 1] {
+                    c.push(
+                        path,
+                        format!(
+                            "volumes must not decrease, got {v} after {}",
+                            volumes_m3[i - 1]
+                        ),
+                    );
+                }
+            }
+            if let Some(v) = volumes_m3.last()
+                && *v <= 0.0
+            {
+                c.push(
+                    format!("{p}.volumes_m3"),
+                    "the inflated (last) volume must be positive",
+                );
+            }
+            // A bag (nearly) empty above the ground cannot be simulated: the model floors the
+            // volume at 1e-6 of the inflated one, so its gas would be squeezed to nothing
+            // without resisting (the invariant tests found a sealed table bag empty below
+            // 0.55 m whose gas work came out 1400 times the work on the payload).
+            if let Some(&v_last) = volumes_m3.last()
+                && v_last > 0.0
+            {
+                for (i, (h, v)) in heights_m.iter().zip(volumes_m3).enumerate() {
+                    if *h > 0.0 && *v < 1e-6 * v_last {
+                        c.push(
+                            format!("{p}.volumes_m3[{i}]"),
+                            format!(
+                                "must be positive above the ground (at least 1e-6 of the inflated volume), got {v} at {h} m"
+                            ),
+                        );
+                    }
+                }
+            }
+            c.positive((p, "fabric_area_m2"), *fabric_area_m2);
+        }
+    }
+}
+
+fn check_cd(c: &mut Checker, path: String, m: &DischargeModel) {
+    if let DischargeModel::Constant(cd) = m {
+        c.positive_max(&path, *cd, 1.0, "");
+    }
+}
+
+fn check_vent(c: &mut Checker, p: &str, vent: &Vent) {
+    match vent {
+        Vent::Fixed {
+            area_m2,
+            open_pressure_pa,
+            discharge,
+            ..
+        } => {
+            c.positive_max((p, "area_m2"), *area_m2, 1e4, "m²");
+            c.non_negative_max(
+                (p, "open_pressure_pa"),
+                *open_pressure_pa,
+                MAX_PRESSURE_PA,
+                "Pa",
+            );
+            check_cd(c, format!("{p}.discharge"), discharge);
+        }
+        Vent::Variable {
+            max_area_m2,
+            open_pressure_pa,
+            min_pressure_pa,
+            max_pressure_pa,
+            discharge,
+            ..
+        } => {
+            c.positive_max((p, "max_area_m2"), *max_area_m2, 1e4, "m²");
+            for (name, v) in [
+                ("open_pressure_pa", open_pressure_pa),
+                ("min_pressure_pa", min_pressure_pa),
+                ("max_pressure_pa", max_pressure_pa),
+            ] {
+                let path = format!("{p}.{name}");
+                c.non_negative_max(&path, *v, MAX_PRESSURE_PA, "Pa");
+            }
+            if min_pressure_pa.is_finite()
+                && max_pressure_pa.is_finite()
+                && min_pressure_pa >= max_pressure_pa
+            {
+                c.push(
+                    format!("{p}.min_pressure_pa"),
+                    format!(
+                        "p_A-min ({min_pressure_pa} Pa) must be below p_A-max ({max_pressure_pa} Pa)"
+                    ),
+                );
+            }
+            check_cd(c, format!("{p}.discharge"), discharge);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::bag::Bag;
+
+    #[test]
+    fn default_design_is_valid() {
+        Design::default().validate().unwrap();
+    }
+
+    #[test]
+    fn every_problem_is_reported_with_its_path() {
+        let mut d = Design::default();
+        d.payload.mass_kg = -1.0;
+        d.impact = Impact::Velocity {
+            speed_mps: f64::NAN,
+        };
+        d.bags[0]
+            .vents
+            .push(Vent::variable("lid", 0.0, 0.0, 9000.0, 8000.0));
+        d.bags.push(Bag::default());
+        d.solver.bottom_out_height_m = 5.0;
+        let e = d.validate().unwrap_err();
+        for path in [
+            "payload.mass_kg",
+            "impact.speed_mps",
+            "bags[0].vents[0].max_area_m2",
+            "bags[0].vents[0].min_pressure_pa",
+            "bags[1].name",
+            "solver.bottom_out_height_m",
+        ] {
+            assert!(e.at(path).is_some(), "missing {path} in {e}");
+        }
+    }
+}

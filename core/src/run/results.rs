@@ -1,0 +1,322 @@
+//! What a run produces: a trace for plotting, events, and a summary with pass/fail checks.
+
+use crate::physics::orifice::FlowRegime;
+use serde::{Deserialize, Serialize};
+use std::fmt::Write as _;
+
+/// Why the stroke ended (NOTES.md note 7: the paper never defines "end"; this is our
+/// definition, reported with every result).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum EndReason {
+    /// The payload stopped: its velocity reached 0 (`v ≥ 0`).
+    Stopped,
+    /// The payload reached the bottom-out height (`h ≤ solver.bottom_out_height_m`).
+    BottomedOut,
+    /// The simulated-time limit `solver.max_time_s` was reached first.
+    TimeLimit,
+}
+
+impl EndReason {
+    /// The snake-case name used in JSON and CSV.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            EndReason::Stopped => "stopped",
+            EndReason::BottomedOut => "bottomed_out",
+            EndReason::TimeLimit => "time_limit",
+        }
+    }
+
+    /// A sentence for people.
+    pub fn describe(self) -> &'static str {
+        match self {
+            EndReason::Stopped => "payload stopped (v reached 0)",
+            EndReason::BottomedOut => "bag reached the bottom-out height",
+            EndReason::TimeLimit => "simulated-time limit reached",
+        }
+    }
+}
+
+/// What happened, when.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum EventKind {
+    /// A vent burst open (fixed vent at `p_fix-open`, lid membrane at `p_A-open`).
+    VentOpened,
+    /// A lid shut: the gauge pressure fell to `p_A-min`.
+    LidClosed,
+    /// A shut lid reopened: the gauge pressure rose past `p_A-min` again.
+    LidReopened,
+    /// The stroke ended.
+    EndOfStroke(EndReason),
+    /// The rebound phase ended (apex, lift-off from the bags, bottom-out or time limit).
+    EndOfRebound,
+}
+
+/// One event of a run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Event {
+    /// Time (s).
+    pub t: f64,
+    /// What happened.
+    pub kind: EventKind,
+    /// Bag index, for vent events.
+    pub bag: Option<usize>,
+    /// Vent index within the bag, for vent events.
+    pub vent: Option<usize>,
+}
+
+/// One vent's time series.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct VentTrace {
+    /// Vent name.
+    pub name: String,
+    /// Open area (m²).
+    pub area_m2: Vec<f64>,
+    /// Mass flow out (kg/s).
+    pub mass_flow_kgps: Vec<f64>,
+    /// Flow regime.
+    pub regime: Vec<FlowRegime>,
+}
+
+/// One bag's time series.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct BagTrace {
+    /// Bag name.
+    pub name: String,
+    /// Gauge pressure (Pa).
+    pub gauge_pressure_pa: Vec<f64>,
+    /// Volume (m³).
+    pub volume_m3: Vec<f64>,
+    /// Gas mass (kg).
+    pub gas_mass_kg: Vec<f64>,
+    /// Gas temperature (K).
+    pub temperature_k: Vec<f64>,
+    /// Total mass flow out (kg/s).
+    pub mass_flow_kgps: Vec<f64>,
+    /// Per vent.
+    pub vents: Vec<VentTrace>,
+}
+
+/// The time series of a run, column by column, for plotting and CSV.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Trace {
+    /// Time since touch-down (s).
+    pub time_s: Vec<f64>,
+    /// Payload height = bag height (m).
+    pub height_m: Vec<f64>,
+    /// Payload velocity (m/s, up positive).
+    pub velocity_mps: Vec<f64>,
+    /// Payload acceleration (g, up positive: deceleration of the fall).
+    pub accel_g: Vec<f64>,
+    /// Total bag force on the payload (N).
+    pub force_n: Vec<f64>,
+    /// Per bag.
+    pub bags: Vec<BagTrace>,
+}
+
+impl Trace {
+    /// Number of points.
+    pub fn len(&self) -> usize {
+        self.time_s.len()
+    }
+
+    /// True when there are no points.
+    pub fn is_empty(&self) -> bool {
+        self.time_s.is_empty()
+    }
+
+    /// The trace as CSV: a header row of `name [unit]` columns, then one row per point.
+    /// Regimes are coded 0 closed, 1 no flow, 2 subsonic, 3 choked.
+    pub fn to_csv(&self) -> String {
+        let mut s = String::from("time [s],height [m],velocity [m/s],acceleration [g],force [N]");
+        for b in &self.bags {
+            let n = &b.name;
+            let _ = write!(
+                s,
+                ",{n} gauge pressure [Pa],{n} volume [m^3],{n} gas mass [kg],{n} temperature [K],{n} mass flow [kg/s]"
+            );
+            for v in &b.vents {
+                let vn = &v.name;
+                let _ = write!(
+                    s,
+                    ",{n}/{vn} area [m^2],{n}/{vn} mass flow [kg/s],{n}/{vn} regime [0 closed|1 no flow|2 subsonic|3 choked]"
+                );
+            }
+        }
+        s.push('\n');
+        for k in 0..self.len() {
+            let _ = write!(
+                s,
+                "{},{},{},{},{}",
+                self.time_s[k],
+                self.height_m[k],
+                self.velocity_mps[k],
+                self.accel_g[k],
+                self.force_n[k]
+            );
+            for b in &self.bags {
+                let _ = write!(
+                    s,
+                    ",{},{},{},{},{}",
+                    b.gauge_pressure_pa[k],
+                    b.volume_m3[k],
+                    b.gas_mass_kg[k],
+                    b.temperature_k[k],
+                    b.mass_flow_kgps[k]
+                );
+                for v in &b.vents {
+                    let _ = write!(
+                        s,
+                        ",{},{},{}",
+                        v.area_m2[k],
+                        v.mass_flow_kgps[k],
+                        v.regime[k].code()
+                    );
+                }
+            }
+            s.push('\n');
+        }
+        s
+    }
+}
+
+/// One vent's summary.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct VentSummary {
+    /// Vent name.
+    pub name: String,
+    /// When it burst open (s), `None` if it never did.
+    pub burst_time_s: Option<f64>,
+    /// Lid closings (`p` falling to `p_A-min`); 0 for fixed vents.
+    pub lid_closings: u32,
+    /// Lid reopenings (`p` rising past `p_A-min` again); 0 for fixed vents.
+    pub lid_reopenings: u32,
+    /// Gas vented through this vent by the end of the run (kg).
+    pub vented_mass_kg: f64,
+}
+
+/// One bag's summary.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct BagSummary {
+    /// Bag name.
+    pub name: String,
+    /// Peak gauge pressure (Pa).
+    pub peak_pressure_pa: f64,
+    /// Time of the peak (s).
+    pub peak_pressure_time_s: f64,
+    /// Gas mass at touch-down (kg).
+    pub initial_gas_mass_kg: f64,
+    /// Gas mass vented by the end of the run (kg).
+    pub vented_mass_kg: f64,
+    /// Per vent.
+    pub vents: Vec<VentSummary>,
+}
+
+/// One pass/fail check against a design criterion.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Check {
+    /// Short key, e.g. `max_g`.
+    pub key: String,
+    /// What is checked, for people.
+    pub label: String,
+    /// The run's value.
+    pub value: f64,
+    /// The limit.
+    pub limit: f64,
+    /// Unit of both.
+    pub unit: String,
+    /// Whether the value is within the limit.
+    pub passed: bool,
+}
+
+/// Energy bookkeeping of the stroke (J), for checking the model.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct EnergyBalance {
+    /// `W = −∫F·v dt`, integrated alongside the motion.
+    pub work_j: f64,
+    /// `ΔKE + ΔPE` lost by the payload: `½·m·(v1² − v_end²) + m·g·(h0 − h_end)`.
+    pub payload_energy_lost_j: f64,
+    /// Gas-side work `Σ ∫(p − p_atm)·(−dV) = Σ [ΔU + H_vented + p_atm·ΔV]`.
+    pub gas_work_j: f64,
+}
+
+/// Solver statistics.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct SolverStats {
+    /// Accepted steps.
+    pub steps: usize,
+    /// Rejected steps.
+    pub rejected_steps: usize,
+    /// Right-hand-side evaluations.
+    pub rhs_evals: usize,
+    /// Events located.
+    pub events: usize,
+}
+
+/// The summary of a run. "End" means the end of the stroke (see [`EndReason`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Summary {
+    /// Peak payload deceleration `n_max` (g, up positive).
+    pub peak_g: f64,
+    /// Time of `n_max` (s).
+    pub peak_g_time_s: f64,
+    /// Lowest payload acceleration `n_min` during the stroke (g); −1 is free fall.
+    pub min_g: f64,
+    /// Largest gauge pressure in any bag (Pa).
+    pub peak_pressure_pa: f64,
+    /// Time of that peak (s).
+    pub peak_pressure_time_s: f64,
+    /// Index of the bag with the largest peak.
+    pub peak_pressure_bag: usize,
+    /// Work done by the bags on the payload over the stroke `W` (J).
+    pub work_j: f64,
+    /// Work of the ideal absorber at the g limit over the same stroke,
+    /// `W_ideal = m·g·n_limit·(h0 − h_end)` (J) (section 2.4, `W_TMAX`).
+    pub ideal_work_j: f64,
+    /// `W / W_ideal` (–).
+    pub work_ratio: f64,
+    /// Absorber efficiency against the run's own peak, `W/(m·g·n_max·(h0 − h_end))` (–).
+    pub efficiency: f64,
+    /// The g level used for `time_above_threshold_s` (g).
+    pub g_threshold: f64,
+    /// Time spent above `g_threshold` during the stroke (s).
+    pub time_above_threshold_s: f64,
+    /// Stroke end time (s).
+    pub end_time_s: f64,
+    /// Payload height at the end of the stroke, `s_end` (m).
+    pub end_height_m: f64,
+    /// Velocity at the end of the stroke, `v_end` (m/s, negative is downward).
+    pub end_velocity_mps: f64,
+    /// Why the stroke ended.
+    pub end_reason: EndReason,
+    /// Stroke `h0 − h_end` (m).
+    pub stroke_m: f64,
+    /// Largest upward speed after the stop (m/s), when the run went on past it.
+    pub rebound_speed_mps: Option<f64>,
+    /// Lid reopenings during the stroke, all vents (the paper's oscillation).
+    pub lid_reopenings: u32,
+    /// True when a lid closed and reopened while the bag still stroked (section 1.12 filter).
+    pub oscillating: bool,
+    /// Per bag.
+    pub bags: Vec<BagSummary>,
+    /// Energy bookkeeping.
+    pub energy: EnergyBalance,
+    /// Model warnings (e.g. a discharge fit used outside its valid range).
+    pub warnings: Vec<String>,
+    /// Checks against the design's criteria.
+    pub checks: Vec<Check>,
+    /// True when every check passed.
+    pub passes: bool,
+    /// Solver statistics.
+    pub stats: SolverStats,
+}
+
+/// A complete run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Run {
+    /// Summary values and checks.
+    pub summary: Summary,
+    /// Time series (empty when the run was asked for a summary only).
+    pub trace: Trace,
+    /// Events in time order.
+    pub events: Vec<Event>,
+}

@@ -1,0 +1,1154 @@
+//! Running a design: integration with event location, end of stroke, trace and summary.
+//!
+//! Events are located on the integrator's dense output (Illinois false position) and the step
+//! is cut there, so discontinuities — a vent bursting open, the end of the stroke — fall on a
+//! step boundary:
+//! - **vent burst**: the bag's gauge pressure reaches the vent's opening pressure;
+//! - **stop**: `v` reaches 0 (end of stroke, `EndReason::Stopped`);
+//! - **bottom-out**: `h` reaches `solver.bottom_out_height_m` (`EndReason::BottomedOut`);
+//! - in the optional rebound phase: the apex (`v` back to 0), lift-off from the bags
+//!   (`h` reaches the initial height), bottom-out, or the time limit.
+//!
+//! Crossings that only need counting or timing — a lid shutting at `p_A-min` and reopening,
+//! the deceleration crossing the g threshold — are located the same way without cutting the
+//! step. Peaks of deceleration and pressure are refined between steps by a golden-section
+//! search on the dense output, so they do not depend on where the steps happen to fall.
+
+use crate::document::design::Design;
+use crate::document::validate::Problems;
+use crate::physics::discharge::{DischargeModel, EQ10_MAX_RATIO, EQ10_MIN_RATIO};
+use crate::run::model::{H, Model, V};
+use crate::run::results::{
+    BagSummary, BagTrace, Check, EndReason, EnergyBalance, Event, EventKind, Run, SolverStats,
+    Summary, Trace, VentSummary, VentTrace,
+};
+use crate::solver::integrator::{DenseStep, IntegratorError, OdeSystem};
+use crate::solver::stepper::Stepper;
+use thiserror::Error;
+
+/// Why a run produced no result.
+#[derive(Clone, Debug, PartialEq, Error)]
+pub enum SimError {
+    /// The design failed validation.
+    #[error(transparent)]
+    Invalid(#[from] Problems),
+    /// The integrator reached `solver.max_steps` accepted steps at simulated time `t` (s).
+    #[error(
+        "the solver reached its cap of {steps} steps at t = {t:.6} s before the stroke ended (raise solver.max_steps or loosen solver.rtol)"
+    )]
+    MaxStepsReached {
+        /// Simulated time reached (s).
+        t: f64,
+        /// Steps taken.
+        steps: usize,
+    },
+    /// The integrator failed.
+    #[error(transparent)]
+    Integrator(#[from] IntegratorError),
+}
+
+/// What a run should record.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RunOptions {
+    /// Record the time series (`false` for sweeps: summary only, flat memory).
+    pub trace: bool,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        Self { trace: true }
+    }
+}
+
+/// Simulates a design with a full trace.
+pub fn simulate(design: &Design) -> Result<Run, SimError> {
+    simulate_with(design, RunOptions::default())
+}
+
+/// Simulates a design. Bags that are scaled copies of each other are simulated as one and
+/// split back afterwards ([`crate::run::symmetry`]); the result is the same as without.
+pub fn simulate_with(design: &Design, options: RunOptions) -> Result<Run, SimError> {
+    design.validate()?;
+    match crate::run::symmetry::reduce(design) {
+        Some(red) => {
+            let run = Simulation::new(&red.design, options).run()?;
+            Ok(crate::run::symmetry::expand(design, &red, run))
+        }
+        None => Simulation::new(design, options).run(),
+    }
+}
+
+/// Simulates a design bag by bag, without the symmetry reduction (for checking it).
+pub fn simulate_unreduced(design: &Design) -> Result<Run, SimError> {
+    design.validate()?;
+    Simulation::new(design, RunOptions::default()).run()
+}
+
+/// Which part of the run the payload is in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Phase {
+    Stroke,
+    Rebound,
+}
+
+/// A discontinuity that cuts the step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Cut {
+    Burst { bag: usize, vent: usize },
+    Stop,
+    Bottom,
+    Apex,
+    LiftOff,
+}
+
+/// A running maximum of one quantity, refined between steps.
+#[derive(Clone, Copy, Debug)]
+struct Peak {
+    best: f64,
+    t_best: f64,
+    /// The two latest samples `(t, q)`.
+    a: (f64, f64),
+    b: (f64, f64),
+    samples: u8,
+}
+
+impl Peak {
+    fn new(t: f64, q: f64) -> Self {
+        Self {
+            best: q,
+            t_best: t,
+            a: (t, q),
+            b: (t, q),
+            samples: 1,
+        }
+    }
+
+    /// Adds a sample; returns true when the previous sample was a new best local maximum that
+    /// should be refined over the two segments around it.
+    fn push(&mut self, t: f64, q: f64) -> bool {
+        let refine =
+            self.samples >= 2 && self.b.1 >= self.a.1 && self.b.1 >= q && self.t_best == self.b.0;
+        if q > self.best {
+            self.best = q;
+            self.t_best = t;
+        }
+        self.a = self.b;
+        self.b = (t, q);
+        self.samples = self.samples.saturating_add(1);
+        refine
+    }
+
+    fn offer(&mut self, t: f64, q: f64) {
+        if q > self.best {
+            self.best = q;
+            self.t_best = t;
+        }
+    }
+}
+
+/// Golden-section search for the maximum of `f(y(t))` on `[a, b]` of one dense step.
+fn golden_max(
+    dense: &DenseStep,
+    a: f64,
+    b: f64,
+    buf: &mut [f64],
+    f: &impl Fn(&[f64]) -> f64,
+) -> (f64, f64) {
+    const INV_PHI: f64 = 0.618_033_988_749_894_8;
+    let (mut lo, mut hi) = (a, b);
+    let mut eval = |t: f64| {
+        dense.eval(t, buf);
+        f(buf)
+    };
+    let mut x1 = hi - INV_PHI * (hi - lo);
+    let mut x2 = lo + INV_PHI * (hi - lo);
+    let (mut f1, mut f2) = (eval(x1), eval(x2));
+    // 18 reductions shrink the bracket to 2e-4 of the step: the peak value is then exact to
+    // ~1e-8 of its curvature term, below the integration error.
+    for _ in 0..18 {
+        if f1 < f2 {
+            lo = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = lo + INV_PHI * (hi - lo);
+            f2 = eval(x2);
+        } else {
+            hi = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = hi - INV_PHI * (hi - lo);
+            f1 = eval(x1);
+        }
+    }
+    if f1 > f2 { (x1, f1) } else { (x2, f2) }
+}
+
+/// Illinois false position for the crossing of `g(y(t))` on `[a, b]` of one dense step, where
+/// `ga < 0 ≤ gb` (or the reverse). Returns the time at the side of `b`, within 1e-12 s.
+fn locate(
+    dense: &DenseStep,
+    (mut a, mut ga): (f64, f64),
+    (mut b, mut gb): (f64, f64),
+    buf: &mut [f64],
+    g: &impl Fn(&[f64]) -> f64,
+) -> f64 {
+    let mut side = 0i8;
+    for _ in 0..80 {
+        if (b - a).abs() <= 1e-12 * (1.0 + b.abs()) {
+            break;
+        }
+        let t = if gb != ga {
+            (a * gb - b * ga) / (gb - ga)
+        } else {
+            0.5 * (a + b)
+        };
+        let t = if t > a.min(b) && t < a.max(b) {
+            t
+        } else {
+            0.5 * (a + b)
+        };
+        dense.eval(t, buf);
+        let gt = g(buf);
+        if (gt >= 0.0) == (gb >= 0.0) {
+            b = t;
+            gb = gt;
+            if side == 1 {
+                ga *= 0.5;
+            }
+            side = 1;
+        } else {
+            a = t;
+            ga = gt;
+            if side == -1 {
+                gb *= 0.5;
+            }
+            side = -1;
+        }
+    }
+    b
+}
+
+/// Per variable vent: is the lid above `p_A-min`, and has it ever been.
+#[derive(Clone, Copy, Debug, Default)]
+struct LidState {
+    tracking: bool,
+    open: bool,
+    opened_once: bool,
+    closings: u32,
+    reopenings: u32,
+    stroke_reopenings: u32,
+}
+
+struct Simulation<'a> {
+    design: &'a Design,
+    model: Model,
+    options: RunOptions,
+    integ: Stepper,
+    phase: Phase,
+    trace: Trace,
+    events: Vec<Event>,
+    burst_time: Vec<Option<f64>>,
+    lids: Vec<LidState>,
+    peak_g: Peak,
+    min_g: Peak,
+    peak_p: Vec<Peak>,
+    peak_up: Peak,
+    g_threshold: f64,
+    time_above: f64,
+    prev_dense: DenseStep,
+    /// End of the previous segment (s): the dense step may reach past it if an event cut it.
+    prev_end: f64,
+    prev_valid: bool,
+    seg_start: Vec<f64>,
+    /// Scratch for the state at the end of the current segment.
+    y1: Vec<f64>,
+    buf: Vec<f64>,
+    pbuf: Vec<f64>,
+    next_output: f64,
+    stroke_end: Option<(f64, Vec<f64>, EndReason)>,
+    eq10_range: Option<(f64, f64)>,
+    uses_eq10: bool,
+}
+
+impl<'a> Simulation<'a> {
+    fn new(design: &'a Design, options: RunOptions) -> Self {
+        let model = Model::new(design);
+        let y0 = model.initial_state();
+        let rtol = design.solver.rtol;
+        let atol: Vec<f64> = model.state_scales().iter().map(|s| s * rtol).collect();
+        let mut h_max = (model.h0 / model.v1.max(1e-6)).min(design.solver.max_time_s);
+        // A Table bag can have a steep segment between flat ones. Where the payload falls
+        // freely the error estimate is zero and the step grows, so it could step over such a
+        // wall unseen (the invariant tests found a 1 kg payload passing through a sealed bag,
+        // its gas books 300 times the work). No step may cross more than half the thinnest
+        // segment at the fastest possible speed sqrt(v1² + 2·g·h0).
+        if let Some(finest) = design
+            .bags
+            .iter()
+            .filter_map(|b| b.shape.finest_segment())
+            .reduce(f64::min)
+        {
+            let v_top = (model.v1 * model.v1 + 2.0 * model.g * model.h0).sqrt();
+            h_max = h_max.min(0.5 * finest / v_top.max(1e-6));
+        }
+        let integ = Stepper::new(&model, 0.0, &y0, rtol, atol, h_max);
+        let n = model.dim();
+        let nb = model.bags.len();
+        let mut pbuf = vec![0.0; nb];
+        let n0 = model.pressures_and_accel(&y0, &mut pbuf);
+        let peak_p = pbuf.iter().map(|&p| Peak::new(0.0, p)).collect();
+        let uses_eq10 = design
+            .bags
+            .iter()
+            .flat_map(|b| &b.vents)
+            .any(|v| *v.discharge() == DischargeModel::PaperEq10);
+        Self {
+            design,
+            options,
+            integ,
+            phase: Phase::Stroke,
+            trace: Trace::default(),
+            events: Vec::new(),
+            burst_time: vec![None; model.vent_count()],
+            lids: vec![LidState::default(); model.vent_count()],
+            peak_g: Peak::new(0.0, n0),
+            min_g: Peak::new(0.0, -n0),
+            peak_p,
+            peak_up: Peak::new(0.0, f64::NEG_INFINITY),
+            g_threshold: design.criteria.g_threshold,
+            time_above: 0.0,
+            prev_dense: DenseStep::default(),
+            prev_end: 0.0,
+            prev_valid: false,
+            seg_start: y0,
+            y1: vec![0.0; n],
+            buf: vec![0.0; n],
+            pbuf,
+            next_output: 0.0,
+            stroke_end: None,
+            eq10_range: None,
+            uses_eq10,
+            model,
+        }
+    }
+
+    fn run(mut self) -> Result<Run, SimError> {
+        let t_max = self.design.solver.max_time_s;
+        let max_steps = self.design.solver.max_steps;
+        // Vents whose opening pressure is already reached at touch-down open at t = 0.
+        let y0 = self.seg_start.clone();
+        self.open_reached_vents(0.0, &y0);
+        self.record_trace(0.0, &y0);
+        if let Some(dt) = self.design.solver.output_interval_s {
+            self.next_output = dt;
+        }
+        loop {
+            if self.integ.steps() >= max_steps {
+                return Err(SimError::MaxStepsReached {
+                    t: self.integ.t(),
+                    steps: self.integ.steps(),
+                });
+            }
+            let t0 = self.integ.t();
+            self.integ.step(&self.model, t_max)?;
+            if self.integ.y().iter().any(|v| !v.is_finite()) {
+                return Err(IntegratorError::NonFinite { t: self.integ.t() }.into());
+            }
+            let (t1, cut) = self.find_cut(t0);
+            let mut y1 = std::mem::take(&mut self.y1);
+            if cut.is_some() {
+                self.integ.dense().eval(t1, &mut y1);
+            } else {
+                y1.copy_from_slice(self.integ.y());
+            }
+            self.observe_segment(t0, t1, &y1);
+            let mut done = false;
+            match cut {
+                Some(Cut::Burst { bag, vent }) => {
+                    self.open_vent(bag, vent, t1, &y1);
+                    // Other vents whose opening pressure was reached at the same instant.
+                    self.open_reached_vents(t1, &y1);
+                }
+                Some(Cut::Stop) => {
+                    self.end_stroke(t1, &y1, EndReason::Stopped);
+                    if self.design.solver.run_past_stop {
+                        self.phase = Phase::Rebound;
+                        self.peak_up = Peak::new(t1, y1[V].max(0.0));
+                    } else {
+                        done = true;
+                    }
+                }
+                Some(Cut::Bottom) => {
+                    if self.phase == Phase::Stroke {
+                        self.end_stroke(t1, &y1, EndReason::BottomedOut);
+                    } else {
+                        self.push_event(t1, EventKind::EndOfRebound, None, None);
+                    }
+                    done = true;
+                }
+                Some(Cut::Apex) | Some(Cut::LiftOff) => {
+                    self.push_event(t1, EventKind::EndOfRebound, None, None);
+                    done = true;
+                }
+                None => {}
+            }
+            if !done && t1 >= t_max {
+                if self.phase == Phase::Stroke {
+                    self.end_stroke(t1, &y1, EndReason::TimeLimit);
+                } else {
+                    self.push_event(t1, EventKind::EndOfRebound, None, None);
+                }
+                done = true;
+            }
+            let step_point = self.design.solver.output_interval_s.is_none();
+            if step_point || cut.is_some() || done {
+                self.record_trace(t1, &y1);
+            }
+            if cut.is_some() {
+                self.integ.restart(&self.model, t1, &y1);
+            } else {
+                self.integ.after_step(&self.model);
+            }
+            self.seg_start.copy_from_slice(&y1);
+            if done {
+                return Ok(self.finish(&y1));
+            }
+            self.y1 = y1;
+        }
+    }
+
+    /// The earliest discontinuity inside the step just taken, `(time, what)`; the step's end
+    /// time when there is none.
+    fn find_cut(&mut self, t0: f64) -> (f64, Option<Cut>) {
+        let t1 = self.integ.t();
+        let y0 = &self.seg_start;
+        let y1 = self.integ.y();
+        let model = &self.model;
+        let h_bot = bottom_out(self.design, model.h0);
+        let mut best: Option<(f64, Cut)> = None;
+        let dense = self.integ.dense();
+        let buf = &mut self.buf;
+        // A condition `g ≥ 0` that became true during the step.
+        let mut consider =
+            |best: &mut Option<(f64, Cut)>, g0: f64, g1: f64, g: &dyn Fn(&[f64]) -> f64, cut| {
+                if g0 < 0.0 && g1 >= 0.0 {
+                    let t = locate(dense, (t0, g0), (t1, g1), buf, &g);
+                    if best.is_none_or(|(tb, _)| t < tb) {
+                        *best = Some((t, cut));
+                    }
+                }
+            };
+        for (i, b) in model.bags.iter().enumerate() {
+            let (ga, gb) = (model.gauge(i, y0), model.gauge(i, y1));
+            for (j, v) in b.vents.iter().enumerate() {
+                if model.open[b.first_vent + j] {
+                    continue;
+                }
+                let p_open = v.open_pressure();
+                consider(
+                    &mut best,
+                    ga - p_open,
+                    gb - p_open,
+                    &|y| model.gauge(i, y) - p_open,
+                    Cut::Burst { bag: i, vent: j },
+                );
+            }
+        }
+        consider(
+            &mut best,
+            h_bot - y0[H],
+            h_bot - y1[H],
+            &|y| h_bot - y[H],
+            Cut::Bottom,
+        );
+        match self.phase {
+            Phase::Stroke => consider(&mut best, y0[V], y1[V], &|y| y[V], Cut::Stop),
+            Phase::Rebound => {
+                let h0 = model.h0;
+                consider(
+                    &mut best,
+                    y0[H] - h0,
+                    y1[H] - h0,
+                    &|y| y[H] - h0,
+                    Cut::LiftOff,
+                );
+                if y1[V] <= 0.0 {
+                    // Back to zero speed: the apex, or no rebound at all.
+                    let t = if y0[V] > 0.0 {
+                        locate(dense, (t0, -y0[V]), (t1, -y1[V]), buf, &|y: &[f64]| -y[V])
+                    } else {
+                        t0
+                    };
+                    if best.is_none_or(|(tb, _)| t < tb) {
+                        best = Some((t, Cut::Apex));
+                    }
+                }
+            }
+        }
+        match best {
+            Some((t, cut)) => (t.clamp(t0, t1), Some(cut)),
+            None => (t1, None),
+        }
+    }
+
+    /// Bookkeeping over the accepted segment `[t0, t1]` ending in state `y1`: peaks, lid
+    /// crossings, time above the g threshold, interval output.
+    fn observe_segment(&mut self, t0: f64, t1: f64, y1: &[f64]) {
+        let model = &self.model;
+        let dense = self.integ.dense();
+        let buf = &mut self.buf;
+        let y0 = &self.seg_start;
+        // Deceleration and pressures at the segment end.
+        let n1 = model.pressures_and_accel(y1, &mut self.pbuf);
+        let g_of = |y: &[f64]| model.acceleration(y) / model.g;
+        let stroke = self.phase == Phase::Stroke;
+        let prev = self.prev_valid.then_some((&self.prev_dense, self.prev_end));
+        let mut refine = |peak: &mut Peak, q1: f64, f: &dyn Fn(&[f64]) -> f64| {
+            let (ta, tb) = (peak.b.0, t1);
+            if peak.push(t1, q1) {
+                let f = |y: &[f64]| f(y);
+                if let Some((pd, pd_end)) = prev
+                    && ta > pd.t0
+                {
+                    let (t, q) = golden_max(pd, pd.t0, ta.min(pd_end), buf, &f);
+                    peak.offer(t, q);
+                }
+                if tb > ta {
+                    let (t, q) = golden_max(dense, ta, tb, buf, &f);
+                    peak.offer(t, q);
+                }
+            }
+        };
+        if stroke {
+            refine(&mut self.peak_g, n1, &g_of);
+            refine(&mut self.min_g, -n1, &|y| -g_of(y));
+            for i in 0..model.bags.len() {
+                let q = self.pbuf[i];
+                refine(&mut self.peak_p[i], q, &|y| model.gauge(i, y));
+            }
+            // Time above the g threshold, with the crossings located.
+            let thr = self.g_threshold;
+            let n0 = g_of(y0);
+            let (a0, a1) = (n0 > thr, n1 > thr);
+            self.time_above += match (a0, a1) {
+                (true, true) => t1 - t0,
+                (false, false) => 0.0,
+                _ => {
+                    let tc = locate(dense, (t0, n0 - thr), (t1, n1 - thr), buf, &|y| {
+                        g_of(y) - thr
+                    });
+                    if a1 { t1 - tc } else { tc - t0 }
+                }
+            };
+        } else {
+            refine(&mut self.peak_up, y1[V], &|y| y[V]);
+        }
+        // Lid crossings of p_A-min. A shut lid counts as open again only once the pressure is
+        // LID_HYSTERESIS of its travel above p_A-min, so that integration noise at the edge is
+        // not taken for the oscillation of section 1.12.
+        let mut lid_events = Vec::new();
+        for (i, b) in model.bags.iter().enumerate() {
+            for (j, v) in b.vents.iter().enumerate() {
+                let k = b.first_vent + j;
+                let (Some(p_min), true) = (v.lid_close_pressure(), self.lids[k].tracking) else {
+                    continue;
+                };
+                let lid = &mut self.lids[k];
+                // The threshold the pressure must cross to change the lid's state.
+                let edge = if lid.open {
+                    p_min
+                } else {
+                    p_min + LID_HYSTERESIS * (v.lid_open_pressure().unwrap_or(p_min) - p_min)
+                };
+                let g1 = self.pbuf[i] - edge;
+                let above = g1 > 0.0;
+                if above != lid.open {
+                    let g0 = model.gauge(i, y0) - edge;
+                    let t = locate(dense, (t0, g0), (t1, g1), buf, &|y| {
+                        model.gauge(i, y) - edge
+                    });
+                    if above {
+                        if lid.opened_once {
+                            lid.reopenings += 1;
+                            if stroke {
+                                lid.stroke_reopenings += 1;
+                            }
+                            lid_events.push((t, EventKind::LidReopened, i, j));
+                        }
+                        lid.opened_once = true;
+                    } else {
+                        lid.closings += 1;
+                        lid_events.push((t, EventKind::LidClosed, i, j));
+                    }
+                    lid.open = above;
+                }
+            }
+        }
+        for (t, kind, i, j) in lid_events {
+            self.push_event(t, kind, Some(i), Some(j));
+        }
+        if self.uses_eq10 {
+            self.track_eq10(y1);
+        }
+        // Interval output from the dense output.
+        if let Some(dt) = self.design.solver.output_interval_s {
+            while self.next_output < t1 {
+                let t = self.next_output;
+                self.integ.dense().eval(t, &mut self.buf);
+                let y = self.buf.clone();
+                self.record_trace(t, &y);
+                self.next_output += dt;
+            }
+        }
+        self.prev_dense.clone_from(self.integ.dense());
+        self.prev_end = t1;
+        self.prev_valid = true;
+    }
+
+    fn track_eq10(&mut self, y: &[f64]) {
+        for i in 0..self.model.bags.len() {
+            let mut lo_hi = self.eq10_range;
+            let bag = &self.model.bags[i];
+            self.model.observe_bag(i, y, |j, vp| {
+                if bag.vents[j].discharge() == &DischargeModel::PaperEq10 && vp.mass_flow_kgps > 0.0
+                {
+                    let x = vp.ratio.max(bag.orifice.critical_ratio);
+                    lo_hi = Some(match lo_hi {
+                        None => (x, x),
+                        Some((a, b)) => (a.min(x), b.max(x)),
+                    });
+                }
+            });
+            self.eq10_range = lo_hi;
+        }
+    }
+
+    /// Opens every closed vent whose opening pressure is reached at `(t, y)`.
+    fn open_reached_vents(&mut self, t: f64, y: &[f64]) {
+        for i in 0..self.model.bags.len() {
+            let gauge = self.model.gauge(i, y);
+            for j in 0..self.model.bags[i].vents.len() {
+                let k = self.model.bags[i].first_vent + j;
+                if !self.model.open[k] && gauge >= self.model.bags[i].vents[j].open_pressure() {
+                    self.open_vent(i, j, t, y);
+                }
+            }
+        }
+    }
+
+    fn open_vent(&mut self, i: usize, j: usize, t: f64, y: &[f64]) {
+        let k = self.model.bags[i].first_vent + j;
+        self.model.open[k] = true;
+        self.burst_time[k] = Some(t);
+        if let Some(p_min) = self.model.bags[i].vents[j].lid_close_pressure() {
+            let above = self.model.gauge(i, y) > p_min;
+            self.lids[k] = LidState {
+                tracking: true,
+                open: above,
+                opened_once: above,
+                ..LidState::default()
+            };
+        }
+        self.push_event(t, EventKind::VentOpened, Some(i), Some(j));
+    }
+
+    fn end_stroke(&mut self, t: f64, y: &[f64], reason: EndReason) {
+        self.refine_last_segment();
+        self.stroke_end = Some((t, y.to_vec(), reason));
+        self.push_event(t, EventKind::EndOfStroke(reason), None, None);
+    }
+
+    /// A peak held by the stroke's last sample may lie inside the last segment, and no later
+    /// sample will show the fall that triggers its refinement: search that segment now. (The
+    /// invariant tests found a vented box whose pressure peak, 1.6e-4 above its value at the
+    /// stop, was missed this way, so that a 1 % larger vent appeared to raise the peak.)
+    fn refine_last_segment(&mut self) {
+        let model = &self.model;
+        let dense = self.integ.dense();
+        let buf = &mut self.buf;
+        let g_of = |y: &[f64]| model.acceleration(y) / model.g;
+        let mut last = |peak: &mut Peak, f: &dyn Fn(&[f64]) -> f64| {
+            let (ta, tb) = (peak.a.0, peak.b.0);
+            if peak.samples >= 2 && peak.t_best == tb && tb > ta {
+                let (t, q) = golden_max(dense, ta, tb, buf, &|y: &[f64]| f(y));
+                peak.offer(t, q);
+            }
+        };
+        last(&mut self.peak_g, &g_of);
+        last(&mut self.min_g, &|y| -g_of(y));
+        for i in 0..model.bags.len() {
+            last(&mut self.peak_p[i], &|y| model.gauge(i, y));
+        }
+    }
+
+    fn push_event(&mut self, t: f64, kind: EventKind, bag: Option<usize>, vent: Option<usize>) {
+        self.events.push(Event { t, kind, bag, vent });
+    }
+
+    fn record_trace(&mut self, t: f64, y: &[f64]) {
+        if !self.options.trace {
+            return;
+        }
+        let model = &self.model;
+        let tr = &mut self.trace;
+        if tr.bags.is_empty() {
+            tr.bags = model
+                .bags
+                .iter()
+                .map(|b| BagTrace {
+                    name: b.name.clone(),
+                    vents: b
+                        .vents
+                        .iter()
+                        .map(|v| VentTrace {
+                            name: v.name().to_owned(),
+                            ..VentTrace::default()
+                        })
+                        .collect(),
+                    ..BagTrace::default()
+                })
+                .collect();
+        }
+        let acc = model.acceleration(y);
+        tr.time_s.push(t);
+        tr.height_m.push(y[H]);
+        tr.velocity_mps.push(y[V]);
+        tr.accel_g.push(acc / model.g);
+        tr.force_n.push(model.mass * (acc + model.g));
+        for (i, bt) in tr.bags.iter_mut().enumerate() {
+            let vents = &mut bt.vents;
+            let bp = model.observe_bag(i, y, |j, vp| {
+                vents[j].area_m2.push(vp.area_m2);
+                vents[j].mass_flow_kgps.push(vp.mass_flow_kgps);
+                vents[j].regime.push(vp.regime);
+            });
+            bt.gauge_pressure_pa.push(bp.gauge_pa);
+            bt.volume_m3.push(bp.volume_m3);
+            bt.gas_mass_kg.push(bp.mass_kg);
+            bt.temperature_k.push(bp.temperature_k);
+            bt.mass_flow_kgps.push(bp.mass_flow_kgps);
+        }
+    }
+
+    fn finish(self, y_last: &[f64]) -> Run {
+        let Self {
+            design,
+            model,
+            integ,
+            trace,
+            events,
+            burst_time,
+            lids,
+            peak_g,
+            min_g,
+            peak_p,
+            peak_up,
+            g_threshold,
+            time_above,
+            stroke_end,
+            eq10_range,
+            ..
+        } = self;
+        let (t_end, y_end, reason) =
+            stroke_end.unwrap_or((integ.t(), y_last.to_vec(), EndReason::TimeLimit));
+        let m = model.mass;
+        let g = model.g;
+        let h_end = y_end[H];
+        let v_end = y_end[V];
+        let stroke = model.h0 - h_end;
+        let work = y_end[model.work_index()];
+        let n_limit = design.criteria.max_g.unwrap_or(g_threshold);
+        let ideal = m * g * n_limit * stroke;
+        let y0 = model.initial_state();
+        let mut gas_work = 0.0;
+        let mut bags = Vec::new();
+        for (i, b) in model.bags.iter().enumerate() {
+            let (p0, vol0, _, _) = model.bag_pressure(i, y0[H], y0[model.mass_index(i)]);
+            let (p1, vol1, _, _) = model.bag_pressure(i, h_end, y_end[model.mass_index(i)]);
+            gas_work += b.gas.internal_energy(p1, vol1) - b.gas.internal_energy(p0, vol0)
+                + y_end[model.enthalpy_index(i)]
+                + model.p_atm * (vol1 - vol0);
+            let vents = b
+                .vents
+                .iter()
+                .enumerate()
+                .map(|(j, v)| {
+                    let k = b.first_vent + j;
+                    VentSummary {
+                        name: v.name().to_owned(),
+                        burst_time_s: burst_time[k],
+                        lid_closings: lids[k].closings,
+                        lid_reopenings: lids[k].reopenings,
+                        vented_mass_kg: y_last[model.vent_mass_index(k)],
+                    }
+                })
+                .collect();
+            bags.push(BagSummary {
+                name: b.name.clone(),
+                peak_pressure_pa: peak_p[i].best,
+                peak_pressure_time_s: peak_p[i].t_best,
+                initial_gas_mass_kg: b.m0,
+                vented_mass_kg: b.m0 - y_last[model.mass_index(i)],
+                vents,
+            });
+        }
+        let (peak_bag, peak) = peak_p
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.best.total_cmp(&b.1.best))
+            .map(|(i, p)| (i, *p))
+            .unwrap_or((0, Peak::new(0.0, 0.0)));
+        let stroke_reopenings: u32 = lids.iter().map(|l| l.stroke_reopenings).sum();
+        let rebound = design
+            .solver
+            .run_past_stop
+            .then_some(peak_up.best.max(0.0))
+            .filter(|_| reason == EndReason::Stopped);
+        let mut warnings = Vec::new();
+        if let Some((lo, hi)) = eq10_range
+            && (lo < EQ10_MIN_RATIO || hi > EQ10_MAX_RATIO)
+        {
+            warnings.push(format!(
+                "the paper's Eq. (10) c_D fit is valid for p_kr/p_u in {EQ10_MIN_RATIO}–{EQ10_MAX_RATIO}; \
+                 this run saw {lo:.3}–{hi:.3}, so c_D was held at the end of the range"
+            ));
+        }
+        if reason == EndReason::TimeLimit {
+            warnings.push(format!(
+                "the stroke did not end within solver.max_time_s = {} s",
+                design.solver.max_time_s
+            ));
+        }
+        let mut s = Summary {
+            peak_g: peak_g.best,
+            peak_g_time_s: peak_g.t_best,
+            min_g: -min_g.best,
+            peak_pressure_pa: peak.best,
+            peak_pressure_time_s: peak.t_best,
+            peak_pressure_bag: peak_bag,
+            work_j: work,
+            ideal_work_j: ideal,
+            work_ratio: if ideal > 0.0 { work / ideal } else { 0.0 },
+            efficiency: if peak_g.best > 0.0 && stroke > 0.0 {
+                work / (m * g * peak_g.best * stroke)
+            } else {
+                0.0
+            },
+            g_threshold,
+            time_above_threshold_s: time_above,
+            end_time_s: t_end,
+            end_height_m: h_end,
+            end_velocity_mps: v_end,
+            end_reason: reason,
+            stroke_m: stroke,
+            rebound_speed_mps: rebound,
+            lid_reopenings: stroke_reopenings,
+            oscillating: stroke_reopenings > 0,
+            bags,
+            energy: EnergyBalance {
+                work_j: work,
+                payload_energy_lost_j: 0.5 * m * (model.v1 * model.v1 - v_end * v_end)
+                    + m * g * stroke,
+                gas_work_j: gas_work,
+            },
+            warnings,
+            checks: Vec::new(),
+            passes: false,
+            stats: SolverStats {
+                steps: integ.steps(),
+                rejected_steps: integ.rejected(),
+                rhs_evals: integ.evals(),
+                events: events.len(),
+            },
+        };
+        s.checks = checks(design, &s);
+        s.passes = s.checks.iter().all(|c| c.passed) && reason != EndReason::TimeLimit;
+        Run {
+            summary: s,
+            trace,
+            events,
+        }
+    }
+}
+
+/// The height at which the stroke counts as bottomed out (m): `solver.bottom_out_height_m`,
+/// but never below `BOTTOM_MARGIN·h0`. In the last thousandth of the height the bags' volume
+/// vanishes and the one-degree-of-freedom model is singular (the vents cannot empty a bag of
+/// zero volume), so it is not simulated.
+pub fn bottom_out(design: &Design, h0: f64) -> f64 {
+    design.solver.bottom_out_height_m.max(BOTTOM_MARGIN * h0)
+}
+
+/// Fraction of a lid's travel `p_A-max − p_A-min` that the gauge pressure must rise above
+/// `p_A-min` before a shut lid counts as reopened (–).
+pub const LID_HYSTERESIS: f64 = 0.01;
+
+/// Fraction of the initial height treated as the ground (–); see [`bottom_out`].
+pub const BOTTOM_MARGIN: f64 = 1e-2;
+
+/// The summary against the design's criteria, one check per criterion that is set.
+pub fn checks(design: &Design, s: &Summary) -> Vec<Check> {
+    let k = &design.criteria;
+    let mut out = Vec::new();
+    let mut at_most = |key: &str, label: &str, value: f64, limit: Option<f64>, unit: &str| {
+        if let Some(limit) = limit {
+            out.push(Check {
+                key: key.into(),
+                label: label.into(),
+                value,
+                limit,
+                unit: unit.into(),
+                passed: value <= limit,
+            });
+        }
+    };
+    at_most("max_g", "peak deceleration n_max", s.peak_g, k.max_g, "g");
+    at_most(
+        "max_end_speed_mps",
+        "end-of-stroke speed |v_end|",
+        s.end_velocity_mps.abs(),
+        k.max_end_speed_mps,
+        "m/s",
+    );
+    at_most(
+        "max_end_height_m",
+        "end-of-stroke height s_end",
+        s.end_height_m,
+        k.max_end_height_m,
+        "m",
+    );
+    at_most(
+        "max_rebound_speed_mps",
+        "rebound speed",
+        s.rebound_speed_mps.unwrap_or(0.0),
+        k.max_rebound_speed_mps,
+        "m/s",
+    );
+    at_most(
+        "max_time_above_threshold_s",
+        "time above the g threshold",
+        s.time_above_threshold_s,
+        k.max_time_above_threshold_s,
+        "s",
+    );
+    if let Some(limit) = k.min_g {
+        out.push(Check {
+            key: "min_g".into(),
+            label: "lowest acceleration n_min".into(),
+            value: s.min_g,
+            limit,
+            unit: "g".into(),
+            passed: s.min_g >= limit,
+        });
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::document::presets::preset;
+    use crate::physics::vent::Vent;
+    use crate::validation::problems::{sealed_box, sealed_box_stroke};
+
+    fn rel(a: f64, b: f64) -> f64 {
+        (a - b).abs() / b.abs().max(1e-300)
+    }
+
+    #[test]
+    fn sealed_box_reaches_the_closed_form_adiabatic_stroke() {
+        for (area, h0, m, v) in [
+            (2.88, 1.2, 630.0, 6.4),
+            (1.0, 0.5, 50.0, 8.0),
+            (9.0, 1.1, 600.0, 12.0),
+        ] {
+            let mut d = sealed_box(area, h0, m, v);
+            d.solver.rtol = 1e-10;
+            let run = simulate(&d).unwrap();
+            let s = &run.summary;
+            let h_star = sealed_box_stroke(&d);
+            assert_eq!(s.end_reason, EndReason::Stopped);
+            assert!(
+                rel(s.end_height_m, h_star) < 1e-7,
+                "{} vs {h_star}",
+                s.end_height_m
+            );
+            // The pressure peaks at the stop: p0·(h0/h*)^γ − p_atm.
+            let (p_atm, _) = d.environment.ambient.conditions();
+            let p_expect = p_atm * (h0 / h_star).powf(1.4) - p_atm;
+            assert!(
+                rel(s.peak_pressure_pa, p_expect) < 1e-7,
+                "{} vs {p_expect}",
+                s.peak_pressure_pa
+            );
+            assert!(rel(s.peak_pressure_time_s, s.end_time_s) < 1e-6);
+        }
+    }
+
+    #[test]
+    fn work_equals_payload_energy_and_gas_work() {
+        for (name, _) in crate::document::presets::PRESETS {
+            let mut d = preset(name).unwrap().unwrap();
+            d.solver.rtol = 1e-9;
+            let e = simulate(&d).unwrap().summary.energy;
+            assert!(
+                rel(e.work_j, e.payload_energy_lost_j) < 1e-6,
+                "{name}: {e:?}"
+            );
+            assert!(rel(e.work_j, e.gas_work_j) < 1e-6, "{name}: {e:?}");
+        }
+        // At the default tolerance (1e-7) the books still balance to 1e-5.
+        let e = simulate(&preset("tl-stream.ron").unwrap().unwrap())
+            .unwrap()
+            .summary
+            .energy;
+        assert!(rel(e.work_j, e.payload_energy_lost_j) < 1e-5, "{e:?}");
+        assert!(rel(e.work_j, e.gas_work_j) < 1e-5, "{e:?}");
+    }
+
+    #[test]
+    fn vented_mass_equals_the_integral_of_the_mass_flow() {
+        let mut d = preset("tl-stream-2524.ron").unwrap().unwrap();
+        d.solver.output_interval_s = Some(2e-5);
+        let run = simulate(&d).unwrap();
+        let tr = &run.trace;
+        for (b, bs) in tr.bags.iter().zip(&run.summary.bags) {
+            // Trapezoid rule over a dense trace against the gas the bag lost.
+            let integral: f64 = (1..tr.len())
+                .map(|k| {
+                    0.5 * (b.mass_flow_kgps[k] + b.mass_flow_kgps[k - 1])
+                        * (tr.time_s[k] - tr.time_s[k - 1])
+                })
+                .sum();
+            let lost = bs.initial_gas_mass_kg - b.gas_mass_kg.last().unwrap();
+            assert!(
+                rel(integral, lost) < 2e-3,
+                "{}: {integral} vs {lost}",
+                b.name
+            );
+            // The per-vent integrals add up to it.
+            let per_vent: f64 = bs.vents.iter().map(|v| v.vented_mass_kg).sum();
+            assert!(
+                rel(per_vent, bs.vented_mass_kg) < 1e-9,
+                "{per_vent} vs {}",
+                bs.vented_mass_kg
+            );
+        }
+    }
+
+    #[test]
+    fn validation_box_peak_matches_the_published_traces() {
+        let run = simulate(&preset("lee-1991-box.ron").unwrap().unwrap()).unwrap();
+        let s = &run.summary;
+        assert!(
+            (17_000.0..19_000.0).contains(&s.peak_pressure_pa),
+            "{}",
+            s.peak_pressure_pa
+        );
+        assert!(
+            (0.05..0.065).contains(&s.peak_pressure_time_s),
+            "{}",
+            s.peak_pressure_time_s
+        );
+    }
+
+    #[test]
+    fn runs_are_bit_identical() {
+        let d = preset("tl-stream.ron").unwrap().unwrap();
+        assert_eq!(simulate(&d).unwrap(), simulate(&d).unwrap());
+    }
+
+    #[test]
+    fn peaks_do_not_depend_on_the_tolerance() {
+        let mut d = preset("lee-1991-box.ron").unwrap().unwrap();
+        d.solver.rtol = 1e-11;
+        let fine = simulate(&d).unwrap().summary;
+        for rtol in [1e-5, 1e-7] {
+            d.solver.rtol = rtol;
+            let s = simulate(&d).unwrap().summary;
+            assert!(
+                rel(s.peak_pressure_pa, fine.peak_pressure_pa) < 1e-3,
+                "{rtol}"
+            );
+            assert!(rel(s.peak_g, fine.peak_g) < 1e-3, "{rtol}");
+        }
+    }
+
+    #[test]
+    fn vents_burst_at_their_opening_pressure_and_lids_are_counted() {
+        let d = preset("tl-stream-2524.ron").unwrap().unwrap();
+        let run = simulate(&d).unwrap();
+        let opened: Vec<&Event> = run
+            .events
+            .iter()
+            .filter(|e| e.kind == EventKind::VentOpened)
+            .collect();
+        assert_eq!(opened.len(), 6, "every vent of all three bags opens");
+        // The main bag's burst vent opened when its gauge pressure was 1000 Pa.
+        let main = &run.summary.bags[0];
+        let t_burst = main.vents[0].burst_time_s.unwrap();
+        let k = run.trace.time_s.iter().position(|&t| t == t_burst).unwrap();
+        assert!((run.trace.bags[0].gauge_pressure_pa[k] - 1000.0).abs() < 1e-3);
+        // A lid that shuts at p_A-min closes at least once as the bag empties.
+        assert!(main.vents[1].lid_closings >= 1);
+    }
+
+    #[test]
+    fn step_cap_is_a_typed_error() {
+        let mut d = preset("tl-stream.ron").unwrap().unwrap();
+        d.solver.max_steps = 5;
+        match simulate(&d) {
+            Err(SimError::MaxStepsReached { steps, t }) => {
+                assert_eq!(steps, 5);
+                assert!(t > 0.0);
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn time_limit_ends_the_stroke() {
+        let mut d = preset("lee-1991-box.ron").unwrap().unwrap();
+        d.solver.max_time_s = 0.02;
+        let s = simulate(&d).unwrap().summary;
+        assert_eq!(s.end_reason, EndReason::TimeLimit);
+        assert!((s.end_time_s - 0.02).abs() < 1e-12);
+        assert!(!s.passes);
+    }
+
+    #[test]
+    fn rebound_is_measured_past_the_stop() {
+        let mut d = sealed_box(2.0, 1.0, 300.0, 6.0);
+        d.solver.run_past_stop = true;
+        d.criteria.max_rebound_speed_mps = Some(1.0);
+        let s = simulate(&d).unwrap().summary;
+        assert_eq!(s.end_reason, EndReason::Stopped);
+        // A sealed (lossless) bag gives the energy back: the payload leaves the bag at v1, and
+        // is fastest a little earlier, where the gas force equals its weight.
+        let r = s.rebound_speed_mps.unwrap();
+        assert!(r > 6.0 && r < 6.5, "{r}");
+        assert!(!s.passes);
+    }
+
+    #[test]
+    fn a_larger_open_vent_lowers_the_peak_pressure() {
+        let mut last = f64::INFINITY;
+        for area in [0.05, 0.1, 0.2, 0.4] {
+            let mut d = sealed_box(2.88, 1.2, 630.0, 6.4);
+            d.bags[0].vents.push(Vent::fixed("v", area, 0.0));
+            let p = simulate(&d).unwrap().summary.peak_pressure_pa;
+            assert!(p < last, "{area}: {p} !< {last}");
+            last = p;
+        }
+    }
+
+    #[test]
+    fn invalid_designs_are_refused_with_their_problems() {
+        let mut d = sealed_box(2.0, 1.0, 300.0, 6.0);
+        d.payload.mass_kg = 0.0;
+        match simulate(&d) {
+            Err(SimError::Invalid(p)) => assert!(p.at("payload.mass_kg").is_some()),
+            other => panic!("{other:?}"),
+        }
+    }
+}

@@ -1,0 +1,563 @@
+//! Crew tolerance of a run's deceleration: the time spent above the g limit against the paper's
+//! 15 g / 0.04 s criterion (section 1.10, after Pesman & Eiband 1956), and the Dynamic Response
+//! Index (DRI) of the spine.
+//!
+//! # Dynamic Response Index
+//!
+//! The spine is a single-degree-of-freedom spring–damper (Stech & Payne 1969, *Dynamic models
+//! of the human body*, AMRL-TR-66-157; the model of MIL-S-9479 and NATO STANAG 4569 / AEP-55):
+//!
+//! `δ'' + 2·ζ·ω·δ' + ω²·δ = a(t)`, `ω` = 52.9 rad/s, `ζ` = 0.224,
+//!
+//! with `δ` the spinal compression (m) and `a(t)` the seat acceleration (m/s²);
+//! `DRI = ω²·δ_max/g`. The usual limit is **DRI ≤ 18** (the ejection-seat limit of
+//! MIL-S-9479, about a 5 % risk of spinal injury; STANAG 4569 uses 17.7, a 10 % risk).
+//!
+//! **Input.** `a(t)` here is the bag force per unit mass `F/m = (n + 1)·g`, with `n` the
+//! trace's net acceleration (the paper's load factor, which is −1 in free fall): what an
+//! accelerometer on the floor reads. It is zero at touch-down, where the simulation's payload
+//! is in free fall, so the spine starts unloaded and at rest (`δ = δ' = 0`). The net
+//! acceleration `n` itself can be used instead ([`DriInput::NetAcceleration`]); it gives a DRI
+//! about 1 lower. The parachute's pull, absent from the airbag model, is absent here too.
+//!
+//! **Integration.** The trace is taken as piecewise linear in time between its points (any
+//! spacing; `Design.solver.output_interval_s` gives a uniform one) and the oscillator is
+//! integrated with classical RK4 on sub-steps of at most 1/400 of its period. After the last
+//! point the input is held for one damped period, so a peak that comes after the stroke ends
+//! (the bags still hold the payload) is caught.
+
+use crate::document::design::Design;
+use crate::run::results::{Check, Run};
+use crate::sizing::worksheet::{Item, Limit, Worksheet};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// Natural frequency of the spine model `ω` (rad/s) (Stech & Payne 1969).
+pub const SPINE_OMEGA_RAD_S: f64 = 52.9;
+/// Damping ratio of the spine model `ζ` (–) (Stech & Payne 1969).
+pub const SPINE_ZETA: f64 = 0.224;
+/// The usual DRI limit (–): MIL-S-9479 ejection seats, ≈ 5 % spinal-injury risk.
+pub const DRI_LIMIT: f64 = 18.0;
+/// The paper's longest time above 15 g (s) (section 1.10, Pesman & Eiband 1956), used when the
+/// design sets no `criteria.max_time_above_threshold_s`.
+pub const PAPER_MAX_TIME_ABOVE_S: f64 = 0.04;
+/// Standard gravity for the DRI's `g` (m/s²).
+const G0: f64 = crate::physics::atmosphere::STANDARD_GRAVITY;
+
+/// The lumped spine model.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SpineModel {
+    /// Natural frequency `ω` (rad/s). Default 52.9.
+    pub omega_rad_s: f64,
+    /// Damping ratio `ζ` (–). Default 0.224.
+    pub zeta: f64,
+}
+
+impl Default for SpineModel {
+    fn default() -> Self {
+        Self {
+            omega_rad_s: SPINE_OMEGA_RAD_S,
+            zeta: SPINE_ZETA,
+        }
+    }
+}
+
+impl SpineModel {
+    /// Damped period `2π/(ω·√(1 − ζ²))` (s); the undamped one when `ζ ≥ 1`.
+    pub fn damped_period_s(&self) -> f64 {
+        let s = (1.0 - self.zeta * self.zeta).max(0.0).sqrt();
+        2.0 * PI / (self.omega_rad_s * if s > 0.0 { s } else { 1.0 })
+    }
+
+    /// Peak DRI for a constant input `a` (g) applied at rest at `t = 0`:
+    /// `a·(1 + exp(−ζ·π/√(1 − ζ²)))` (the step response's overshoot), `2·a` for `ζ = 0`.
+    pub fn step_dri(&self, a_g: f64) -> f64 {
+        let z = self.zeta;
+        if z >= 1.0 {
+            return a_g;
+        }
+        a_g * (1.0 + (-z * PI / (1.0 - z * z).sqrt()).exp())
+    }
+}
+
+/// Which acceleration drives the spine model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum DriInput {
+    /// Bag force per unit mass, `(n + 1)·g`: the seat-pan accelerometer (default).
+    BagForce,
+    /// The net acceleration `n·g` of the payload (the paper's load factor).
+    NetAcceleration,
+}
+
+impl DriInput {
+    /// A short description for reports.
+    pub fn describe(self) -> &'static str {
+        match self {
+            DriInput::BagForce => "bag force per unit mass (n + 1) g, spine unloaded at touch-down",
+            DriInput::NetAcceleration => "net payload acceleration n g",
+        }
+    }
+}
+
+/// The spine's response to an acceleration history.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DriResponse {
+    /// `DRI = ω²·δ_max/g` (–); 0 when the spine is never compressed.
+    pub dri: f64,
+    /// Largest spinal compression `δ_max` (m).
+    pub max_compression_m: f64,
+    /// When it occurs (s, on the input's clock).
+    pub peak_time_s: f64,
+}
+
+/// The spine's response to the acceleration `accel_g` (g, spineward positive) sampled at
+/// `time_s` (s), linear between samples, held at its last value for `hold_s` (s) after the last
+/// sample; the spine starts at rest and unloaded at the first sample. Samples with non-finite
+/// values and intervals that do not advance in time are skipped; an empty input gives 0.
+pub fn dri_response(
+    time_s: &[f64],
+    accel_g: &[f64],
+    spine: SpineModel,
+    hold_s: f64,
+) -> DriResponse {
+    let w = spine.omega_rad_s;
+    let z = spine.zeta;
+    let mut out = DriResponse {
+        dri: 0.0,
+        max_compression_m: 0.0,
+        peak_time_s: 0.0,
+    };
+    if !(w.is_finite() && w > 0.0 && z.is_finite() && z >= 0.0) {
+        out.dri = f64::NAN;
+        return out;
+    }
+    // δ in units of g·s² (the input is in g); DRI = ω²·δ_max.
+    let rhs = |d: f64, v: f64, u: f64| (v, u - 2.0 * z * w * v - w * w * d);
+    let h_max = 2.0 * PI / w / 400.0;
+    let (mut d, mut v) = (0.0_f64, 0.0_f64);
+    let mut best = (0.0_f64, 0.0_f64);
+    let pts: Vec<(f64, f64)> = time_s
+        .iter()
+        .zip(accel_g)
+        .filter(|(t, a)| t.is_finite() && a.is_finite())
+        .map(|(t, a)| (*t, *a))
+        .collect();
+    let Some(&(t_last, a_last)) = pts.last() else {
+        return out;
+    };
+    let mut advance = |t0: f64, u0: f64, t1: f64, u1: f64, d: &mut f64, v: &mut f64| {
+        let span = t1 - t0;
+        if span.is_nan() || span <= 0.0 {
+            return;
+        }
+        let n = (span / h_max).ceil().max(1.0) as usize;
+        let h = span / n as f64;
+        let slope = (u1 - u0) / span;
+        for i in 0..n {
+            let ta = h * i as f64;
+            let u = |tau: f64| u0 + slope * tau;
+            let k1 = rhs(*d, *v, u(ta));
+            let k2 = rhs(*d + h / 2.0 * k1.0, *v + h / 2.0 * k1.1, u(ta + h / 2.0));
+            let k3 = rhs(*d + h / 2.0 * k2.0, *v + h / 2.0 * k2.1, u(ta + h / 2.0));
+            let k4 = rhs(*d + h * k3.0, *v + h * k3.1, u(ta + h));
+            let (d0, v0) = (*d, *v);
+            *d += h / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
+            *v += h / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
+            if *d > best.0 {
+                best = (*d, t0 + ta + h);
+            }
+            if v0 > 0.0 && *v <= 0.0 {
+                // A maximum inside the sub-step: refine it on the cubic Hermite of (δ, δ').
+                let (s, peak) = hermite_max(d0, v0, *d, *v, h);
+                if peak > best.0 {
+                    best = (peak, t0 + ta + s * h);
+                }
+            }
+        }
+    };
+    for p in pts.windows(2) {
+        advance(p[0].0, p[0].1, p[1].0, p[1].1, &mut d, &mut v);
+    }
+    if hold_s > 0.0 && hold_s.is_finite() {
+        advance(t_last, a_last, t_last + hold_s, a_last, &mut d, &mut v);
+    }
+    out.dri = w * w * best.0;
+    out.max_compression_m = best.0 * G0;
+    out.peak_time_s = best.1;
+    out
+}
+
+/// The largest value of the cubic Hermite through `(0, y0, y0')` and `(h, y1, y1')` on
+/// `[0, h]`, with `y0' > 0 ≥ y1'`: `(s, y)` at the fraction `s` of the step. The derivative
+/// `p'(s)/h = a·s² + b·s + c` with `a = 6(y0 − y1)/h + 3(y0' + y1')`,
+/// `b = −6(y0 − y1)/h − 4y0' − 2y1'`, `c = y0'` has one root in `[0, 1]`.
+fn hermite_max(y0: f64, v0: f64, y1: f64, v1: f64, h: f64) -> (f64, f64) {
+    let dy = (y0 - y1) / h;
+    let a = 6.0 * dy + 3.0 * (v0 + v1);
+    let b = -6.0 * dy - 4.0 * v0 - 2.0 * v1;
+    let c = v0;
+    let root = if a.abs() < 1e-300 {
+        if b != 0.0 { -c / b } else { 1.0 }
+    } else {
+        let disc = (b * b - 4.0 * a * c).max(0.0).sqrt();
+        let r1 = (-b - disc) / (2.0 * a);
+        let r2 = (-b + disc) / (2.0 * a);
+        if (0.0..=1.0).contains(&r1) { r1 } else { r2 }
+    };
+    let s = root.clamp(0.0, 1.0);
+    let (s2, s3) = (s * s, s * s * s);
+    let y = (2.0 * s3 - 3.0 * s2 + 1.0) * y0
+        + (s3 - 2.0 * s2 + s) * h * v0
+        + (-2.0 * s3 + 3.0 * s2) * y1
+        + (s3 - s2) * h * v1;
+    (s, y)
+}
+
+/// The spine's response to a run's trace, with the given input; the input is held for one
+/// damped period after the trace ends.
+pub fn dri_response_of_run(run: &Run, spine: SpineModel, input: DriInput) -> DriResponse {
+    let tr = &run.trace;
+    let offset = match input {
+        DriInput::BagForce => 1.0,
+        DriInput::NetAcceleration => 0.0,
+    };
+    let a: Vec<f64> = tr.accel_g.iter().map(|n| n + offset).collect();
+    dri_response(&tr.time_s, &a, spine, spine.damped_period_s())
+}
+
+/// The Dynamic Response Index of a run (–): the default spine model (ω = 52.9 rad/s,
+/// ζ = 0.224) driven by the bag force per unit mass. 0 for a run without a trace.
+pub fn dri(run: &Run) -> f64 {
+    dri_response_of_run(run, SpineModel::default(), DriInput::BagForce).dri
+}
+
+/// The DRI check against `criteria.max_dri`, when the design sets one.
+pub fn dri_check(d: &Design, dri: f64) -> Option<Check> {
+    d.criteria.max_dri.map(|limit| Check {
+        key: "max_dri".into(),
+        label: "Dynamic Response Index (spine, Stech & Payne 1969)".into(),
+        value: dri,
+        limit,
+        unit: "–".into(),
+        passed: dri.is_finite() && dri <= limit,
+    })
+}
+
+/// Adds the DRI check to a run's summary (replacing an earlier one) and updates `passes`.
+/// Does nothing when the design sets no `criteria.max_dri`. Returns the DRI.
+pub fn append_dri_check(d: &Design, run: &mut Run) -> f64 {
+    let value = dri(run);
+    if let Some(c) = dri_check(d, value) {
+        run.summary.checks.retain(|k| k.key != "max_dri");
+        run.summary.passes = run.summary.passes && c.passed;
+        run.summary.checks.push(c);
+    }
+    value
+}
+
+/// Crew-tolerance figures of one run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CrewReport {
+    /// Every row, for display.
+    pub sheet: Worksheet,
+    /// Dynamic Response Index (–).
+    pub dri: f64,
+    /// The DRI limit used: `criteria.max_dri`, else 18.
+    pub dri_limit: f64,
+    /// True when `dri ≤ dri_limit`.
+    pub dri_passed: bool,
+    /// Largest spinal compression (m).
+    pub max_spine_compression_m: f64,
+    /// When it occurs (s).
+    pub dri_peak_time_s: f64,
+    /// What drove the spine model.
+    pub dri_input: DriInput,
+    /// Peak net deceleration `n_max` (g).
+    pub peak_g: f64,
+    /// The g level of the time-above-limit criterion (g).
+    pub g_threshold: f64,
+    /// Time spent above `g_threshold` during the stroke (s).
+    pub time_above_limit_s: f64,
+    /// Longest allowed time above it (s): `criteria.max_time_above_threshold_s`, else 0.04.
+    pub max_time_above_limit_s: f64,
+    /// True when `time_above_limit_s ≤ max_time_above_limit_s`.
+    pub time_above_limit_passed: bool,
+}
+
+/// The crew-tolerance report of a run of design `d`.
+pub fn crew_tolerance(d: &Design, run: &Run) -> CrewReport {
+    let spine = SpineModel::default();
+    let input = DriInput::BagForce;
+    let resp = dri_response_of_run(run, spine, input);
+    let s = &run.summary;
+    let dri_limit = d.criteria.max_dri.unwrap_or(DRI_LIMIT);
+    let max_time = d
+        .criteria
+        .max_time_above_threshold_s
+        .unwrap_or(PAPER_MAX_TIME_ABOVE_S);
+    let net = dri_response_of_run(run, spine, DriInput::NetAcceleration);
+    let mut items = vec![
+        Item::new(
+            "peak_g",
+            "Load",
+            "peak deceleration n_max",
+            "max n(t)",
+            "simulation summary",
+            s.peak_g,
+            "g",
+        )
+        .limit(
+            d.criteria
+                .max_g
+                .map(|g| Limit::at_most(g, "criteria.max_g (section 1.10)")),
+        ),
+        Item::new(
+            "time_above_limit_s",
+            "Load",
+            format!("time above {} g", s.g_threshold),
+            "∫ [n(t) > n_lim] dt over the stroke",
+            "section 1.10 (Pesman & Eiband 1956: 15 g for at most 0.04 s)",
+            s.time_above_threshold_s,
+            "s",
+        )
+        .input("n_lim", "criteria.g_threshold", s.g_threshold, "g")
+        .limit(Some(Limit::at_most(
+            max_time,
+            if d.criteria.max_time_above_threshold_s.is_some() {
+                "criteria.max_time_above_threshold_s"
+            } else {
+                "the paper's 0.04 s (section 1.10)"
+            },
+        ))),
+        Item::new(
+            "dri",
+            "Spine",
+            "Dynamic Response Index",
+            "DRI = ω²·δ_max/g, δ'' + 2ζωδ' + ω²δ = a(t)",
+            "Stech & Payne 1969; limit MIL-S-9479 (18), STANAG 4569 (17.7)",
+            resp.dri,
+            "–",
+        )
+        .input("ω", "spine natural frequency", spine.omega_rad_s, "rad/s")
+        .input("ζ", "spine damping ratio", spine.zeta, "–")
+        .limit(Some(Limit::at_most(
+            dri_limit,
+            if d.criteria.max_dri.is_some() {
+                "criteria.max_dri"
+            } else {
+                "DRI ≤ 18 (MIL-S-9479)"
+            },
+        )))
+        .note(format!(
+            "input: {}; with the net acceleration n·g instead, DRI = {:.2}",
+            input.describe(),
+            net.dri
+        )),
+        Item::new(
+            "max_spine_compression_m",
+            "Spine",
+            "largest spinal compression",
+            "δ_max",
+            "Stech & Payne 1969",
+            resp.max_compression_m,
+            "m",
+        )
+        .input("t", "time of the peak", resp.peak_time_s, "s"),
+    ];
+    if run.trace.is_empty() {
+        items.retain(|i| i.key != "dri" && i.key != "max_spine_compression_m");
+    }
+    CrewReport {
+        sheet: Worksheet {
+            title: format!("Crew tolerance — {}", d.name),
+            items,
+            notes: vec![
+                "The DRI is integrated over the trace (linear between its points) and one damped \
+                 spine period after the stroke ends, with the input held."
+                    .into(),
+                "The airbag model has no parachute pull, so neither has the spine's input.".into(),
+            ],
+        },
+        dri: resp.dri,
+        dri_limit,
+        dri_passed: resp.dri.is_finite() && resp.dri <= dri_limit,
+        max_spine_compression_m: resp.max_compression_m,
+        dri_peak_time_s: resp.peak_time_s,
+        dri_input: input,
+        peak_g: s.peak_g,
+        g_threshold: s.g_threshold,
+        time_above_limit_s: s.time_above_threshold_s,
+        max_time_above_limit_s: max_time,
+        time_above_limit_passed: s.time_above_threshold_s <= max_time,
+    }
+}
+
+/// The crew-tolerance keys for `airbag simulate --json`: `dri`, `dri_limit`, `dri_passed`,
+/// `dri_input`, `max_spine_compression_m`, `time_above_limit_s`, `time_above_limit_max_s`,
+/// `time_above_limit_passed` and `g_threshold`. Insert them into the summary object.
+pub fn simulate_json_fields(d: &Design, run: &Run) -> serde_json::Map<String, serde_json::Value> {
+    let c = crew_tolerance(d, run);
+    let mut m = serde_json::Map::new();
+    let mut put = |k: &str, v: serde_json::Value| {
+        m.insert(k.into(), v);
+    };
+    put("dri", serde_json::json!(finite_or_null(c.dri)));
+    put("dri_limit", serde_json::json!(c.dri_limit));
+    put("dri_passed", serde_json::json!(c.dri_passed));
+    put("dri_input", serde_json::json!(c.dri_input.describe()));
+    put(
+        "max_spine_compression_m",
+        serde_json::json!(finite_or_null(c.max_spine_compression_m)),
+    );
+    put(
+        "time_above_limit_s",
+        serde_json::json!(c.time_above_limit_s),
+    );
+    put(
+        "time_above_limit_max_s",
+        serde_json::json!(c.max_time_above_limit_s),
+    );
+    put(
+        "time_above_limit_passed",
+        serde_json::json!(c.time_above_limit_passed),
+    );
+    put("g_threshold", serde_json::json!(c.g_threshold));
+    m
+}
+
+fn finite_or_null(v: f64) -> Option<f64> {
+    v.is_finite().then_some(v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::document::presets::preset;
+    use crate::simulate;
+
+    fn uniform(n: usize, dt: f64) -> Vec<f64> {
+        (0..n).map(|i| i as f64 * dt).collect()
+    }
+
+    #[test]
+    fn step_input_peaks_at_twice_the_static_deflection_without_damping() {
+        let spine = SpineModel {
+            omega_rad_s: SPINE_OMEGA_RAD_S,
+            zeta: 0.0,
+        };
+        let t = uniform(501, 1e-3);
+        let a = vec![10.0; t.len()];
+        let r = dri_response(&t, &a, spine, 0.0);
+        // δ_max = 2a/ω²: DRI = 2·a (in g).
+        assert!((r.dri - 20.0).abs() < 1e-6, "{}", r.dri);
+        // Undamped, every peak is as high: the one found is at an odd multiple of π/ω.
+        let k = r.peak_time_s * SPINE_OMEGA_RAD_S / PI;
+        assert!(
+            (k - k.round()).abs() < 1e-3 && k.round() % 2.0 == 1.0,
+            "{k}"
+        );
+        assert!((r.max_compression_m - 2.0 * 10.0 * G0 / SPINE_OMEGA_RAD_S.powi(2)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn step_input_overshoot_with_the_spine_damping() {
+        let spine = SpineModel::default();
+        let t = uniform(301, 1e-3);
+        let a = vec![10.0; t.len()];
+        let r = dri_response(&t, &a, spine, 0.0);
+        let expect = 10.0 * (1.0 + (-0.224 * PI / (1.0f64 - 0.224 * 0.224).sqrt()).exp());
+        assert!((r.dri - expect).abs() < 1e-6, "{} vs {expect}", r.dri);
+        assert!((spine.step_dri(10.0) - expect).abs() < 1e-12);
+        assert!((expect - 14.857).abs() < 1e-3);
+    }
+
+    #[test]
+    fn short_pulse_peaks_at_omega_times_delta_v() {
+        // An impulse ΔV (in g·s) gives δ' = ΔV at once; ζ = 0: δ_max = ΔV/ω, DRI = ω·ΔV.
+        let spine = SpineModel {
+            omega_rad_s: SPINE_OMEGA_RAD_S,
+            zeta: 0.0,
+        };
+        let (amp, dur) = (100.0, 1e-4);
+        let t = [0.0, 1e-6, dur - 1e-6, dur, 0.2];
+        let a = [0.0, amp, amp, 0.0, 0.0];
+        let r = dri_response(&t, &a, spine, 0.0);
+        let dv = amp * (dur - 1e-6);
+        assert!(
+            (r.dri / (SPINE_OMEGA_RAD_S * dv) - 1.0).abs() < 2e-3,
+            "{}",
+            r.dri
+        );
+    }
+
+    #[test]
+    fn irregular_sampling_of_the_same_ramp_gives_the_same_dri() {
+        let spine = SpineModel::default();
+        let f = |t: f64| (t * 200.0).min(12.0);
+        let t1 = uniform(2001, 1e-4);
+        let a1: Vec<f64> = t1.iter().map(|&t| f(t)).collect();
+        let mut t2 = vec![0.0, 0.013, 0.06, 0.0600001, 0.11, 0.2];
+        t2.push(0.06); // out of order: skipped, not a panic
+        let a2: Vec<f64> = t2.iter().map(|&t| f(t)).collect();
+        let r1 = dri_response(&t1, &a1, spine, 0.0);
+        let r2 = dri_response(&t2, &a2, spine, 0.0);
+        // The ramp's knee (t = 0.06) is a sample of both, so both are exact.
+        assert!((r1.dri - r2.dri).abs() < 1e-6, "{} vs {}", r1.dri, r2.dri);
+        assert_eq!(dri_response(&[], &[], spine, 0.0).dri, 0.0);
+        assert_eq!(dri_response(&[0.0], &[f64::NAN], spine, 1.0).dri, 0.0);
+    }
+
+    #[test]
+    fn tl_stream_dri_does_not_depend_on_the_trace_spacing() {
+        let mut d = preset("tl-stream.ron").unwrap().unwrap();
+        let coarse = simulate(&d).unwrap();
+        d.solver.output_interval_s = Some(1e-4);
+        let fine = simulate(&d).unwrap();
+        let (a, b) = (dri(&coarse), dri(&fine));
+        assert!(a > 5.0 && a < 30.0, "{a}");
+        assert!((a - b).abs() < 0.01 * b, "{a} vs {b}");
+        // The net-acceleration input is about one g lower.
+        let n = dri_response_of_run(&fine, SpineModel::default(), DriInput::NetAcceleration).dri;
+        assert!(n < b && b - n < 1.6, "{n} vs {b}");
+    }
+
+    #[test]
+    fn dri_check_is_appended_once_and_moves_passes() {
+        let mut d = preset("tl-stream.ron").unwrap().unwrap();
+        d.criteria.max_dri = Some(18.0);
+        let mut run = simulate(&d).unwrap();
+        let passes = run.summary.passes;
+        let v = append_dri_check(&d, &mut run);
+        append_dri_check(&d, &mut run);
+        let checks: Vec<_> = run
+            .summary
+            .checks
+            .iter()
+            .filter(|c| c.key == "max_dri")
+            .collect();
+        assert_eq!(checks.len(), 1);
+        assert_eq!(run.summary.passes, passes && v <= 18.0);
+        d.criteria.max_dri = Some(1.0);
+        let mut run = simulate(&d).unwrap();
+        append_dri_check(&d, &mut run);
+        assert!(!run.summary.passes);
+        let j = simulate_json_fields(&d, &run);
+        assert!(j["dri"].as_f64().unwrap() > 1.0);
+        assert!(j.contains_key("time_above_limit_s"));
+    }
+
+    #[test]
+    fn crew_report_flags_the_time_above_limit() {
+        let d = preset("tl-stream.ron").unwrap().unwrap();
+        let run = simulate(&d).unwrap();
+        let c = crew_tolerance(&d, &run);
+        assert_eq!(c.max_time_above_limit_s, 0.04);
+        assert_eq!(c.time_above_limit_s, run.summary.time_above_threshold_s);
+        assert_eq!(c.sheet.get("dri").unwrap().over_limit, !c.dri_passed);
+        let mut bad = d.clone();
+        bad.criteria.max_dri = Some(f64::NAN);
+        let p = bad.validate().unwrap_err();
+        assert!(p.at("criteria.max_dri").is_some(), "{p}");
+    }
+}

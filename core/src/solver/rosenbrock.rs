@@ -1,0 +1,378 @@
+//! A stiffly accurate, L-stable Rosenbrock method of order 3(2): RODAS3.
+//!
+//! Coefficients: Sandu, Verwer, Blom, Spee, Carmichael & Potra (1997), *Benchmarking stiff ODE
+//! solvers for atmospheric chemistry problems II: Rosenbrock solvers*, Atmos. Environ. 31,
+//! as implemented in KPP's `Rosenbrock` integrator (`Rodas3`: 4 stages, 3 new function
+//! evaluations, `γ = 1/2`). Form (Hairer & Wanner, *Solving ODEs II*, §IV.7, eq. 7.4'):
+//! `(I/(h·γ) − J)·K_i = f(t + α_i·h, y + Σ a_ij·K_j) + Σ (c_ij/h)·K_j`,
+//! `y_new = y + Σ m_i·K_i`, error estimate `Σ e_i·K_i`.
+//!
+//! The Jacobian `J` is taken by forward differences over the system's leading
+//! [`OdeSystem::stiff_dim`] states only; the remaining quadrature states enter the linear
+//! system as a block-triangular part (their columns of `J` are zero), so the LU factorisation
+//! stays the size of the physical core (2 + number of bags). Dense output is the cubic Hermite
+//! interpolant through both step ends and their derivatives, which is third-order like the
+//! method, and is stored in the same form as the Dormand–Prince dense output.
+
+use crate::solver::integrator::{DenseStep, IntegratorError, OdeSystem};
+
+/// `γ`, the diagonal coefficient.
+const GAMMA: f64 = 0.5;
+/// `a_ij` (row i, column j), lower triangle.
+const A: [[f64; 3]; 4] = [
+    [0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0],
+    [2.0, 0.0, 0.0],
+    [2.0, 0.0, 1.0],
+];
+/// `c_ij`, lower triangle.
+const C: [[f64; 3]; 4] = [
+    [0.0, 0.0, 0.0],
+    [4.0, 0.0, 0.0],
+    [1.0, -1.0, 0.0],
+    [1.0, -1.0, -8.0 / 3.0],
+];
+/// Whether stage i evaluates `f` anew (stage 2 reuses stage 1's).
+const NEW_F: [bool; 4] = [true, false, true, true];
+/// `α_i`: stage times as fractions of the step.
+const ALPHA: [f64; 4] = [0.0, 0.0, 1.0, 1.0];
+/// `m_i`: solution weights.
+const M: [f64; 4] = [2.0, 0.0, 1.0, 1.0];
+/// `e_i`: error weights.
+const E: [f64; 4] = [0.0, 0.0, 0.0, 1.0];
+/// Order of the error estimate plus one, for step control.
+const ELO: f64 = 3.0;
+
+/// RODAS3 state: current point, step size, scratch and statistics.
+#[derive(Clone, Debug)]
+pub struct Rodas3 {
+    /// Current time (s).
+    pub t: f64,
+    /// Current state.
+    pub y: Vec<f64>,
+    /// Relative tolerance (–).
+    pub rtol: f64,
+    /// Absolute tolerance per component.
+    pub atol: Vec<f64>,
+    /// Largest allowed step (s).
+    pub h_max: f64,
+    /// Smallest allowed step (s).
+    pub h_min: f64,
+    /// Accepted steps.
+    pub steps: usize,
+    /// Rejected steps.
+    pub rejected: usize,
+    /// Right-hand-side evaluations (Jacobian columns included).
+    pub evals: usize,
+    /// Dense output of the last accepted step (cubic Hermite).
+    pub dense: DenseStep,
+    h: f64,
+    f0: Vec<f64>,
+    f0_valid: bool,
+    k: [Vec<f64>; 4],
+    fcn: Vec<f64>,
+    ytmp: Vec<f64>,
+    y_new: Vec<f64>,
+    /// Jacobian columns of the core states, column-major `n × nc`.
+    jac: Vec<f64>,
+    /// Core size `nc`.
+    nc: usize,
+    /// `W = I/(h·γ) − J_cc`, LU-factorised in place (row-major `nc × nc`), and its pivots.
+    lu: Vec<f64>,
+    piv: Vec<usize>,
+}
+
+/// In-place LU factorisation with partial pivoting of the row-major `n × n` matrix `a`
+/// (Golub & Van Loan, *Matrix Computations*, Alg. 3.4.1). Returns false when singular.
+///
+/// Hand-written because the core block is tiny (2 + bags) and is factorised every step:
+/// nalgebra's `DMatrix::lu` would allocate each time.
+fn lu_factor(a: &mut [f64], piv: &mut [usize], n: usize) -> bool {
+    for k in 0..n {
+        let p = (k..n)
+            .max_by(|&i, &j| a[i * n + k].abs().total_cmp(&a[j * n + k].abs()))
+            .unwrap_or(k);
+        piv[k] = p;
+        if a[p * n + k] == 0.0 || !a[p * n + k].is_finite() {
+            return false;
+        }
+        if p != k {
+            for j in 0..n {
+                a.swap(k * n + j, p * n + j);
+            }
+        }
+        let d = a[k * n + k];
+        for i in k + 1..n {
+            let f = a[i * n + k] / d;
+            a[i * n + k] = f;
+            for j in k + 1..n {
+                a[i * n + j] -= f * a[k * n + j];
+            }
+        }
+    }
+    true
+}
+
+/// Solves `A·x = b` in place from [`lu_factor`]'s output.
+fn lu_solve(a: &[f64], piv: &[usize], n: usize, b: &mut [f64]) {
+    for k in 0..n {
+        b.swap(k, piv[k]);
+    }
+    for i in 1..n {
+        let mut s = b[i];
+        for j in 0..i {
+            s -= a[i * n + j] * b[j];
+        }
+        b[i] = s;
+    }
+    for i in (0..n).rev() {
+        let mut s = b[i];
+        for j in i + 1..n {
+            s -= a[i * n + j] * b[j];
+        }
+        b[i] = s / a[i * n + i];
+    }
+}
+
+impl Rodas3 {
+    /// A new integrator at `(t0, y0)` with first step `h0` (s).
+    pub fn new(
+        sys: &impl OdeSystem,
+        t0: f64,
+        y0: &[f64],
+        rtol: f64,
+        atol: Vec<f64>,
+        h0: f64,
+        h_max: f64,
+    ) -> Self {
+        let n = y0.len();
+        let nc = sys.stiff_dim().min(n);
+        let z = || vec![0.0; n];
+        Self {
+            t: t0,
+            y: y0.to_vec(),
+            rtol,
+            atol,
+            h_max,
+            h_min: 1e-14 * h0.max(1e-3),
+            steps: 0,
+            rejected: 0,
+            evals: 0,
+            dense: DenseStep::hermite(t0, 0.0, y0, y0, &z(), &z()),
+            h: h0.min(h_max),
+            f0: z(),
+            f0_valid: false,
+            k: [z(), z(), z(), z()],
+            fcn: z(),
+            ytmp: z(),
+            y_new: z(),
+            jac: vec![0.0; n * nc],
+            nc,
+            lu: vec![0.0; nc * nc],
+            piv: vec![0; nc],
+        }
+    }
+
+    /// The step size the next step will try (s).
+    pub fn next_step(&self) -> f64 {
+        self.h
+    }
+
+    /// Sets the state after an event cut the last step at `(t, y)`.
+    pub fn restart(&mut self, t: f64, y: &[f64]) {
+        self.t = t;
+        self.y.copy_from_slice(y);
+        self.f0_valid = false;
+    }
+
+    /// Forward-difference Jacobian columns of the core states at `(t, y)`, `f0 = f(t, y)`.
+    fn jacobian(&mut self, sys: &impl OdeSystem) {
+        let n = self.y.len();
+        let nc = self.nc;
+        for j in 0..nc {
+            let yj = self.y[j];
+            let scale = self.atol[j] / self.rtol.max(1e-300);
+            let delta = (f64::EPSILON.sqrt() * yj.abs().max(scale)).max(1e-300);
+            self.ytmp.copy_from_slice(&self.y);
+            self.ytmp[j] = yj + delta;
+            sys.rhs(self.t, &self.ytmp, &mut self.fcn);
+            let col = &mut self.jac[j * n..(j + 1) * n];
+            for i in 0..n {
+                col[i] = (self.fcn[i] - self.f0[i]) / delta;
+            }
+        }
+        self.evals += nc;
+    }
+
+    /// Takes one accepted step, ending no later than `t_end` (s).
+    pub fn step(&mut self, sys: &impl OdeSystem, t_end: f64) -> Result<(), IntegratorError> {
+        let n = self.y.len();
+        let nc = self.nc;
+        if !self.f0_valid {
+            sys.rhs(self.t, &self.y, &mut self.f0);
+            self.evals += 1;
+            self.f0_valid = true;
+        }
+        self.jacobian(sys);
+        loop {
+            let mut h = self.h.min(self.h_max);
+            let mut last = false;
+            if self.t + h >= t_end {
+                h = t_end - self.t;
+                last = true;
+            }
+            if h < self.h_min || !h.is_finite() {
+                return Err(IntegratorError::StepSizeTooSmall { t: self.t, h });
+            }
+            // W = I/(h·γ) − J_cc, factorised once per try.
+            let ghinv = 1.0 / (h * GAMMA);
+            for i in 0..nc {
+                for j in 0..nc {
+                    self.lu[i * nc + j] = -self.jac[j * n + i];
+                }
+                self.lu[i * nc + i] += ghinv;
+            }
+            let ok = lu_factor(&mut self.lu, &mut self.piv, nc);
+            for s in 0..4 {
+                if !ok {
+                    break;
+                }
+                if NEW_F[s] && s > 0 {
+                    self.ytmp.copy_from_slice(&self.y);
+                    for (j, kj) in self.k[..s].iter().enumerate() {
+                        let a = A[s][j];
+                        if a != 0.0 {
+                            for i in 0..n {
+                                self.ytmp[i] += a * kj[i];
+                            }
+                        }
+                    }
+                    sys.rhs(self.t + ALPHA[s] * h, &self.ytmp, &mut self.fcn);
+                    self.evals += 1;
+                } else if s == 0 {
+                    self.fcn.copy_from_slice(&self.f0);
+                }
+                // Right-hand side of stage s.
+                let (done, rest) = self.k.split_at_mut(s);
+                let ks = &mut rest[0];
+                ks.copy_from_slice(&self.fcn);
+                for (j, kj) in done.iter().enumerate() {
+                    let c = C[s][j] / h;
+                    if c != 0.0 {
+                        for i in 0..n {
+                            ks[i] += c * kj[i];
+                        }
+                    }
+                }
+                // Solve the block-triangular system: core block by LU, then quadratures.
+                lu_solve(&self.lu, &self.piv, nc, &mut ks[..nc]);
+                let hg = 1.0 / ghinv;
+                for i in nc..n {
+                    let mut acc = ks[i];
+                    for j in 0..nc {
+                        acc += self.jac[j * n + i] * ks[j];
+                    }
+                    ks[i] = acc * hg;
+                }
+            }
+            let mut err = f64::INFINITY;
+            if ok {
+                let [k1, k2, k3, k4] = &self.k;
+                let mut acc = 0.0;
+                for i in 0..n {
+                    let yn = self.y[i] + M[0] * k1[i] + M[1] * k2[i] + M[2] * k3[i] + M[3] * k4[i];
+                    self.y_new[i] = yn;
+                    let e = E[0] * k1[i] + E[1] * k2[i] + E[2] * k3[i] + E[3] * k4[i];
+                    let sk = self.atol[i] + self.rtol * self.y[i].abs().max(yn.abs());
+                    acc += (e / sk) * (e / sk);
+                }
+                err = (acc / n as f64).sqrt();
+            }
+            if !err.is_finite() {
+                self.rejected += 1;
+                self.h = h * 0.2;
+                if self.h < self.h_min {
+                    return Err(IntegratorError::NonFinite { t: self.t });
+                }
+                continue;
+            }
+            let fac = (0.9 * err.powf(-1.0 / ELO)).clamp(0.2, 6.0);
+            if err <= 1.0 {
+                // f at the new point: the Hermite end slope and the next step's first stage.
+                sys.rhs(self.t + h, &self.y_new, &mut self.fcn);
+                self.evals += 1;
+                self.dense =
+                    DenseStep::hermite(self.t, h, &self.y, &self.y_new, &self.f0, &self.fcn);
+                std::mem::swap(&mut self.y, &mut self.y_new);
+                std::mem::swap(&mut self.f0, &mut self.fcn);
+                self.t = if last { t_end } else { self.t + h };
+                self.steps += 1;
+                let h_next = h * fac;
+                self.h = if last { self.h.max(h_next) } else { h_next };
+                return Ok(());
+            }
+            self.rejected += 1;
+            self.h = h * fac.min(1.0);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Prothero–Robinson: `y' = λ·(y − sin t) + cos t`, exact `y = sin t`, very stiff.
+    struct Pr(f64);
+    impl OdeSystem for Pr {
+        fn dim(&self) -> usize {
+            1
+        }
+        fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
+            dy[0] = self.0 * (y[0] - t.sin()) + t.cos();
+        }
+    }
+
+    /// Linear oscillator with a quadrature: `x'' = −x`, `q' = x²`.
+    struct Osc;
+    impl OdeSystem for Osc {
+        fn dim(&self) -> usize {
+            3
+        }
+        fn stiff_dim(&self) -> usize {
+            2
+        }
+        fn rhs(&self, _t: f64, y: &[f64], dy: &mut [f64]) {
+            dy[0] = y[1];
+            dy[1] = -y[0];
+            dy[2] = y[0] * y[0];
+        }
+    }
+
+    #[test]
+    fn solves_a_very_stiff_problem_in_few_steps() {
+        let sys = Pr(-1e6);
+        let mut s = Rodas3::new(&sys, 0.0, &[0.0], 1e-6, vec![1e-6], 1e-3, 1.0);
+        while s.t < 2.0 {
+            s.step(&sys, 2.0).unwrap();
+        }
+        assert!((s.y[0] - 2f64.sin()).abs() < 1e-5, "{}", s.y[0]);
+        assert!(s.steps < 200, "{} steps", s.steps);
+    }
+
+    #[test]
+    fn third_order_on_a_smooth_problem_with_quadrature() {
+        // Fixed steps: error must fall ~8× per halving.
+        let err = |h: f64| {
+            let mut s = Rodas3::new(&Osc, 0.0, &[1.0, 0.0, 0.0], 1e6, vec![1.0; 3], h, h);
+            while s.t < 1.0 - 1e-12 {
+                s.step(&Osc, 1.0).unwrap();
+            }
+            // q(1) = ∫cos² = 1/2 + sin 2/4.
+            let q = 0.5 + 2f64.sin() / 4.0;
+            (s.y[0] - 1f64.cos()).abs().max((s.y[2] - q).abs())
+        };
+        let (e1, e2) = (err(0.02), err(0.01));
+        let order = (e1 / e2).log2();
+        assert!(order > 2.7 && order < 3.5, "order {order} ({e1:e}, {e2:e})");
+    }
+}
