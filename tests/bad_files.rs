@@ -1,8 +1,9 @@
 //! The broken designs in `tests/fixtures/bad/` each give their expected error.
 
 use airbag_core::document::io::{self, LoadError};
+use airbag_integration_tests::{Expectation, corpus, fixtures};
 use serde::Deserialize;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 #[derive(Debug, Deserialize)]
 enum Kind {
@@ -19,27 +20,19 @@ struct Expected {
     path: Option<String>,
 }
 
-fn fixtures() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures")
+impl Expectation for Expected {
+    fn file(&self) -> &str {
+        &self.file
+    }
 }
 
 #[test]
 fn every_bad_file_gives_its_expected_error() {
-    let text = std::fs::read_to_string(fixtures().join("bad-expected.ron")).unwrap();
-    let expected: Vec<Expected> = ron::from_str(&text).unwrap();
-    let dir = fixtures().join("bad");
-    let mut on_disk: Vec<String> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    on_disk.sort();
-    let mut listed: Vec<String> = expected.iter().map(|e| e.file.clone()).collect();
-    listed.sort();
-    assert_eq!(on_disk, listed, "every file in bad/ needs one expectation");
+    let (dir, expected) = corpus::<Expected>("bad-expected.ron", "bad");
     assert!(
-        on_disk.len() >= 30,
+        expected.len() >= 30,
         "the corpus shrank to {}",
-        on_disk.len()
+        expected.len()
     );
     let mut failures = Vec::new();
     for e in &expected {

@@ -3,8 +3,9 @@
 
 use airbag_core::document::io::{self, Format};
 use airbag_core::study::sweep::{Grid, SweepSpec};
+use airbag_integration_tests::{Expectation, corpus};
 use serde::Deserialize;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 #[derive(Debug, Deserialize)]
 enum Kind {
@@ -22,26 +23,15 @@ struct Expected {
     line: Option<usize>,
 }
 
-fn fixtures() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures")
+impl Expectation for Expected {
+    fn file(&self) -> &str {
+        &self.file
+    }
 }
 
 #[test]
 fn every_bad_sweep_gives_its_expected_error() {
-    let text = std::fs::read_to_string(fixtures().join("bad-sweeps-expected.ron")).unwrap();
-    let expected: Vec<Expected> = ron::from_str(&text).unwrap();
-    let dir = fixtures().join("bad-sweeps");
-    let mut on_disk: Vec<String> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    on_disk.sort();
-    let mut listed: Vec<String> = expected.iter().map(|e| e.file.clone()).collect();
-    listed.sort();
-    assert_eq!(
-        on_disk, listed,
-        "every file in bad-sweeps/ needs one expectation"
-    );
+    let (dir, expected) = corpus::<Expected>("bad-sweeps-expected.ron", "bad-sweeps");
     let failures: Vec<String> = expected
         .iter()
         .filter_map(|e| check(&dir, e).err().map(|m| format!("{}: {m}", e.file)))

@@ -14,7 +14,6 @@ use airbag_core::validation::metrics::{
     compare, format_table, synthetic_test,
 };
 use airbag_core::{Design, simulate};
-use std::fmt::Write as _;
 use std::path::PathBuf;
 
 fn fixture(name: &str) -> PathBuf {
@@ -45,31 +44,6 @@ fn spec(seed: u64, duration_s: f64) -> SyntheticSpec {
     }
 }
 
-/// The test as a logger would write it: milliseconds, kPa, g, mm, with `;` and a decimal
-/// comma, so every conversion is exercised.
-fn to_csv(t: &DropTest) -> String {
-    let mut s = String::from(
-        "# synthetic drop test\ntime [ms];pressure [kPa];acceleration [g];stroke [mm]\n",
-    );
-    let (p, a, x) = (
-        t.pressure_pa.as_ref().unwrap(),
-        t.accel_mps2.as_ref().unwrap(),
-        t.displacement_m.as_ref().unwrap(),
-    );
-    for k in 0..t.len() {
-        let row = format!(
-            "{:.4};{:.5};{:.5};{:.4}",
-            1e3 * t.time_s[k],
-            1e-3 * p[k],
-            a[k] / STANDARD_GRAVITY,
-            1e3 * x[k]
-        )
-        .replace('.', ",");
-        let _ = writeln!(s, "{row}");
-    }
-    s
-}
-
 fn print(c: &Comparison) {
     println!("{}", format_table(c));
 }
@@ -78,7 +52,7 @@ fn print(c: &Comparison) {
 fn synthetic_rig_drop_recovers_the_offset_and_near_zero_error() {
     let d = preset("drop-rig-fixed-vent.ron").unwrap().unwrap();
     let measured = synthetic(&d, &spec(11, 0.5));
-    let text = to_csv(&measured);
+    let text = DropTest::to_logger_csv(&measured);
     let test = parse_csv(&text, "synthetic.csv", &ImportOptions::default()).unwrap();
     assert_eq!(test.format.delimiter, ';');
     assert!(test.format.decimal_comma);

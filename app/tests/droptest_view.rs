@@ -12,7 +12,6 @@ use airbag_workbench::tools::droptest::{DropTestCommand, DropTestView};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
-use std::fmt::Write as _;
 use std::path::PathBuf;
 
 struct Host {
@@ -28,30 +27,6 @@ fn rig() -> (Design, Run) {
     d.solver.output_interval_s = Some(COMPARE_TRACE_INTERVAL_S);
     let run = simulate(&d).unwrap();
     (d, run)
-}
-
-/// The test as a logger writes it: ms, kPa, g, mm, `;` and a decimal comma.
-fn to_csv(t: &DropTest) -> String {
-    let mut s = String::from(
-        "# synthetic drop test\ntime [ms];pressure [kPa];acceleration [g];stroke [mm]\n",
-    );
-    let (p, a, x) = (
-        t.pressure_pa.as_ref().unwrap(),
-        t.accel_mps2.as_ref().unwrap(),
-        t.displacement_m.as_ref().unwrap(),
-    );
-    for k in 0..t.len() {
-        let row = format!(
-            "{:.4};{:.5};{:.5};{:.4}",
-            1e3 * t.time_s[k],
-            1e-3 * p[k],
-            a[k] / STANDARD_GRAVITY,
-            1e3 * x[k]
-        )
-        .replace('.', ",");
-        let _ = writeln!(s, "{row}");
-    }
-    s
 }
 
 fn harness(design: Design, run: Run) -> Harness<'static, Host> {
@@ -113,7 +88,7 @@ fn a_synthetic_drop_loaded_by_path_compares_with_a_small_peak_error() {
         accel_noise_mps2: 0.5 * STANDARD_GRAVITY,
         seed: 11,
     };
-    let text = to_csv(&synthetic_test(&sim, &spec));
+    let text = DropTest::to_logger_csv(&synthetic_test(&sim, &spec));
     let dir = std::env::temp_dir().join(format!("airbag-droptest-view-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("synthetic.csv");

@@ -23,29 +23,9 @@ fn config(default: u32) -> Config {
     }
 }
 
+/// `Err` names the first summary number that is NaN or infinite.
 fn finite(s: &Summary) -> Result<(), String> {
-    let mut v = vec![
-        ("peak_g", s.peak_g),
-        ("min_g", s.min_g),
-        ("peak_pressure_pa", s.peak_pressure_pa),
-        ("work_j", s.work_j),
-        ("work_ratio", s.work_ratio),
-        ("efficiency", s.efficiency),
-        ("time_above_threshold_s", s.time_above_threshold_s),
-        ("end_time_s", s.end_time_s),
-        ("end_height_m", s.end_height_m),
-        ("end_velocity_mps", s.end_velocity_mps),
-        (
-            "energy.payload_energy_lost_j",
-            s.energy.payload_energy_lost_j,
-        ),
-        ("energy.gas_work_j", s.energy.gas_work_j),
-    ];
-    for b in &s.bags {
-        v.push(("bags[].peak_pressure_pa", b.peak_pressure_pa));
-        v.push(("bags[].vented_mass_kg", b.vented_mass_kg));
-    }
-    match v.iter().find(|(_, x)| !x.is_finite()) {
+    match s.numbers().into_iter().find(|(_, x)| !x.is_finite()) {
         Some((k, x)) => Err(format!("summary.{k} = {x}")),
         None => Ok(()),
     }

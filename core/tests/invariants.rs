@@ -263,59 +263,6 @@ fn design() -> impl Strategy<Value = Design> {
         })
 }
 
-/// Every number in a summary, with its name.
-fn numbers(s: &Summary) -> Vec<(String, f64)> {
-    let mut out: Vec<(String, f64)> = [
-        ("peak_g", s.peak_g),
-        ("peak_g_time_s", s.peak_g_time_s),
-        ("min_g", s.min_g),
-        ("peak_pressure_pa", s.peak_pressure_pa),
-        ("peak_pressure_time_s", s.peak_pressure_time_s),
-        ("work_j", s.work_j),
-        ("ideal_work_j", s.ideal_work_j),
-        ("work_ratio", s.work_ratio),
-        ("efficiency", s.efficiency),
-        ("time_above_threshold_s", s.time_above_threshold_s),
-        ("end_time_s", s.end_time_s),
-        ("end_height_m", s.end_height_m),
-        ("end_velocity_mps", s.end_velocity_mps),
-        ("stroke_m", s.stroke_m),
-        ("energy.work_j", s.energy.work_j),
-        (
-            "energy.payload_energy_lost_j",
-            s.energy.payload_energy_lost_j,
-        ),
-        ("energy.gas_work_j", s.energy.gas_work_j),
-    ]
-    .into_iter()
-    .map(|(k, v)| (k.to_owned(), v))
-    .collect();
-    if let Some(r) = s.rebound_speed_mps {
-        out.push(("rebound_speed_mps".into(), r));
-    }
-    for (i, b) in s.bags.iter().enumerate() {
-        out.push((format!("bags[{i}].peak_pressure_pa"), b.peak_pressure_pa));
-        out.push((
-            format!("bags[{i}].initial_gas_mass_kg"),
-            b.initial_gas_mass_kg,
-        ));
-        out.push((format!("bags[{i}].vented_mass_kg"), b.vented_mass_kg));
-        for (j, v) in b.vents.iter().enumerate() {
-            out.push((
-                format!("bags[{i}].vents[{j}].vented_mass_kg"),
-                v.vented_mass_kg,
-            ));
-            if let Some(t) = v.burst_time_s {
-                out.push((format!("bags[{i}].vents[{j}].burst_time_s"), t));
-            }
-        }
-    }
-    for c in &s.checks {
-        out.push((format!("checks[{}].value", c.key), c.value));
-    }
-    out
-}
-
 /// How one run came out.
 enum Ran {
     Finished(Box<Run>),
@@ -334,7 +281,7 @@ fn run(d: &Design) -> Result<Ran, String> {
 /// Every invariant of one finished run; `Err` names the first that fails.
 fn check_run(d: &Design, r: &Run) -> Result<(), String> {
     let s = &r.summary;
-    for (name, v) in numbers(s) {
+    for (name, v) in s.numbers() {
         if !v.is_finite() {
             return Err(format!("summary.{name} = {v}"));
         }

@@ -310,6 +310,64 @@ pub struct Summary {
     pub stats: SolverStats,
 }
 
+impl Summary {
+    /// Every number of the summary with its field path (`peak_g`, `bags[0].vented_mass_kg`,
+    /// `checks[max_g].value`, ...), in declaration order; optional values only when present.
+    /// For properties over all of them ("every number is finite") and for comparing runs.
+    pub fn numbers(&self) -> Vec<(String, f64)> {
+        let mut out: Vec<(String, f64)> = [
+            ("peak_g", self.peak_g),
+            ("peak_g_time_s", self.peak_g_time_s),
+            ("min_g", self.min_g),
+            ("peak_pressure_pa", self.peak_pressure_pa),
+            ("peak_pressure_time_s", self.peak_pressure_time_s),
+            ("work_j", self.work_j),
+            ("ideal_work_j", self.ideal_work_j),
+            ("work_ratio", self.work_ratio),
+            ("efficiency", self.efficiency),
+            ("g_threshold", self.g_threshold),
+            ("time_above_threshold_s", self.time_above_threshold_s),
+            ("end_time_s", self.end_time_s),
+            ("end_height_m", self.end_height_m),
+            ("end_velocity_mps", self.end_velocity_mps),
+            ("stroke_m", self.stroke_m),
+            ("energy.work_j", self.energy.work_j),
+            (
+                "energy.payload_energy_lost_j",
+                self.energy.payload_energy_lost_j,
+            ),
+            ("energy.gas_work_j", self.energy.gas_work_j),
+        ]
+        .into_iter()
+        .map(|(k, v)| (k.to_owned(), v))
+        .collect();
+        if let Some(r) = self.rebound_speed_mps {
+            out.push(("rebound_speed_mps".into(), r));
+        }
+        for (i, b) in self.bags.iter().enumerate() {
+            let bag = format!("bags[{i}]");
+            out.push((format!("{bag}.peak_pressure_pa"), b.peak_pressure_pa));
+            out.push((
+                format!("{bag}.peak_pressure_time_s"),
+                b.peak_pressure_time_s,
+            ));
+            out.push((format!("{bag}.initial_gas_mass_kg"), b.initial_gas_mass_kg));
+            out.push((format!("{bag}.vented_mass_kg"), b.vented_mass_kg));
+            for (j, v) in b.vents.iter().enumerate() {
+                if let Some(t) = v.burst_time_s {
+                    out.push((format!("{bag}.vents[{j}].burst_time_s"), t));
+                }
+                out.push((format!("{bag}.vents[{j}].vented_mass_kg"), v.vented_mass_kg));
+            }
+        }
+        for c in &self.checks {
+            out.push((format!("checks[{}].value", c.key), c.value));
+            out.push((format!("checks[{}].limit", c.key), c.limit));
+        }
+        out
+    }
+}
+
 /// A complete run.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Run {

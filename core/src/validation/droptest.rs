@@ -484,6 +484,38 @@ impl DropTest {
     pub fn is_empty(&self) -> bool {
         self.time_s.is_empty()
     }
+
+    /// The test as a data logger typically writes it: a `#` comment line, then time in ms,
+    /// gauge pressure in kPa, acceleration in g (standard gravity) and stroke in mm (the
+    /// channels present), `;` between columns and a decimal comma. What [`parse_csv`] reads
+    /// back with every conversion exercised; for examples and round-trip tests.
+    pub fn to_logger_csv(&self) -> String {
+        use crate::physics::atmosphere::STANDARD_GRAVITY;
+        use std::fmt::Write as _;
+        type FromSi = fn(f64) -> f64;
+        // (header, samples, conversion from SI, decimals)
+        let mut cols: Vec<(&str, &[f64], FromSi, usize)> =
+            vec![("time [ms]", &self.time_s, |t| 1e3 * t, 4)];
+        if let Some(p) = &self.pressure_pa {
+            cols.push(("pressure [kPa]", p, |p| 1e-3 * p, 5));
+        }
+        if let Some(a) = &self.accel_mps2 {
+            cols.push(("acceleration [g]", a, |a| a / STANDARD_GRAVITY, 5));
+        }
+        if let Some(x) = &self.displacement_m {
+            cols.push(("stroke [mm]", x, |x| 1e3 * x, 4));
+        }
+        let header: Vec<&str> = cols.iter().map(|c| c.0).collect();
+        let mut s = format!("# synthetic drop test\n{}\n", header.join(";"));
+        for k in 0..self.len() {
+            let row: Vec<String> = cols
+                .iter()
+                .map(|(_, v, f, d)| format!("{:.*}", *d, f(v[k])).replace('.', ","))
+                .collect();
+            let _ = writeln!(s, "{}", row.join(";"));
+        }
+        s
+    }
 }
 
 /// Why a drop test could not be imported or aligned. Row errors carry the file line (1-based,
