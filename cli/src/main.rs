@@ -11,6 +11,7 @@ use std::process::ExitCode;
 
 mod budget_cmd;
 mod compare_cmd;
+mod design_report;
 mod envelope_cmd;
 mod failure;
 mod input;
