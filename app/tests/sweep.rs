@@ -65,6 +65,15 @@ fn open_sweep_window(h: &mut Harness<'_, WorkbenchApp>) {
     assert!(h.query_by_label("▶ Run sweep").is_some());
 }
 
+/// The default app with the sweep window open and `label` clicked in it.
+fn sweep_window_after_clicking(label: &str) -> Harness<'static, WorkbenchApp> {
+    let mut h = harness(WorkbenchApp::default());
+    open_sweep_window(&mut h);
+    h.get_by_label(label).click();
+    h.run();
+    h
+}
+
 /// Steps frames until the sweep ends.
 fn wait_done(h: &mut Harness<'_, WorkbenchApp>, limit: Duration) {
     let start = Instant::now();
@@ -153,10 +162,7 @@ fn clicking_a_row_loads_its_design_into_the_editor_as_an_undoable_edit() {
 
 #[test]
 fn cancel_stops_a_large_sweep_early() {
-    let mut h = harness(WorkbenchApp::default());
-    open_sweep_window(&mut h);
-    h.get_by_label("TL Stream Table 1 (2592)").click();
-    h.run();
+    let mut h = sweep_window_after_clicking("TL Stream Table 1 (2592)");
     assert_eq!(h.state_mut().sweep_view().spec().parameters.len(), 6);
     // 2592 designs take a second or two: make it 20 times larger (51 840 designs).
     let mut spec = h.state_mut().sweep_view().spec().clone();
@@ -262,4 +268,65 @@ fn a_spec_is_built_from_the_current_design_through_the_window() {
         .map(|r| r.values[0])
         .collect();
     assert_eq!(masses, vec![300.0, 600.0, 900.0]);
+}
+
+#[test]
+fn the_criteria_override_is_edited_from_the_parameter_table() {
+    let mut h = harness(WorkbenchApp::default());
+    open_sweep_window(&mut h);
+    assert_eq!(h.state_mut().sweep_view().spec().criteria, None);
+    assert!(
+        h.query_by_role_and_label(Role::Slider, "Sweep criteria: Peak g limit")
+            .is_none()
+    );
+    h.get_by_label("Override the design's criteria").click();
+    h.run();
+    let design_criteria = h.state().design().criteria.clone();
+    assert_eq!(
+        h.state_mut().sweep_view().spec().criteria.as_ref(),
+        Some(&design_criteria),
+        "the override starts from the design's criteria"
+    );
+    h.get_by_role_and_label(Role::Slider, "Sweep criteria: Peak g limit")
+        .set_value_accesskit(12.0);
+    h.run();
+    h.get_by_label("Sweep criteria: DRI limit enabled").click();
+    h.run();
+    let spec = h.state_mut().sweep_view().spec().clone();
+    let c = spec.criteria.unwrap();
+    assert_eq!(c.max_g, Some(12.0));
+    assert_eq!(c.max_dri, Some(airbag_core::sizing::crew::DRI_LIMIT));
+    // The design's own criteria are untouched.
+    assert_eq!(h.state().design().criteria, design_criteria);
+    h.get_by_label("Override the design's criteria").click();
+    h.run();
+    assert_eq!(h.state_mut().sweep_view().spec().criteria, None);
+}
+
+#[test]
+fn the_parameter_picker_shows_labels_units_and_paths() {
+    let h = sweep_window_after_clicking("Parameter to add");
+    // Each entry of the open list: the table's label, the path, the value with its unit.
+    let items: Vec<String> = h
+        .query_all_by(|n| n.label().is_some_and(|l| l.contains(" — ")))
+        .filter_map(|n| n.accesskit_node().label())
+        .collect();
+    assert!(
+        items
+            .iter()
+            .any(|l| l == "Mass — payload.mass_kg = 600.0 kg"),
+        "{items:?}"
+    );
+    assert!(
+        items.iter().any(|l| l
+            .starts_with("Shut at p_A-min — bags[*].vents[lid].min_pressure_pa = ")
+            && l.ends_with(" Pa")),
+        "{items:?}"
+    );
+    assert!(
+        items
+            .iter()
+            .any(|l| l.starts_with("Radius R = h0 — bags[main].shape.radius_m = 1.100 m")),
+        "{items:?}"
+    );
 }

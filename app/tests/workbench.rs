@@ -222,3 +222,28 @@ fn saving_is_atomic_and_clears_the_unsaved_mark() {
         610.0
     );
 }
+
+#[test]
+fn the_dri_criterion_is_switched_on_and_set_in_the_criteria_section() {
+    let mut h = harness(WorkbenchApp::default());
+    assert_eq!(h.state().design().criteria.max_dri, None);
+    assert!(
+        h.query_by_role_and_label(Role::Slider, "DRI limit")
+            .is_none()
+    );
+    h.get_by_label("DRI limit enabled").click();
+    h.run();
+    // Switched on at MIL-S-9479's limit.
+    assert_eq!(
+        h.state().design().criteria.max_dri,
+        Some(airbag_core::sizing::crew::DRI_LIMIT)
+    );
+    h.get_by_role_and_label(Role::Slider, "DRI limit")
+        .set_value_accesskit(12.5);
+    h.run();
+    assert_eq!(h.state().design().criteria.max_dri, Some(12.5));
+    assert_eq!(slider_value(&h, "DRI limit"), 12.5);
+    h.get_by_label("DRI limit enabled").click();
+    h.run();
+    assert_eq!(h.state().design().criteria.max_dri, None);
+}

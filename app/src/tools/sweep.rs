@@ -4,10 +4,11 @@
 
 use crate::state::Command;
 use crate::state::sweep_worker::{MAX_ROWS, SweepJob};
-use crate::widgets::param::ERROR_COLOR;
+use crate::widgets::param::{ERROR_COLOR, entry_row};
 use airbag_core::Design;
+use airbag_core::document::catalog::{self, Entry, Scope};
 use airbag_core::document::io::{self, Format};
-use airbag_core::document::param::{BAG_FIELDS, GLOBAL_FIELDS, ParamPath, Split, VENT_FIELDS, get};
+use airbag_core::document::param::{ParamPath, Split, get};
 use airbag_core::study::sweep::{
     Grid, Metrics, Objective, Outcome, SweepParameter, SweepReport, SweepRow, SweepSpec, Values,
 };
@@ -162,9 +163,39 @@ fn selector(name: &str, index: usize) -> String {
     }
 }
 
-/// Every parameter path that selects a field of `design`, with its current value.
-pub fn candidates(design: &Design) -> Vec<(String, f64)> {
-    let mut paths: Vec<String> = GLOBAL_FIELDS.iter().map(|f| (*f).to_owned()).collect();
+/// A parameter the sweep can vary in the current design.
+#[derive(Clone, Debug)]
+pub struct Candidate {
+    /// Its path, e.g. `bags[main].vents[burst].area_m2`.
+    pub path: String,
+    /// The parameter-table entry of the first field it selects (label, unit, …).
+    pub entry: &'static Entry,
+    /// The first selected field's current value.
+    pub value: f64,
+}
+
+impl Candidate {
+    /// How the picker shows it: label, path, value and unit.
+    pub fn text(&self) -> String {
+        let info = self.entry.info();
+        let unit = &info.unit;
+        let sep = if unit.is_empty() { "" } else { " " };
+        format!(
+            "{} — {} = {}{sep}{unit}",
+            info.label,
+            self.path,
+            fmt(self.value)
+        )
+    }
+}
+
+/// Every parameter path that selects a field of `design`, from the parameter table, with its
+/// entry and current value.
+pub fn candidates(design: &Design) -> Vec<Candidate> {
+    let mut paths: Vec<String> = catalog::fields(Scope::Global)
+        .into_iter()
+        .map(str::to_owned)
+        .collect();
     let many_bags = design.bags.len() > 1;
     let mut bag_sels: Vec<String> = Vec::new();
     if many_bags {
@@ -177,8 +208,10 @@ pub fn candidates(design: &Design) -> Vec<(String, f64)> {
             .enumerate()
             .map(|(i, b)| selector(&b.name, i)),
     );
+    let bag_fields = catalog::fields(Scope::Bag);
+    let vent_fields = catalog::fields(Scope::Vent);
     for b in &bag_sels {
-        for f in BAG_FIELDS {
+        for f in &bag_fields {
             paths.push(format!("bags[{b}].{f}"));
         }
     }
@@ -194,7 +227,7 @@ pub fn candidates(design: &Design) -> Vec<(String, f64)> {
     }
     if many_bags {
         for v in &vent_names {
-            for f in VENT_FIELDS {
+            for f in &vent_fields {
                 paths.push(format!("bags[*].vents[{v}].{f}"));
             }
         }
@@ -203,26 +236,27 @@ pub fn candidates(design: &Design) -> Vec<(String, f64)> {
         let b = selector(&bag.name, i);
         for (j, v) in bag.vents.iter().enumerate() {
             let vs = selector(v.name(), j);
-            for f in VENT_FIELDS {
+            for f in &vent_fields {
                 paths.push(format!("bags[{b}].vents[{vs}].{f}"));
             }
         }
     }
-    let mut out = Vec::new();
-    for p in paths {
-        let Ok(parsed) = ParamPath::parse(&p) else {
+    let mut out: Vec<Candidate> = Vec::new();
+    for path in paths {
+        let Ok(parsed) = ParamPath::parse(&path) else {
             continue;
         };
         let n = parsed.values(design).len();
         // A wildcard that selects one field is the same as its plain path.
-        if n == 0 || (p.contains("[*]") && n < 2) {
+        if n == 0 || (path.contains("[*]") && n < 2) {
             continue;
         }
-        if out.iter().any(|(q, _): &(String, f64)| *q == p) {
+        if out.iter().any(|c| c.path == path) {
             continue;
         }
-        if let Some(v) = get(design, &parsed, Split::Each) {
-            out.push((p, v));
+        let entry = parsed.entries(design).first().copied();
+        if let (Some(entry), Some(value)) = (entry, get(design, &parsed, Split::Each)) {
+            out.push(Candidate { path, entry, value });
         }
     }
     out
@@ -759,29 +793,29 @@ impl SweepView {
         ui.horizontal(|ui| {
             ui.label("Add parameter:");
             self.pick = self.pick.min(cands.len().saturating_sub(1));
-            let shown = cands
-                .get(self.pick)
-                .map_or(String::new(), |(p, v)| format!("{p} = {}", fmt(*v)));
+            let shown = cands.get(self.pick).map_or(String::new(), Candidate::text);
             egui::ComboBox::from_id_salt("sweep_pick")
                 .width(420.0)
                 .selected_text(shown)
                 .show_ui(ui, |ui| {
-                    for (i, (p, v)) in cands.iter().enumerate() {
-                        ui.selectable_value(&mut self.pick, i, format!("{p} = {}", fmt(*v)));
+                    for (i, c) in cands.iter().enumerate() {
+                        ui.selectable_value(&mut self.pick, i, c.text())
+                            .on_hover_text(&c.entry.info().tooltip);
                     }
                 })
                 .response
                 .accessible_name("Parameter to add");
             if ui.button("➕ Add").clicked()
-                && let Some((p, v)) = cands.get(self.pick)
+                && let Some(Candidate { path, value, .. }) = cands.get(self.pick)
             {
-                let (lower, upper) = if *v == 0.0 {
+                let v = *value;
+                let (lower, upper) = if v == 0.0 {
                     (0.0, 1.0)
                 } else {
                     (v * 0.5, v * 1.5)
                 };
                 self.spec.parameters.push(SweepParameter {
-                    path: p.clone(),
+                    path: path.clone(),
                     values: Values::Range {
                         lower,
                         upper,
@@ -912,6 +946,7 @@ impl SweepView {
             ui.add(egui::DragValue::new(&mut self.spec.keep_best).range(1..=100_000))
                 .accessible_name("Keep best");
         });
+        criteria_override_ui(ui, &mut self.spec, base);
     }
 
     fn grid_points(&self) -> Option<usize> {
@@ -1240,6 +1275,33 @@ fn list_text(v: &[f64]) -> String {
         .join(", ")
 }
 
+/// The spec's criteria override: off, the base design's criteria judge the grid; on, these
+/// rows of the parameter table (starting from the design's values).
+fn criteria_override_ui(ui: &mut Ui, spec: &mut SweepSpec, base: &Design) {
+    let mut own = spec.criteria.is_some();
+    ui.checkbox(&mut own, "Override the design's criteria")
+        .on_hover_text("Judge every grid point by these criteria instead of the base design's (the spec's `criteria`).");
+    match (own, spec.criteria.is_some()) {
+        (true, false) => spec.criteria = Some(base.criteria.clone()),
+        (false, true) => spec.criteria = None,
+        _ => {}
+    }
+    let Some(criteria) = &mut spec.criteria else {
+        return;
+    };
+    egui::Grid::new("sweep_criteria")
+        .num_columns(3)
+        .spacing([8.0, 4.0])
+        .show(ui, |ui| {
+            for e in catalog::of_scope(Scope::Global, "criteria.") {
+                if let Some(slot) = e.criteria_slot(criteria) {
+                    let name = format!("Sweep criteria: {}", e.info().name);
+                    entry_row(ui, e, e.field, name, slot, None);
+                }
+            }
+        });
+}
+
 /// A number in the table: four significant digits.
 fn fmt(v: f64) -> String {
     if v == 0.0 {
@@ -1273,14 +1335,39 @@ mod tests {
     fn candidates_cover_globals_bags_and_vents_of_the_design() {
         let d = airbag_core::document::presets::default_design();
         let c = candidates(&d);
-        assert!(c.iter().any(|(p, v)| p == "payload.mass_kg" && *v == 600.0));
-        assert!(
-            c.iter()
-                .any(|(p, _)| p.starts_with("bags[") && p.contains("vents["))
+        let mass = c.iter().find(|c| c.path == "payload.mass_kg").unwrap();
+        assert_eq!(mass.value, 600.0);
+        assert_eq!(mass.text(), "Mass — payload.mass_kg = 600.0 kg");
+        // Globals the old lists missed are there, from the table.
+        assert!(c.iter().any(|c| c.path == "solver.max_steps"));
+        assert!(c.iter().any(|c| c.path == "environment.ambient.altitude_m"));
+        // Every bag and vent of the design, with the label of its variant.
+        for (i, bag) in d.bags.iter().enumerate() {
+            let radius = format!("bags[{}].shape.radius_m", bag.name);
+            let r = c.iter().find(|c| c.path == radius);
+            assert_eq!(
+                r.map(|c| c.entry.info().label.as_str()),
+                Some("Radius R = h0"),
+                "bag {i}"
+            );
+            for v in &bag.vents {
+                let prefix = format!("bags[{}].vents[{}].", bag.name, v.name());
+                assert!(c.iter().any(|c| c.path.starts_with(&prefix)), "{prefix}");
+            }
+        }
+        let lid = c
+            .iter()
+            .find(|c| c.path == "bags[*].vents[lid].min_pressure_pa")
+            .unwrap();
+        let info = lid.entry.info();
+        assert_eq!(
+            (info.label.as_str(), info.unit.as_str()),
+            ("Shut at p_A-min", "Pa")
         );
-        for (p, _) in &c {
-            let parsed = ParamPath::parse(p).unwrap();
-            assert!(!parsed.values(&d).is_empty(), "{p}");
+        for c in &c {
+            let parsed = ParamPath::parse(&c.path).unwrap();
+            assert!(!parsed.values(&d).is_empty(), "{}", c.path);
+            assert!(c.text().contains(&c.path), "{}", c.text());
         }
         assert_eq!(
             short_path("bags[*].vents[lid].open_pressure_pa"),

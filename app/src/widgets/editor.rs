@@ -1,7 +1,8 @@
 //! The design editor (left panel): every design parameter with a slider, an exact field, its
 //! unit, a tooltip saying what it does, and its validation message in place.
 
-use crate::widgets::param::{ERROR_COLOR, Param, message_row};
+use crate::widgets::param::{ERROR_COLOR, entry_row, message_row};
+use airbag_core::document::catalog::{self, Entry, Scope, Slot};
 use airbag_core::physics::atmosphere::Ambient;
 use airbag_core::{Bag, Design, DischargeModel, Impact, Problems, Shape, Vent};
 use egui::{CollapsingHeader, Grid, RichText, Ui};
@@ -31,60 +32,38 @@ impl Default for Editor {
     }
 }
 
+/// Tooltips of the editor's non-numeric fields (the numeric ones are in the parameter table,
+/// [`catalog`]).
 mod tip {
     pub const NAME: &str =
         "A short name for the design, shown in plots' baselines and saved in the file.";
-    pub const MASS: &str = "Decelerated mass m: the aircraft (or the drop rig's plate and weights).\n\nMore mass at the same speed means more energy to absorb (½·m·v²): the bags compress further and the pressure, and so the deceleration, rise. The same vents then look too small.";
-    pub const SPEED: &str = "Downward speed v1 when the bags first touch the ground.\n\nThe energy grows with v²: going from 12 to 15 m/s is 56 % more energy. Expect a higher peak g and a deeper stroke.";
-    pub const DROP: &str = "Free-fall height H before touch-down: v1 = √(2·g·H). The drop rig of the paper falls 0.45–2.95 m (3–7.6 m/s).";
-    pub const RADIUS: &str = "Semicylinder radius R, equal to its inflated height h0 (NOTES.md note 3). A taller bag gives a longer stroke to stop in, so lower g.";
-    pub const LENGTH: &str = "Axial length L of the bag. Volume and effective area scale with L: a longer bag pushes harder at the same pressure, raising early deceleration.";
-    pub const DIAMETER_H: &str = "Diameter D of the horizontal cylinder, equal to its inflated height h0. It sets both the stroke and the volume.";
-    pub const DIAMETER_V: &str = "Diameter D of the vertical cylinder: the footprint is π·D²/4. A bigger footprint gives more force per pascal.";
-    pub const HEIGHT: &str =
-        "Inflated height h0: the stroke the payload has to stop in. More stroke, lower g.";
-    pub const BOX_L: &str =
-        "Footprint length of the box. Footprint × gauge pressure is the force on the payload.";
-    pub const BOX_W: &str =
-        "Footprint width of the box. Footprint × gauge pressure is the force on the payload.";
-    pub const PILLOW_D: &str = "Outer diameter of the pillow; must exceed 1.684 × height so it still pushes at full height.";
-    pub const FABRIC: &str =
-        "Fabric area of the tabulated bag (only reported; it does not change the run).";
-    pub const GAMMA: &str = "Ratio of specific heats γ of the bag gas (1.4 for air). Higher γ makes the gas stiffer: pressure rises faster as the bag is squashed.";
-    pub const R_GAS: &str = "Specific gas constant R (287 J/(kg·K) for air, 2077 for helium). It sets the gas density and the vent's mass flow.";
-    pub const P0: &str = "Gauge pressure in the bag at touch-down. The paper's rig equalises to ambient (0). Pre-pressurising makes the bag stiffer from the start.";
-    pub const T0: &str = "Gas temperature at touch-down; off means the ambient temperature.";
-    pub const A_FIX: &str = "Fixed vent area A_fix: once burst it stays open. More area vents the gas faster: lower peak pressure and g, but less energy absorbed per metre and a risk of bottoming out.";
-    pub const P_FIX: &str = "Burst pressure p_fix-open (gauge) of the fixed vent: the stitches break here (0 = open from the start). A later burst lets pressure, and so g, build first.";
-    pub const A_MAX: &str = "A_Amax: the lid's area when fully open. The lid caps the pressure: more area, a lower pressure plateau.";
-    pub const P_OPEN: &str = "p_A-open (gauge): the membrane holding the lid shut bursts here. Until then the lid vent is closed.";
-    pub const P_MIN: &str = "p_A-min (gauge): at or below it the spring shuts the lid. If pressure falls below it while the bag still strokes, the lid shuts and reopens: the paper's oscillation.";
-    pub const P_MAX: &str = "p_A-max (gauge): at or above it the lid is fully open; between p_A-min and p_A-max the open area is linear in pressure.";
     pub const CD: &str = "Discharge coefficient model of this vent: how much of the ideal orifice flow gets through. Higher c_D vents more: lower peak pressure.";
-    pub const CD_CONST: &str = "A constant discharge coefficient c_D (0.6 for a sharp incompressible orifice, up to ≈ 0.85 choked). The TL Stream preset uses 0.8, fitted to the paper's Table 2.";
-    pub const ALTITUDE: &str = "Altitude of the landing site in the ISA troposphere. Higher up, the air is thinner: less gas in the bags and less back-pressure at the vents.";
-    pub const P_ATM: &str = "Ambient absolute pressure p_atm. The bag starts at it; the gauge pressure that pushes the payload is p − p_atm.";
-    pub const T_ATM: &str = "Ambient temperature: sets the gas density at touch-down.";
-    pub const GRAVITY: &str = "Gravitational acceleration g. It adds m·g to what the bags must hold, and scales the g readings.";
-    pub const RTOL: &str = "Relative error tolerance of the Dormand–Prince 5(4) integrator. Smaller is more exact and takes more steps (see the status bar).";
-    pub const MAX_STEPS: &str = "Cap on accepted integrator steps; reaching it is an error. Large values may make a run slow (it then runs on a worker thread).";
-    pub const MAX_TIME: &str =
-        "Simulated-time limit: the run ends there with end reason 'time limit'.";
-    pub const BOTTOM: &str = "Bottom-out height: the stroke ends if the payload gets this low (the bags are flat). The workbench never simulates below 0.1 % of h0.";
     pub const PAST_STOP: &str = "Run on past the first stop to measure the rebound (largest upward speed). Needed for the rebound criterion.";
-    pub const OUTPUT: &str =
-        "Trace spacing of saved runs and the CLI. The workbench always plots at 0.5 ms or finer.";
-    pub const MAX_G: &str =
-        "Largest allowed peak deceleration n_max (15 g in the paper, section 1.10).";
-    pub const MAX_V_END: &str = "Largest allowed speed |v_end| at the end of the stroke (2 m/s: no secondary impact, NOTES.md note 7).";
-    pub const MAX_S_END: &str =
-        "Largest allowed height s_end at the end of the stroke (0.1 m in the paper).";
-    pub const MAX_REBOUND: &str =
-        "Largest allowed upward speed after the stop; needs 'run past stop'.";
-    pub const MIN_G: &str = "Lowest allowed acceleration n_min. The paper prints −1.5 g, which cannot bind in a pressure-only model (NOTES.md note 7).";
-    pub const G_THRESHOLD: &str = "The g level for 'time above limit' in the results.";
-    pub const TIME_ABOVE: &str =
-        "Longest allowed time above the g threshold, e.g. 0.04 s at 15 g (Pesman & Eiband 1956).";
+}
+
+/// The row of global table entry `e`, when `design` has its field.
+fn global(ui: &mut Ui, e: &Entry, design: &mut Design, problems: Option<&Problems>) {
+    if let Some(slot) = e.design_slot(design) {
+        entry_row(ui, e, e.field, &e.info().name, slot, problems);
+    }
+}
+
+/// The rows of the bag entries under `prefix` (`shape.`, `gas.`) that bag `i` has.
+fn bag_rows(ui: &mut Ui, prefix: &str, i: usize, bag: &mut Bag, problems: Option<&Problems>) {
+    let name = bag.name.clone();
+    for e in catalog::of_scope(Scope::Bag, prefix) {
+        if let Some(slot) = e.bag_slot(bag) {
+            let path = e.path_in(&format!("bags[{i}]"));
+            entry_row(
+                ui,
+                e,
+                path,
+                format!("{name}: {}", e.info().name),
+                slot,
+                problems,
+            );
+        }
+    }
 }
 
 impl Editor {
@@ -196,12 +175,7 @@ fn impact_ui(ui: &mut Ui, design: &mut Design, problems: Option<&Problems>) {
             .on_hover_text("What the payload is, e.g. the aircraft type.");
         ui.label("");
         ui.end_row();
-        Param::new("Mass", "payload.mass_kg", 1.0..=5000.0)
-            .unit("kg")
-            .log()
-            .decimals(2)
-            .tooltip(tip::MASS)
-            .show(ui, &mut design.payload.mass_kg, problems);
+        global(ui, &catalog::PAYLOAD_MASS, design, problems);
 
         ui.label("Impact given as");
         let g = design.environment.gravity_mps2;
@@ -229,23 +203,8 @@ fn impact_ui(ui: &mut Ui, design: &mut Design, problems: Option<&Problems>) {
         });
         ui.label("");
         ui.end_row();
-        match &mut design.impact {
-            Impact::Velocity { speed_mps } => {
-                Param::new("Impact speed", "impact.speed_mps", 0.5..=30.0)
-                    .unit("m/s")
-                    .decimals(3)
-                    .tooltip(tip::SPEED)
-                    .show(ui, speed_mps, problems);
-            }
-            Impact::DropHeight { height_m } => {
-                Param::new("Drop height", "impact.height_m", 0.01..=50.0)
-                    .unit("m")
-                    .log()
-                    .decimals(3)
-                    .tooltip(tip::DROP)
-                    .show(ui, height_m, problems);
-            }
-        }
+        global(ui, &catalog::IMPACT_SPEED, design, problems);
+        global(ui, &catalog::DROP_HEIGHT, design, problems);
     });
     let v = design.impact_speed();
     let e = 0.5 * design.payload.mass_kg * v * v;
@@ -312,11 +271,11 @@ fn bag_ui(
             if let Some(pr) = problems.and_then(|pr| pr.at(&format!("{p}.name"))) {
                 ui.colored_label(ERROR_COLOR, format!("⚠ {}", pr.message));
             }
-            shape_ui(ui, &p, &bag.name.clone(), &mut bag.shape, problems);
+            shape_ui(ui, i, bag, problems);
             CollapsingHeader::new("Gas")
                 .id_salt(("gas", i))
                 .default_open(false)
-                .show(ui, |ui| gas_ui(ui, &p, &bag.name.clone(), bag, problems));
+                .show(ui, |ui| grid(ui, "gas", |ui| bag_rows(ui, "gas.", i, bag, problems)));
             let bag_name = bag.name.clone();
             let nv = bag.vents.len();
             for (j, vent) in bag.vents.iter_mut().enumerate() {
@@ -389,8 +348,9 @@ fn convert_shape(old: &Shape, kind: usize) -> Shape {
     }
 }
 
-fn shape_ui(ui: &mut Ui, p: &str, bag: &str, shape: &mut Shape, problems: Option<&Problems>) {
-    let sp = format!("{p}.shape");
+fn shape_ui(ui: &mut Ui, i: usize, bag: &mut Bag, problems: Option<&Problems>) {
+    let sp = format!("bags[{i}].shape");
+    let shape = &mut bag.shape;
     ui.horizontal(|ui| {
         ui.label("Shape");
         let current = shape.kind_name();
@@ -406,134 +366,18 @@ fn shape_ui(ui: &mut Ui, p: &str, bag: &str, shape: &mut Shape, problems: Option
             .response
             .on_hover_text("The bag's shape family. Each keeps its fabric section's perimeter as it is squashed (NOTES.md note 3); switching keeps the height.");
     });
-    let name = |label: &str| format!("{bag}: {label}");
-    grid(ui, "shape", |ui| match shape {
-        Shape::Box {
-            length_m,
-            width_m,
-            height_m,
-        } => {
-            length(
-                "Length",
-                format!("{sp}.length_m"),
-                0.05..=10.0,
-                name("Length"),
-                tip::BOX_L,
-            )
-            .show(ui, length_m, problems);
-            length(
-                "Width",
-                format!("{sp}.width_m"),
-                0.05..=10.0,
-                name("Width"),
-                tip::BOX_W,
-            )
-            .show(ui, width_m, problems);
-            length(
-                "Height h0",
-                format!("{sp}.height_m"),
-                0.05..=5.0,
-                name("Height"),
-                tip::HEIGHT,
-            )
-            .show(ui, height_m, problems);
-        }
-        Shape::VerticalCylinder {
-            diameter_m,
-            height_m,
-        } => {
-            length(
-                "Diameter D",
-                format!("{sp}.diameter_m"),
-                0.05..=10.0,
-                name("Diameter"),
-                tip::DIAMETER_V,
-            )
-            .show(ui, diameter_m, problems);
-            length(
-                "Height h0",
-                format!("{sp}.height_m"),
-                0.05..=5.0,
-                name("Height"),
-                tip::HEIGHT,
-            )
-            .show(ui, height_m, problems);
-        }
-        Shape::HorizontalCylinder {
-            diameter_m,
-            length_m,
-        } => {
-            length(
-                "Diameter D = h0",
-                format!("{sp}.diameter_m"),
-                0.05..=5.0,
-                name("Diameter"),
-                tip::DIAMETER_H,
-            )
-            .show(ui, diameter_m, problems);
-            length(
-                "Length L",
-                format!("{sp}.length_m"),
-                0.05..=10.0,
-                name("Length"),
-                tip::LENGTH,
-            )
-            .show(ui, length_m, problems);
-        }
-        Shape::Semicylinder { radius_m, length_m } => {
-            length(
-                "Radius R = h0",
-                format!("{sp}.radius_m"),
-                0.05..=5.0,
-                name("Radius"),
-                tip::RADIUS,
-            )
-            .show(ui, radius_m, problems);
-            length(
-                "Length L",
-                format!("{sp}.length_m"),
-                0.05..=10.0,
-                name("Length"),
-                tip::LENGTH,
-            )
-            .show(ui, length_m, problems);
-        }
-        Shape::Pillow {
-            diameter_m,
-            height_m,
-        } => {
-            length(
-                "Diameter D",
-                format!("{sp}.diameter_m"),
-                0.1..=10.0,
-                name("Diameter"),
-                tip::PILLOW_D,
-            )
-            .show(ui, diameter_m, problems);
-            length(
-                "Height h0",
-                format!("{sp}.height_m"),
-                0.05..=5.0,
-                name("Height"),
-                tip::HEIGHT,
-            )
-            .show(ui, height_m, problems);
-        }
-        Shape::Table {
+    grid(ui, "shape", |ui| {
+        bag_rows(ui, "shape.", i, bag, problems);
+        if let Shape::Table {
             heights_m,
             volumes_m3,
-            fabric_area_m2,
-        } => {
-            Param::new("Fabric area", format!("{sp}.fabric_area_m2"), 0.1..=200.0)
-                .name(name("Fabric area"))
-                .unit("m²")
-                .log()
-                .decimals(3)
-                .tooltip(tip::FABRIC)
-                .show(ui, fabric_area_m2, problems);
-            table_ui(ui, &sp, bag, heights_m, volumes_m3, problems);
+            ..
+        } = &mut bag.shape
+        {
+            table_ui(ui, &sp, &bag.name, heights_m, volumes_m3, problems);
         }
     });
+    let shape = &bag.shape;
     let h0 = shape.initial_height();
     if h0.is_finite() && h0 > 0.0 {
         let footprint_differs = matches!(
@@ -635,46 +479,6 @@ fn table_ui(
     }
 }
 
-fn gas_ui(ui: &mut Ui, p: &str, bag_name: &str, bag: &mut Bag, problems: Option<&Problems>) {
-    let gp = format!("{p}.gas");
-    let gas = &mut bag.gas;
-    let name = |label: &str| format!("{bag_name}: {label}");
-    grid(ui, "gas", |ui| {
-        Param::new("γ", format!("{gp}.gamma"), 1.05..=1.7)
-            .name(name("gamma"))
-            .decimals(4)
-            .tooltip(tip::GAMMA)
-            .show(ui, &mut gas.gamma, problems);
-        Param::new("R", format!("{gp}.gas_constant"), 100.0..=5000.0)
-            .name(name("gas constant"))
-            .unit("J/(kg·K)")
-            .log()
-            .decimals(2)
-            .tooltip(tip::R_GAS)
-            .show(ui, &mut gas.gas_constant, problems);
-        Param::new(
-            "Initial gauge p0",
-            format!("{gp}.initial_gauge_pressure_pa"),
-            -5000.0..=50_000.0,
-        )
-        .name(name("initial gauge pressure"))
-        .unit("Pa")
-        .decimals(1)
-        .tooltip(tip::P0)
-        .show(ui, &mut gas.initial_gauge_pressure_pa, problems);
-        Param::new(
-            "Initial T0",
-            format!("{gp}.initial_temperature_k"),
-            200.0..=400.0,
-        )
-        .name(name("initial temperature"))
-        .unit("K")
-        .decimals(2)
-        .tooltip(tip::T0)
-        .show_optional(ui, &mut gas.initial_temperature_k, 288.15, problems);
-    });
-}
-
 #[allow(clippy::too_many_arguments)]
 fn vent_ui(
     ui: &mut Ui,
@@ -719,74 +523,12 @@ fn vent_ui(
         let vname = vent.name().to_owned();
         let name = |label: &str| format!("{bag}/{vname}: {label}");
         grid(ui, "vent", |ui| {
-            match vent {
-                Vent::Fixed {
-                    area_m2,
-                    open_pressure_pa,
-                    ..
-                } => {
-                    Param::new("Area A_fix", format!("{vp}.area_m2"), 1e-4..=3.0)
-                        .name(name("Area"))
-                        .unit("m²")
-                        .log()
-                        .decimals(5)
-                        .tooltip(tip::A_FIX)
-                        .show(ui, area_m2, problems);
-                    Param::new(
-                        "Burst p_fix-open",
-                        format!("{vp}.open_pressure_pa"),
-                        0.0..=50_000.0,
-                    )
-                    .name(name("Burst pressure"))
-                    .unit("Pa")
-                    .decimals(1)
-                    .tooltip(tip::P_FIX)
-                    .show(ui, open_pressure_pa, problems);
+            for e in catalog::of_scope(Scope::Vent, "") {
+                if e.field == catalog::DISCHARGE.field {
+                    continue;
                 }
-                Vent::Variable {
-                    max_area_m2,
-                    open_pressure_pa,
-                    min_pressure_pa,
-                    max_pressure_pa,
-                    ..
-                } => {
-                    Param::new("Max area A_Amax", format!("{vp}.max_area_m2"), 1e-4..=3.0)
-                        .name(name("Max area"))
-                        .unit("m²")
-                        .log()
-                        .decimals(5)
-                        .tooltip(tip::A_MAX)
-                        .show(ui, max_area_m2, problems);
-                    Param::new(
-                        "Membrane p_A-open",
-                        format!("{vp}.open_pressure_pa"),
-                        0.0..=50_000.0,
-                    )
-                    .name(name("Membrane pressure"))
-                    .unit("Pa")
-                    .decimals(1)
-                    .tooltip(tip::P_OPEN)
-                    .show(ui, open_pressure_pa, problems);
-                    Param::new(
-                        "Shut at p_A-min",
-                        format!("{vp}.min_pressure_pa"),
-                        0.0..=50_000.0,
-                    )
-                    .name(name("Min pressure"))
-                    .unit("Pa")
-                    .decimals(1)
-                    .tooltip(tip::P_MIN)
-                    .show(ui, min_pressure_pa, problems);
-                    Param::new(
-                        "Full at p_A-max",
-                        format!("{vp}.max_pressure_pa"),
-                        0.0..=50_000.0,
-                    )
-                    .name(name("Max pressure"))
-                    .unit("Pa")
-                    .decimals(1)
-                    .tooltip(tip::P_MAX)
-                    .show(ui, max_pressure_pa, problems);
+                if let Some(slot) = e.vent_slot(vent) {
+                    entry_row(ui, e, e.path_in(&vp), name(&e.info().name), slot, problems);
                 }
             }
             let discharge = match vent {
@@ -828,11 +570,14 @@ fn discharge_row(
     ui.label("");
     ui.end_row();
     if let DischargeModel::Constant(cd) = model {
-        Param::new("c_D", path, 0.3..=1.0)
-            .name(name)
-            .decimals(3)
-            .tooltip(tip::CD_CONST)
-            .show(ui, cd, problems);
+        entry_row(
+            ui,
+            &catalog::DISCHARGE,
+            path,
+            name,
+            Slot::Value(cd),
+            problems,
+        );
     }
 }
 
@@ -876,52 +621,11 @@ fn environment_ui(ui: &mut Ui, design: &mut Design, problems: Option<&Problems>)
         }
     });
     grid(ui, "env", |ui| {
-        match &mut env.ambient {
-            Ambient::Isa { altitude_m } => {
-                Param::new(
-                    "Altitude",
-                    "environment.ambient.altitude_m",
-                    -500.0..=11_000.0,
-                )
-                .unit("m")
-                .decimals(1)
-                .tooltip(tip::ALTITUDE)
-                .show(ui, altitude_m, problems);
-            }
-            Ambient::Explicit {
-                pressure_pa,
-                temperature_k,
-            } => {
-                Param::new(
-                    "Pressure p_atm",
-                    "environment.ambient.pressure_pa",
-                    20_000.0..=120_000.0,
-                )
-                .name("Ambient pressure")
-                .unit("Pa")
-                .decimals(1)
-                .tooltip(tip::P_ATM)
-                .show(ui, pressure_pa, problems);
-                Param::new(
-                    "Temperature",
-                    "environment.ambient.temperature_k",
-                    200.0..=340.0,
-                )
-                .name("Ambient temperature")
-                .unit("K")
-                .decimals(2)
-                .tooltip(tip::T_ATM)
-                .show(ui, temperature_k, problems);
-            }
+        for e in catalog::of_scope(Scope::Global, "environment.") {
+            global(ui, e, design, problems);
         }
-        Param::new("Gravity g", "environment.gravity_mps2", 1.0..=30.0)
-            .name("Gravity")
-            .unit("m/s²")
-            .decimals(5)
-            .tooltip(tip::GRAVITY)
-            .show(ui, &mut env.gravity_mps2, problems);
     });
-    let (p, t) = env.ambient.conditions();
+    let (p, t) = design.environment.ambient.conditions();
     ui.label(
         RichText::new(format!(
             "p_atm {:.0} Pa · T {:.2} K · ρ_air {:.4} kg/m³",
@@ -963,101 +667,31 @@ fn discharge_ui(ui: &mut Ui, design: &mut Design, model: &mut DischargeModel) {
 }
 
 fn solver_ui(ui: &mut Ui, design: &mut Design, problems: Option<&Problems>) {
-    let s = &mut design.solver;
     grid(ui, "solver", |ui| {
-        Param::new("Tolerance rtol", "solver.rtol", 1e-12..=1e-3)
-            .name("Tolerance")
-            .log()
-            .tooltip(tip::RTOL)
-            .show(ui, &mut s.rtol, problems);
-        let mut steps = s.max_steps as f64;
-        let r = Param::new("Max steps", "solver.max_steps", 100.0..=1_000_000.0)
-            .log()
-            .integer()
-            .tooltip(tip::MAX_STEPS)
-            .show(ui, &mut steps, problems);
-        if r.changed() {
-            s.max_steps = if steps.is_finite() {
-                steps.round().clamp(0.0, 1e12) as usize
-            } else {
-                0
-            };
+        for e in [
+            &catalog::RTOL,
+            &catalog::MAX_STEPS,
+            &catalog::MAX_TIME,
+            &catalog::BOTTOM_OUT,
+        ] {
+            global(ui, e, design, problems);
         }
-        Param::new("Time limit", "solver.max_time_s", 0.01..=20.0)
-            .unit("s")
-            .log()
-            .decimals(4)
-            .tooltip(tip::MAX_TIME)
-            .show(ui, &mut s.max_time_s, problems);
-        Param::new("Bottom-out height", "solver.bottom_out_height_m", 0.0..=0.5)
-            .unit("m")
-            .decimals(4)
-            .tooltip(tip::BOTTOM)
-            .show(ui, &mut s.bottom_out_height_m, problems);
         ui.label("Run past stop").on_hover_text(tip::PAST_STOP);
-        ui.checkbox(&mut s.run_past_stop, "measure rebound")
+        ui.checkbox(&mut design.solver.run_past_stop, "measure rebound")
             .accessible_name("Run past stop")
             .on_hover_text(tip::PAST_STOP);
         ui.label("");
         ui.end_row();
-        Param::new("Trace spacing", "solver.output_interval_s", 1e-5..=1e-2)
-            .unit("s")
-            .log()
-            .tooltip(tip::OUTPUT)
-            .show_optional(ui, &mut s.output_interval_s, 1e-3, problems);
+        global(ui, &catalog::OUTPUT_INTERVAL, design, problems);
     });
 }
 
+/// The criteria rows, from the table (the DRI limit last).
 fn criteria_ui(ui: &mut Ui, design: &mut Design, problems: Option<&Problems>) {
-    let k = &mut design.criteria;
     grid(ui, "criteria", |ui| {
-        Param::new("Peak g limit", "criteria.max_g", 1.0..=50.0)
-            .unit("g")
-            .decimals(2)
-            .tooltip(tip::MAX_G)
-            .show_optional(ui, &mut k.max_g, 15.0, problems);
-        Param::new("|v_end| limit", "criteria.max_end_speed_mps", 0.0..=10.0)
-            .name("End speed limit")
-            .unit("m/s")
-            .decimals(3)
-            .tooltip(tip::MAX_V_END)
-            .show_optional(ui, &mut k.max_end_speed_mps, 2.0, problems);
-        Param::new("s_end limit", "criteria.max_end_height_m", 0.0..=1.0)
-            .name("End height limit")
-            .unit("m")
-            .decimals(3)
-            .tooltip(tip::MAX_S_END)
-            .show_optional(ui, &mut k.max_end_height_m, 0.1, problems);
-        Param::new(
-            "Rebound limit",
-            "criteria.max_rebound_speed_mps",
-            0.0..=10.0,
-        )
-        .unit("m/s")
-        .decimals(3)
-        .tooltip(tip::MAX_REBOUND)
-        .show_optional(ui, &mut k.max_rebound_speed_mps, 1.0, problems);
-        Param::new("n_min limit", "criteria.min_g", -10.0..=0.0)
-            .name("Lowest g limit")
-            .unit("g")
-            .decimals(2)
-            .tooltip(tip::MIN_G)
-            .show_optional(ui, &mut k.min_g, -1.5, problems);
-        Param::new("g threshold", "criteria.g_threshold", 1.0..=50.0)
-            .unit("g")
-            .decimals(2)
-            .tooltip(tip::G_THRESHOLD)
-            .show(ui, &mut k.g_threshold, problems);
-        Param::new(
-            "Time above threshold",
-            "criteria.max_time_above_threshold_s",
-            0.0..=0.2,
-        )
-        .name("Time above limit")
-        .unit("s")
-        .decimals(4)
-        .tooltip(tip::TIME_ABOVE)
-        .show_optional(ui, &mut k.max_time_above_threshold_s, 0.04, problems);
+        for e in catalog::of_scope(Scope::Global, "criteria.") {
+            global(ui, e, design, problems);
+        }
     });
 }
 
@@ -1124,22 +758,6 @@ fn apply(design: &mut Design, s: Structure) {
         }
         _ => {}
     }
-}
-
-/// A bag dimension in metres: log slider, four decimals.
-fn length<'a>(
-    label: &'a str,
-    path: String,
-    range: std::ops::RangeInclusive<f64>,
-    name: String,
-    tooltip: &'a str,
-) -> Param<'a> {
-    Param::new(label, path, range)
-        .name(name)
-        .unit("m")
-        .log()
-        .decimals(4)
-        .tooltip(tooltip)
 }
 
 #[cfg(test)]

@@ -2,6 +2,7 @@
 //! tooltip, and the validation message for its field path.
 
 use airbag_core::Problems;
+use airbag_core::document::catalog::{Entry, Scale, Slot};
 use egui::{Color32, DragValue, Response, RichText, Slider, SliderClamping, Ui};
 use std::ops::RangeInclusive;
 
@@ -37,6 +38,48 @@ impl<'a> Param<'a> {
             logarithmic: false,
             decimals: None,
             integer: false,
+        }
+    }
+
+    /// The row of parameter-table entry `e` at field `path`, with accessible name `name`:
+    /// its label, range, unit, tooltip, slider scale and decimals.
+    pub fn entry(e: &Entry, path: impl Into<String>, name: impl Into<String>) -> Self {
+        let i = e.info();
+        let p = Self::new(&i.label, path, i.min..=i.max)
+            .name(name)
+            .unit(&i.unit)
+            .tooltip(&i.tooltip);
+        let p = match i.scale {
+            Scale::Linear => p,
+            Scale::Logarithmic => p.log(),
+            Scale::LogarithmicInteger => p.log().integer(),
+        };
+        match i.decimals {
+            Some(d) => p.decimals(d),
+            None => p,
+        }
+    }
+
+    /// Shows the row for `slot`: a number, an optional number (switched on at `on`) or a
+    /// count (edited as a whole number).
+    pub fn show_slot(
+        self,
+        ui: &mut Ui,
+        slot: Slot<'_>,
+        on: f64,
+        problems: Option<&Problems>,
+    ) -> Response {
+        match slot {
+            Slot::Value(v) => self.show(ui, v, problems),
+            Slot::Optional(v) => self.show_optional(ui, v, on, problems),
+            Slot::Count(n) => {
+                let mut x = *n as f64;
+                let r = self.show(ui, &mut x, problems);
+                if r.changed() {
+                    Slot::Count(n).set(x);
+                }
+                r
+            }
         }
     }
 
@@ -185,6 +228,19 @@ impl<'a> Param<'a> {
         }
         slider_response.union(field_response)
     }
+}
+
+/// The row of table entry `e` for `slot` at field `path`, named `name` (see [`Param::entry`]).
+pub fn entry_row(
+    ui: &mut Ui,
+    e: &Entry,
+    path: impl Into<String>,
+    name: impl Into<String>,
+    slot: Slot<'_>,
+    problems: Option<&Problems>,
+) -> Response {
+    let on = e.info().on.unwrap_or(e.info().min);
+    Param::entry(e, path, name).show_slot(ui, slot, on, problems)
 }
 
 /// A grid row with an empty first cell and a validation message.

@@ -5,6 +5,7 @@
 //! Uses [`crate::physics`] (the parts a design is made of); nothing above it.
 
 pub mod budget_section;
+pub mod catalog;
 pub mod design;
 pub mod io;
 pub mod param;

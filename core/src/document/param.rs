@@ -3,13 +3,11 @@
 //! A path names a field the way the design file nests it. A bag or vent is selected by index
 //! (`bags[0]`), by name (`bags[main]`) or all at once (`bags[*]`); a path that selects several
 //! fields sets them all. The discharge coefficient of a vent with a constant `c_D` is
-//! `...vents[lid].discharge`.
+//! `...vents[lid].discharge`. The fields a path may name are those of
+//! [`crate::document::catalog`].
 
+use crate::document::catalog::{self, Entry, Scope, Slot};
 use crate::document::design::Design;
-use crate::physics::discharge::DischargeModel;
-use crate::physics::impact::Impact;
-use crate::physics::shape::Shape;
-use crate::physics::vent::Vent;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use thiserror::Error;
@@ -68,8 +66,8 @@ impl fmt::Display for Selector {
 /// A parsed parameter path.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum ParamPath {
-    /// A top-level field: `payload.mass_kg`, `impact.speed_mps`, `impact.height_m`,
-    /// `environment.gravity_mps2`, `solver.*`, `criteria.*`.
+    /// A top-level field: `payload.mass_kg`, `impact.speed_mps`, `environment.*`, `solver.*`,
+    /// `criteria.*` (the global fields of [`catalog::TABLE`]).
     Global(String),
     /// `bags[B].shape.FIELD` or `bags[B].gas.FIELD`.
     Bag {
@@ -97,7 +95,7 @@ fn indexed(seg: &str) -> Option<(&str, &str)> {
 }
 
 impl ParamPath {
-    /// Parses and checks a path against the field names this module knows.
+    /// Parses and checks a path against the field names of [`catalog::TABLE`].
     pub fn parse(path: &str) -> Result<Self, PathError> {
         let err = |reason: &str| PathError {
             path: path.to_owned(),
@@ -130,11 +128,11 @@ impl ParamPath {
             }
             _ => ParamPath::Global(path.to_owned()),
         };
-        let known: &[&str] = match &parsed {
-            ParamPath::Global(_) => GLOBAL_FIELDS,
-            ParamPath::Bag { .. } => BAG_FIELDS,
-            ParamPath::Vent { .. } => VENT_FIELDS,
-        };
+        let known = catalog::fields(match &parsed {
+            ParamPath::Global(_) => Scope::Global,
+            ParamPath::Bag { .. } => Scope::Bag,
+            ParamPath::Vent { .. } => Scope::Vent,
+        });
         let name = match &parsed {
             ParamPath::Global(f)
             | ParamPath::Bag { field: f, .. }
@@ -150,142 +148,37 @@ impl ParamPath {
     }
 }
 
-/// Top-level numeric fields.
-pub const GLOBAL_FIELDS: &[&str] = &[
-    "payload.mass_kg",
-    "impact.speed_mps",
-    "impact.height_m",
-    "environment.gravity_mps2",
-    "solver.rtol",
-    "solver.max_time_s",
-    "solver.bottom_out_height_m",
-    "criteria.max_g",
-    "criteria.max_end_speed_mps",
-    "criteria.max_end_height_m",
-    "criteria.g_threshold",
-];
-
-/// Per-bag numeric fields (shape fields exist only for the shape kinds that have them).
-pub const BAG_FIELDS: &[&str] = &[
-    "shape.length_m",
-    "shape.width_m",
-    "shape.height_m",
-    "shape.diameter_m",
-    "shape.radius_m",
-    "gas.gamma",
-    "gas.gas_constant",
-    "gas.initial_gauge_pressure_pa",
-];
-
-/// Per-vent numeric fields (`area_m2` for fixed vents, the lid fields for variable ones).
-pub const VENT_FIELDS: &[&str] = &[
-    "area_m2",
-    "open_pressure_pa",
-    "max_area_m2",
-    "min_pressure_pa",
-    "max_pressure_pa",
-    "discharge",
-];
-
-fn global_mut<'a>(d: &'a mut Design, field: &str) -> Option<&'a mut f64> {
-    Some(match field {
-        "payload.mass_kg" => &mut d.payload.mass_kg,
-        "impact.speed_mps" => match &mut d.impact {
-            Impact::Velocity { speed_mps } => speed_mps,
-            Impact::DropHeight { .. } => return None,
-        },
-        "impact.height_m" => match &mut d.impact {
-            Impact::DropHeight { height_m } => height_m,
-            Impact::Velocity { .. } => return None,
-        },
-        "environment.gravity_mps2" => &mut d.environment.gravity_mps2,
-        "solver.rtol" => &mut d.solver.rtol,
-        "solver.max_time_s" => &mut d.solver.max_time_s,
-        "solver.bottom_out_height_m" => &mut d.solver.bottom_out_height_m,
-        "criteria.max_g" => d.criteria.max_g.as_mut()?,
-        "criteria.max_end_speed_mps" => d.criteria.max_end_speed_mps.as_mut()?,
-        "criteria.max_end_height_m" => d.criteria.max_end_height_m.as_mut()?,
-        "criteria.g_threshold" => &mut d.criteria.g_threshold,
-        _ => return None,
-    })
-}
-
-fn shape_mut<'a>(s: &'a mut Shape, field: &str) -> Option<&'a mut f64> {
-    match (s, field) {
-        (Shape::Box { length_m, .. }, "length_m")
-        | (Shape::HorizontalCylinder { length_m, .. }, "length_m")
-        | (Shape::Semicylinder { length_m, .. }, "length_m") => Some(length_m),
-        (Shape::Box { width_m, .. }, "width_m") => Some(width_m),
-        (Shape::Box { height_m, .. }, "height_m")
-        | (Shape::VerticalCylinder { height_m, .. }, "height_m")
-        | (Shape::Pillow { height_m, .. }, "height_m") => Some(height_m),
-        (Shape::VerticalCylinder { diameter_m, .. }, "diameter_m")
-        | (Shape::HorizontalCylinder { diameter_m, .. }, "diameter_m")
-        | (Shape::Pillow { diameter_m, .. }, "diameter_m") => Some(diameter_m),
-        (Shape::Semicylinder { radius_m, .. }, "radius_m") => Some(radius_m),
-        _ => None,
-    }
-}
-
-fn vent_mut<'a>(v: &'a mut Vent, field: &str) -> Option<&'a mut f64> {
-    match (v, field) {
-        (Vent::Fixed { area_m2, .. }, "area_m2") => Some(area_m2),
-        (
-            Vent::Fixed {
-                open_pressure_pa, ..
-            }
-            | Vent::Variable {
-                open_pressure_pa, ..
-            },
-            "open_pressure_pa",
-        ) => Some(open_pressure_pa),
-        (Vent::Variable { max_area_m2, .. }, "max_area_m2") => Some(max_area_m2),
-        (
-            Vent::Variable {
-                min_pressure_pa, ..
-            },
-            "min_pressure_pa",
-        ) => Some(min_pressure_pa),
-        (
-            Vent::Variable {
-                max_pressure_pa, ..
-            },
-            "max_pressure_pa",
-        ) => Some(max_pressure_pa),
-        (Vent::Fixed { discharge, .. } | Vent::Variable { discharge, .. }, "discharge") => {
-            match discharge {
-                DischargeModel::Constant(c) => Some(c),
-                _ => None,
-            }
-        }
-        _ => None,
-    }
+/// The first entry of `scope` named `field` that reaches a field through `reach`, with it.
+fn first_reaching<'a, T: ?Sized>(
+    scope: Scope,
+    field: &str,
+    item: &'a mut T,
+    reach: impl for<'b> Fn(&'static Entry, &'b mut T) -> Option<Slot<'b>>,
+) -> Option<(&'static Entry, Slot<'a>)> {
+    // Two passes: the first probes (and drops) each entry's borrow, the second keeps one.
+    let entry = catalog::of_scope(scope, field)
+        .filter(|e| e.field == field)
+        .find(|e| reach(e, item).is_some())?;
+    // The probe just succeeded on the same item, so this is `Some`.
+    let slot = reach(entry, item)?;
+    Some((entry, slot))
 }
 
 impl ParamPath {
-    /// Every field the path selects in `d`, in design order. Empty when none matches.
-    pub fn fields_mut<'a>(&self, d: &'a mut Design) -> Vec<&'a mut f64> {
+    /// Every field the path selects in `d`, in design order, each with the table entry that
+    /// applies to it. Empty when none matches.
+    pub fn slots<'a>(&self, d: &'a mut Design) -> Vec<(&'static Entry, Slot<'a>)> {
         match self {
-            ParamPath::Global(f) => global_mut(d, f).into_iter().collect(),
-            ParamPath::Bag { bag, field } => {
-                let (group, name) = field.split_once('.').unwrap_or(("", field));
-                d.bags
-                    .iter_mut()
-                    .enumerate()
-                    .filter(|(i, b)| bag.matches(*i, &b.name))
-                    .filter_map(|(_, b)| match group {
-                        "shape" => shape_mut(&mut b.shape, name),
-                        _ => match name {
-                            "gamma" => Some(&mut b.gas.gamma),
-                            "gas_constant" => Some(&mut b.gas.gas_constant),
-                            "initial_gauge_pressure_pa" => {
-                                Some(&mut b.gas.initial_gauge_pressure_pa)
-                            }
-                            _ => None,
-                        },
-                    })
-                    .collect()
-            }
+            ParamPath::Global(f) => first_reaching(Scope::Global, f, d, |e, d| e.design_slot(d))
+                .into_iter()
+                .collect(),
+            ParamPath::Bag { bag, field } => d
+                .bags
+                .iter_mut()
+                .enumerate()
+                .filter(|(i, b)| bag.matches(*i, &b.name))
+                .filter_map(|(_, b)| first_reaching(Scope::Bag, field, b, |e, b| e.bag_slot(b)))
+                .collect(),
             ParamPath::Vent { bag, vent, field } => d
                 .bags
                 .iter_mut()
@@ -296,16 +189,28 @@ impl ParamPath {
                         .iter_mut()
                         .enumerate()
                         .filter(|(j, v)| vent.matches(*j, v.name()))
-                        .filter_map(|(_, v)| vent_mut(v, field))
+                        .filter_map(|(_, v)| {
+                            first_reaching(Scope::Vent, field, v, |e, v| e.vent_slot(v))
+                        })
                 })
                 .collect(),
         }
     }
 
-    /// The values the path selects in `d`.
+    /// The values the path selects in `d` (an optional field that is off has none).
     pub fn values(&self, d: &Design) -> Vec<f64> {
         let mut copy = d.clone();
-        self.fields_mut(&mut copy).into_iter().map(|v| *v).collect()
+        self.slots(&mut copy)
+            .into_iter()
+            .filter_map(|(_, s)| s.value())
+            .collect()
+    }
+
+    /// The table entries of the fields the path selects in `d` (optional fields that are off
+    /// included), in design order.
+    pub fn entries(&self, d: &Design) -> Vec<&'static Entry> {
+        let mut copy = d.clone();
+        self.slots(&mut copy).into_iter().map(|(e, _)| e).collect()
     }
 }
 
@@ -321,19 +226,25 @@ pub enum Split {
 }
 
 /// Sets the fields `path` selects in `d` to `value` (see [`Split`]); returns how many were set.
+/// An optional field that is off is switched on (at its share of `value`, counting its
+/// current value as 0).
 pub fn set(d: &mut Design, path: &ParamPath, value: f64, split: Split) -> usize {
-    let mut fields = path.fields_mut(d);
-    let n = fields.len();
+    let mut slots = path.slots(d);
+    let n = slots.len();
     match split {
-        Split::Each => fields.iter_mut().for_each(|f| **f = value),
+        Split::Each => slots.iter_mut().for_each(|(_, s)| s.set(value)),
         Split::Proportional => {
-            let total: f64 = fields.iter().map(|f| **f).sum();
-            for f in fields.iter_mut() {
-                **f = if total != 0.0 {
-                    value * **f / total
+            let current: Vec<f64> = slots
+                .iter()
+                .map(|(_, s)| s.value().unwrap_or(0.0))
+                .collect();
+            let total: f64 = current.iter().sum();
+            for ((_, s), c) in slots.iter_mut().zip(current) {
+                s.set(if total != 0.0 {
+                    value * c / total
                 } else {
                     value / n as f64
-                };
+                });
             }
         }
     }
@@ -377,10 +288,48 @@ mod tests {
     }
 
     #[test]
+    fn optional_counts_and_variant_fields_are_settable_by_path() {
+        let mut d = preset("tl-stream.ron").unwrap().unwrap();
+        let dri = ParamPath::parse("criteria.max_dri").unwrap();
+        assert_eq!(d.criteria.max_dri, None);
+        assert!(
+            dri.values(&d).is_empty(),
+            "an optional field that is off has no value"
+        );
+        assert_eq!(set(&mut d, &dri, 17.7, Split::Each), 1);
+        assert_eq!(d.criteria.max_dri, Some(17.7));
+        let steps = ParamPath::parse("solver.max_steps").unwrap();
+        set(&mut d, &steps, 2500.4, Split::Each);
+        assert_eq!(d.solver.max_steps, 2500);
+        let alt = ParamPath::parse("environment.ambient.altitude_m").unwrap();
+        set(&mut d, &alt, 800.0, Split::Each);
+        assert_eq!(alt.values(&d), vec![800.0]);
+        let p_atm = ParamPath::parse("environment.ambient.pressure_pa").unwrap();
+        assert_eq!(
+            set(&mut d, &p_atm, 9e4, Split::Each),
+            0,
+            "ISA has no explicit pressure"
+        );
+        let t0 = ParamPath::parse("bags[*].gas.initial_temperature_k").unwrap();
+        assert_eq!(set(&mut d, &t0, 300.0, Split::Each), 3);
+        assert!(
+            d.bags
+                .iter()
+                .all(|b| b.gas.initial_temperature_k == Some(300.0))
+        );
+        let e = ParamPath::parse("bags[0].shape.radius_m")
+            .unwrap()
+            .entries(&d);
+        assert_eq!(e[0].info().label, "Radius R = h0");
+    }
+
+    #[test]
     fn unknown_paths_name_the_known_fields() {
         let e = ParamPath::parse("bags[0].vents[lid].colour").unwrap_err();
         assert!(e.reason.contains("open_pressure_pa"), "{e}");
         assert!(ParamPath::parse("payload.weight").is_err());
+        let e = ParamPath::parse("solver.frobs").unwrap_err();
+        assert!(e.reason.contains("solver.output_interval_s"), "{e}");
         assert!(ParamPath::parse("bags[0].frobs").is_err());
     }
 }

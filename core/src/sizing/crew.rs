@@ -441,6 +441,11 @@ mod tests {
     }
 
     #[test]
+    fn the_editor_switches_the_dri_criterion_on_at_the_usual_limit() {
+        assert_eq!(crate::document::catalog::MAX_DRI.info().on, Some(DRI_LIMIT));
+    }
+
+    #[test]
     fn step_input_peaks_at_twice_the_static_deflection_without_damping() {
         let spine = SpineModel {
             omega_rad_s: SPINE_OMEGA_RAD_S,
