@@ -15,6 +15,7 @@ mod design_report;
 mod envelope_cmd;
 mod failure;
 mod input;
+mod params_cmd;
 mod report_cmd;
 mod sweep_cmd;
 
@@ -41,6 +42,11 @@ enum Command {
         /// Write the trace as CSV (header of names and units) to this file.
         #[arg(long, value_name = "OUT")]
         csv: Option<PathBuf>,
+        /// Set a parameter before validating and simulating, e.g.
+        /// `--set solver.output_interval_s=0.0002` or `--set bags[*].vents[lid].min_pressure_pa=5000`
+        /// (every selected field gets the value; repeatable; `airbag params` lists the paths).
+        #[arg(long = "set", value_name = "PATH=VALUE")]
+        set: Vec<String>,
     },
     /// Check a design; exit 0 when valid, else print every problem and exit 1.
     Validate {
@@ -62,6 +68,13 @@ enum Command {
     Compare(Box<compare_cmd::CompareArgs>),
     /// Run every built-in reference case and print computed against published values.
     ValidateReport(report_cmd::ValidateReportArgs),
+    /// Print the parameter table: every path `--set` and sweeps accept, with label, unit and
+    /// slider range.
+    Params {
+        /// Print it as Markdown, with tooltips and sources (what `docs/parameters.md` holds).
+        #[arg(long)]
+        markdown: bool,
+    },
     /// List the built-in presets, or print one as RON.
     Presets {
         /// Preset file name to print, e.g. `tl-stream.ron`.
@@ -98,8 +111,14 @@ fn main() -> ExitCode {
 
 fn run(cli: Cli) -> Result<(), Failure> {
     match cli.command {
-        Command::Simulate { file, json, csv } => {
-            let design = read_design(&file)?;
+        Command::Simulate {
+            file,
+            json,
+            csv,
+            set,
+        } => {
+            let mut design = read_design(&file)?;
+            params_cmd::apply_sets(&mut design, &set)?;
             let mut run = simulate(&design).map_err(sim_failure)?;
             airbag_core::sizing::crew::append_dri_check(&design, &mut run);
             if let Some(out) = csv {
@@ -131,6 +150,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Envelope(args) => envelope_cmd::run(args),
         Command::Compare(args) => compare_cmd::run(*args),
         Command::ValidateReport(args) => report_cmd::run(args),
+        Command::Params { markdown } => params_cmd::run(markdown),
         Command::Presets { name } => {
             match name {
                 None => {

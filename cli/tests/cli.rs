@@ -387,3 +387,157 @@ fn sweep_refuses_every_bad_sweep_without_a_panic() {
     assert!(n >= 10, "only {n} bad sweeps");
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+fn simulate_json(args: &[&str]) -> serde_json::Value {
+    let o = airbag(args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
+#[test]
+fn simulate_set_changes_the_design_before_the_run() {
+    let base = simulate_json(&["simulate", "presets/tl-stream.ron", "--json"]);
+    let heavier = simulate_json(&[
+        "simulate",
+        "presets/tl-stream.ron",
+        "--json",
+        "--set",
+        "payload.mass_kg=800",
+        "--set",
+        "criteria.max_g=1",
+    ]);
+    assert!(heavier["work_j"].as_f64().unwrap() > base["work_j"].as_f64().unwrap());
+    // Both settings apply: the peak g check is against the 1 g limit, and fails.
+    let max_g = |v: &serde_json::Value| {
+        v["checks"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["key"] == "max_g")
+            .cloned()
+            .unwrap()
+    };
+    assert_eq!(max_g(&base)["limit"], 15.0);
+    assert_eq!(max_g(&heavier)["limit"], 1.0);
+    assert_eq!(max_g(&heavier)["passed"], false);
+    assert_eq!(heavier["passes"], false);
+    // An optional field that is off is switched on; a wildcard sets every bag.
+    let dri = simulate_json(&[
+        "simulate",
+        "presets/tl-stream.ron",
+        "--json",
+        "--set",
+        "criteria.max_dri=0.5",
+        "--set",
+        "bags[*].gas.gamma=1.3",
+    ]);
+    let checks = dri["checks"].as_array().unwrap();
+    assert!(
+        checks
+            .iter()
+            .any(|c| c["key"] == "max_dri" && c["passed"] == false),
+        "{checks:?}"
+    );
+}
+
+#[test]
+fn simulate_set_with_the_output_interval_writes_a_finer_trace() {
+    let dir = std::env::temp_dir().join(format!("airbag-cli-set-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let rows = |interval: &str| {
+        let out = dir.join(format!("trace-{interval}.csv"));
+        let o = airbag(&[
+            "simulate",
+            "presets/lee-1991-box.ron",
+            "--csv",
+            out.to_str().unwrap(),
+            "--set",
+            &format!("solver.output_interval_s={interval}"),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        std::fs::read_to_string(&out).unwrap().lines().count()
+    };
+    assert!(rows("0.0002") > rows("0.002"));
+}
+
+#[test]
+fn simulate_set_refuses_unknown_empty_and_non_numeric_settings() {
+    for (arg, want) in [
+        (
+            "payload.weight=3",
+            vec!["payload.weight", "known:", "payload.mass_kg"],
+        ),
+        (
+            "bags[0].vents[lid].colour=1",
+            vec!["colour", "open_pressure_pa"],
+        ),
+        (
+            "bags[nosuch].gas.gamma=1.3",
+            vec!["bags[nosuch].gas.gamma", "selects no field"],
+        ),
+        (
+            "impact.height_m=2",
+            vec!["impact.height_m", "selects no field"],
+        ),
+        (
+            "payload.mass_kg=heavy",
+            vec!["payload.mass_kg=heavy", "not a finite number"],
+        ),
+        ("payload.mass_kg=nan", vec!["not a finite number"]),
+        ("payload.mass_kg", vec!["expected PATH=VALUE"]),
+    ] {
+        let o = airbag(&["simulate", "presets/tl-stream.ron", "--set", arg]);
+        assert_eq!(o.status.code(), Some(2), "{arg}: {}", stderr(&o));
+        let e = stderr(&o);
+        for w in want {
+            assert!(e.contains(w), "{arg}: missing {w:?} in {e}");
+        }
+        assert!(o.stdout.is_empty(), "{arg}");
+    }
+}
+
+#[test]
+fn simulate_set_to_an_invalid_value_fails_validation_with_the_field_path() {
+    let o = airbag(&[
+        "simulate",
+        "presets/tl-stream.ron",
+        "--set",
+        "payload.mass_kg=-5",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("payload.mass_kg"), "{}", stderr(&o));
+}
+
+#[test]
+fn params_lists_every_table_entry() {
+    let o = airbag(&["params"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s = stdout(&o);
+    assert_eq!(
+        s.lines().count(),
+        airbag_core::document::catalog::TABLE.len()
+    );
+    for want in [
+        "payload.mass_kg",
+        "Mass",
+        "kg",
+        "bags[B].vents[V].min_pressure_pa",
+    ] {
+        assert!(s.contains(want), "missing {want} in\n{s}");
+    }
+}
+
+#[test]
+fn docs_parameters_md_is_what_the_table_generates() {
+    let o = airbag(&["params", "--markdown"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let committed = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../docs/parameters.md"
+    ))
+    .unwrap_or_default();
+    assert!(
+        stdout(&o) == committed,
+        "docs/parameters.md is out of date: run `cargo run --bin airbag -- params --markdown > docs/parameters.md`"
+    );
+}

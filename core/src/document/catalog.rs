@@ -380,8 +380,9 @@ pub fn markdown() -> String {
     };
     let mut out = String::from(
         "# Design parameters\n\n\
-         Generated from `core/src/document/catalog.rs` by `airbag params --markdown`; do not \
-         edit (a test fails when this file and the table differ).\n\n\
+         Generated from the parameter table (`core/src/document/catalog.rs` and `catalog.ron`) \
+         by `airbag params --markdown > docs/parameters.md`; do not edit (a test fails when \
+         this file and the table differ).\n\n\
          Every numeric parameter the editor shows, the sweep can vary and `airbag simulate \
          --set PATH=VALUE` can set. In a path, `B` is a bag and `V` a vent, each by index, by \
          name or `*` for all (`bags[main].vents[lid].open_pressure_pa`). The range is the \
@@ -399,7 +400,7 @@ pub fn markdown() -> String {
             Scale::LogarithmicInteger => ", log, whole",
         };
         out.push_str(&format!(
-            "| `{}` | {} | {} | {} | {} | {} – {}{} | {} | {} | {} |\n",
+            "| `{}` | {} | {} | {} | {} | {:?} – {:?}{} | {} | {} | {} |\n",
             e.generic_path(),
             cell(&i.when),
             cell(&i.label),
