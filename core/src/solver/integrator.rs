@@ -105,37 +105,57 @@ impl DenseStep {
             0.0
         };
         let th1 = 1.0 - th;
+        let n = out.len();
         let [r1, r2, r3, r4, r5] = &self.r;
-        for i in 0..out.len() {
+        let (r1, r2, r3, r4, r5) = (&r1[..n], &r2[..n], &r3[..n], &r4[..n], &r5[..n]);
+        for i in 0..n {
             out[i] = r1[i] + th * (r2[i] + th1 * (r3[i] + th * (r4[i] + th1 * r5[i])));
         }
     }
 
-    /// The cubic Hermite interpolant of a step of size `h` from `(t0, y0)` with slope `f0` to
-    /// `y1` with slope `f1` (the Dormand–Prince form without its quartic correction).
-    pub fn hermite(t0: f64, h: f64, y0: &[f64], y1: &[f64], f0: &[f64], f1: &[f64]) -> Self {
+    /// Sets this step to the cubic Hermite interpolant of a step of size `h` from `(t0, y0)`
+    /// with slope `f0` to `y1` with slope `f1` (the Dormand–Prince form without its quartic
+    /// correction), reusing its buffers.
+    pub fn set_hermite(&mut self, t0: f64, h: f64, y0: &[f64], y1: &[f64], f0: &[f64], f1: &[f64]) {
         let n = y0.len();
-        let mut r = [
-            vec![0.0; n],
-            vec![0.0; n],
-            vec![0.0; n],
-            vec![0.0; n],
-            vec![0.0; n],
-        ];
+        for r in &mut self.r {
+            r.resize(n, 0.0);
+        }
+        let [r1, r2, r3, r4, r5] = &mut self.r;
+        let (y1, f0, f1) = (&y1[..n], &f0[..n], &f1[..n]);
         for i in 0..n {
             let dy = y1[i] - y0[i];
             let b = h * f0[i] - dy;
-            r[0][i] = y0[i];
-            r[1][i] = dy;
-            r[2][i] = b;
-            r[3][i] = dy - h * f1[i] - b;
+            r1[i] = y0[i];
+            r2[i] = dy;
+            r3[i] = b;
+            r4[i] = dy - h * f1[i] - b;
+            r5[i] = 0.0;
         }
-        Self { t0, h, r }
+        self.t0 = t0;
+        self.h = h;
+    }
+
+    /// The cubic Hermite interpolant of [`Self::set_hermite`], newly allocated.
+    pub fn hermite(t0: f64, h: f64, y0: &[f64], y1: &[f64], f0: &[f64], f1: &[f64]) -> Self {
+        let mut d = Self::default();
+        d.set_hermite(t0, h, y0, y1, f0, f1);
+        d
+    }
+
+    /// Copies `other` into this step, reusing its buffers.
+    pub fn copy_from(&mut self, other: &DenseStep) {
+        self.t0 = other.t0;
+        self.h = other.h;
+        for (a, b) in self.r.iter_mut().zip(&other.r) {
+            a.clear();
+            a.extend_from_slice(b);
+        }
     }
 }
 
 /// Dormand–Prince 5(4) state: current point, step size, stages and statistics.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub struct Dopri5 {
     /// Current time (s).
     pub t: f64,
@@ -156,7 +176,8 @@ pub struct Dopri5 {
     /// Right-hand-side evaluations so far.
     pub evals: usize,
     h: f64,
-    fac_old: f64,
+    /// `fac_old^β` of the PI controller, `fac_old = max(err_prev, 1e-4)` (–).
+    fac_old_beta: f64,
     fsal: bool,
     /// Accepted steps whose stability estimate `h·|λ|` exceeded 3, since the last run of six
     /// that did not.
@@ -167,6 +188,13 @@ pub struct Dopri5 {
     tmp: Vec<f64>,
     /// Dense output of the last accepted step.
     pub dense: DenseStep,
+}
+
+/// `x^e` for `x > 0` as `exp(e·ln x)`, given `ln x` (–): the step controller needs two powers
+/// of the same error norm, so it takes one logarithm for both.
+#[inline]
+fn pow_ln(ln_x: f64, e: f64) -> f64 {
+    (e * ln_x).exp()
 }
 
 impl Dopri5 {
@@ -181,38 +209,65 @@ impl Dopri5 {
         h0: Option<f64>,
         h_max: f64,
     ) -> Self {
-        let n = y0.len();
-        let z = || vec![0.0; n];
-        let mut s = Self {
-            t: t0,
-            y: y0.to_vec(),
-            rtol,
-            atol,
-            h_min: 0.0,
-            h_max,
-            steps: 0,
-            rejected: 0,
-            evals: 0,
-            h: 0.0,
-            fac_old: 1e-4,
-            fsal: false,
-            stiff_steps: 0,
-            calm_steps: 0,
-            k: [z(), z(), z(), z(), z(), z(), z()],
-            y_new: z(),
-            tmp: z(),
-            dense: DenseStep {
-                t0,
-                h: 0.0,
-                r: [y0.to_vec(), z(), z(), z(), z()],
-            },
-        };
-        s.h = match h0 {
-            Some(h) if h > 0.0 => h.min(h_max),
-            _ => s.initial_step(sys),
-        };
-        s.h_min = 1e-14 * s.h.max(1e-3);
+        let mut s = Self::default();
+        s.reset(sys, t0, y0, rtol, &atol, h0, h_max);
         s
+    }
+
+    /// Starts afresh at `(t0, y0)`, as [`Self::new`] does, reusing the buffers: no allocation
+    /// once they have the size of `y0`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn reset(
+        &mut self,
+        sys: &impl OdeSystem,
+        t0: f64,
+        y0: &[f64],
+        rtol: f64,
+        atol: &[f64],
+        h0: Option<f64>,
+        h_max: f64,
+    ) {
+        let n = y0.len();
+        self.t = t0;
+        self.y.clear();
+        self.y.extend_from_slice(y0);
+        self.rtol = rtol;
+        self.atol.clear();
+        self.atol.extend_from_slice(atol);
+        self.h_min = 0.0;
+        self.h_max = h_max;
+        self.steps = 0;
+        self.rejected = 0;
+        self.evals = 0;
+        self.h = 0.0;
+        // fac_old = 1e-4 at the start, as in DOPRI5.
+        self.fac_old_beta = 1e-4f64.powf(BETA);
+        self.fsal = false;
+        self.stiff_steps = 0;
+        self.calm_steps = 0;
+        for k in &mut self.k {
+            k.clear();
+            k.resize(n, 0.0);
+        }
+        for v in [&mut self.y_new, &mut self.tmp] {
+            v.clear();
+            v.resize(n, 0.0);
+        }
+        self.dense.t0 = t0;
+        self.dense.h = 0.0;
+        for (i, r) in self.dense.r.iter_mut().enumerate() {
+            r.clear();
+            if i == 0 {
+                r.extend_from_slice(y0);
+            } else {
+                r.resize(n, 0.0);
+            }
+        }
+        self.h = match h0 {
+            Some(h) if h > 0.0 => h.min(h_max),
+            _ => self.initial_step(sys),
+        };
+        self.h_min = 1e-14 * self.h.max(1e-3);
     }
 
     /// The step size the next step will try (s).
@@ -227,11 +282,11 @@ impl Dopri5 {
         sys.rhs(self.t, &self.y, k1);
         self.evals += 1;
         let sk = |i: usize, y: &[f64]| self.atol[i] + self.rtol * y[i].abs();
-        let norm = |v: &[f64], y: &[f64]| {
-            ((0..n).map(|i| (v[i] / sk(i, y)).powi(2)).sum::<f64>() / n as f64).sqrt()
+        let norm = |v: &dyn Fn(usize) -> f64, y: &[f64]| {
+            ((0..n).map(|i| (v(i) / sk(i, y)).powi(2)).sum::<f64>() / n as f64).sqrt()
         };
-        let d0 = norm(&self.y, &self.y);
-        let d1 = norm(k1, &self.y);
+        let d0 = norm(&|i| self.y[i], &self.y);
+        let d1 = norm(&|i| k1[i], &self.y);
         let mut h0 = if d0 < 1e-10 || d1 < 1e-10 {
             1e-6
         } else {
@@ -243,8 +298,7 @@ impl Dopri5 {
         }
         sys.rhs(self.t + h0, &self.tmp, k2);
         self.evals += 1;
-        let diff: Vec<f64> = (0..n).map(|i| k2[i] - k1[i]).collect();
-        let d2 = norm(&diff, &self.y) / h0;
+        let d2 = norm(&|i| k2[i] - k1[i], &self.y) / h0;
         let h1 = if d1.max(d2) <= 1e-15 {
             (h0 * 1e-3).max(1e-6)
         } else {
@@ -282,43 +336,71 @@ impl Dopri5 {
                 return Err(IntegratorError::StepSizeTooSmall { t: self.t, h });
             }
             let t = self.t;
-            let y = &self.y;
+            let y = &self.y[..n];
+            let atol = &self.atol[..n];
             let [k1, k2, k3, k4, k5, k6, k7] = &mut self.k;
-            let tmp = &mut self.tmp;
-            for i in 0..n {
-                tmp[i] = y[i] + h * A21 * k1[i];
+            let tmp = &mut self.tmp[..n];
+            {
+                let k1 = &k1[..n];
+                for i in 0..n {
+                    tmp[i] = y[i] + h * A21 * k1[i];
+                }
             }
             sys.rhs(t + C2 * h, tmp, k2);
-            for i in 0..n {
-                tmp[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
+            {
+                let (k1, k2) = (&k1[..n], &k2[..n]);
+                for i in 0..n {
+                    tmp[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
+                }
             }
             sys.rhs(t + C3 * h, tmp, k3);
-            for i in 0..n {
-                tmp[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+            {
+                let (k1, k2, k3) = (&k1[..n], &k2[..n], &k3[..n]);
+                for i in 0..n {
+                    tmp[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+                }
             }
             sys.rhs(t + C4 * h, tmp, k4);
-            for i in 0..n {
-                tmp[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+            {
+                let (k1, k2, k3, k4) = (&k1[..n], &k2[..n], &k3[..n], &k4[..n]);
+                for i in 0..n {
+                    tmp[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+                }
             }
             sys.rhs(t + C5 * h, tmp, k5);
-            for i in 0..n {
-                tmp[i] = y[i]
-                    + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+            {
+                let (k1, k2, k3, k4, k5) = (&k1[..n], &k2[..n], &k3[..n], &k4[..n], &k5[..n]);
+                for i in 0..n {
+                    tmp[i] = y[i]
+                        + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+                }
             }
             sys.rhs(t + h, tmp, k6);
-            let y_new = &mut self.y_new;
-            for i in 0..n {
-                y_new[i] = y[i]
-                    + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+            let y_new = &mut self.y_new[..n];
+            {
+                let (k1, k3, k4, k5, k6) = (&k1[..n], &k3[..n], &k4[..n], &k5[..n], &k6[..n]);
+                for i in 0..n {
+                    y_new[i] = y[i]
+                        + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+                }
             }
             sys.rhs(t + h, y_new, k7);
             self.evals += 6;
             let mut err = 0.0;
-            for i in 0..n {
-                let e = h
-                    * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
-                let sk = self.atol[i] + self.rtol * y[i].abs().max(y_new[i].abs());
-                err += (e / sk) * (e / sk);
+            {
+                let (k1, k3, k4, k5, k6, k7) =
+                    (&k1[..n], &k3[..n], &k4[..n], &k5[..n], &k6[..n], &k7[..n]);
+                for i in 0..n {
+                    let e = h
+                        * (E1 * k1[i]
+                            + E3 * k3[i]
+                            + E4 * k4[i]
+                            + E5 * k5[i]
+                            + E6 * k6[i]
+                            + E7 * k7[i]);
+                    let sk = atol[i] + self.rtol * y[i].abs().max(y_new[i].abs());
+                    err += (e / sk) * (e / sk);
+                }
             }
             let err = (err / n as f64).sqrt();
             if !err.is_finite() {
@@ -330,28 +412,37 @@ impl Dopri5 {
                 }
                 continue;
             }
-            let fac11 = err.powf(0.2 - BETA * 0.75);
+            let ln_err = err.ln();
+            let fac11 = pow_ln(ln_err, 0.2 - BETA * 0.75);
             if err <= 1.0 {
                 // Accepted: PI control (Gustafsson), as in DOPRI5.
-                let fac =
-                    (fac11 / self.fac_old.powf(BETA) / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
-                self.fac_old = err.max(1e-4);
+                let fac = (fac11 / self.fac_old_beta / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
+                self.fac_old_beta = pow_ln(ln_err.max(1e-4f64.ln()), BETA);
                 // Dense output coefficients.
                 let [r1, r2, r3, r4, r5] = &mut self.dense.r;
+                let (r1, r2, r3, r4, r5) = (
+                    &mut r1[..n],
+                    &mut r2[..n],
+                    &mut r3[..n],
+                    &mut r4[..n],
+                    &mut r5[..n],
+                );
+                let (k1r, k3, k4, k5, k6, k7r) =
+                    (&k1[..n], &k3[..n], &k4[..n], &k5[..n], &k6[..n], &k7[..n]);
                 for i in 0..n {
                     let dy = y_new[i] - y[i];
-                    let bspl = h * k1[i] - dy;
+                    let bspl = h * k1r[i] - dy;
                     r1[i] = y[i];
                     r2[i] = dy;
                     r3[i] = bspl;
-                    r4[i] = dy - h * k7[i] - bspl;
+                    r4[i] = dy - h * k7r[i] - bspl;
                     r5[i] = h
-                        * (D1 * k1[i]
+                        * (D1 * k1r[i]
                             + D3 * k3[i]
                             + D4 * k4[i]
                             + D5 * k5[i]
                             + D6 * k6[i]
-                            + D7 * k7[i]);
+                            + D7 * k7r[i]);
                 }
                 self.dense.t0 = t;
                 self.dense.h = h;
@@ -360,8 +451,8 @@ impl Dopri5 {
                 // same time: |λ| ≈ |k7 − k6| / |y_new − y_6|, y_6 = tmp.
                 let (mut num, mut den) = (0.0, 0.0);
                 for i in 0..n {
-                    let sk = self.atol[i] + self.rtol * y[i].abs();
-                    num += ((k7[i] - k6[i]) / sk).powi(2);
+                    let sk = atol[i] + self.rtol * y[i].abs();
+                    num += ((k7r[i] - k6[i]) / sk).powi(2);
                     den += ((y_new[i] - tmp[i]) / sk).powi(2);
                 }
                 // Steps held at the edge of the stability region (|hλ| ≈ 3.3 on the real

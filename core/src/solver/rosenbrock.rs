@@ -44,7 +44,7 @@ const E: [f64; 4] = [0.0, 0.0, 0.0, 1.0];
 const ELO: f64 = 3.0;
 
 /// RODAS3 state: current point, step size, scratch and statistics.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub struct Rodas3 {
     /// Current time (s).
     pub t: f64,
@@ -145,32 +145,56 @@ impl Rodas3 {
         h0: f64,
         h_max: f64,
     ) -> Self {
+        let mut s = Self::default();
+        s.reset(sys, t0, y0, rtol, &atol, h0, h_max);
+        s
+    }
+
+    /// Starts afresh at `(t0, y0)`, as [`Self::new`] does, reusing the buffers: no allocation
+    /// once they have the size of `y0`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn reset(
+        &mut self,
+        sys: &impl OdeSystem,
+        t0: f64,
+        y0: &[f64],
+        rtol: f64,
+        atol: &[f64],
+        h0: f64,
+        h_max: f64,
+    ) {
         let n = y0.len();
         let nc = sys.stiff_dim().min(n);
-        let z = || vec![0.0; n];
-        Self {
-            t: t0,
-            y: y0.to_vec(),
-            rtol,
-            atol,
-            h_max,
-            h_min: 1e-14 * h0.max(1e-3),
-            steps: 0,
-            rejected: 0,
-            evals: 0,
-            dense: DenseStep::hermite(t0, 0.0, y0, y0, &z(), &z()),
-            h: h0.min(h_max),
-            f0: z(),
-            f0_valid: false,
-            k: [z(), z(), z(), z()],
-            fcn: z(),
-            ytmp: z(),
-            y_new: z(),
-            jac: vec![0.0; n * nc],
-            nc,
-            lu: vec![0.0; nc * nc],
-            piv: vec![0; nc],
+        let fill = |v: &mut Vec<f64>, len: usize| {
+            v.clear();
+            v.resize(len, 0.0);
+        };
+        self.t = t0;
+        self.y.clear();
+        self.y.extend_from_slice(y0);
+        self.rtol = rtol;
+        self.atol.clear();
+        self.atol.extend_from_slice(atol);
+        self.h_max = h_max;
+        self.h_min = 1e-14 * h0.max(1e-3);
+        self.steps = 0;
+        self.rejected = 0;
+        self.evals = 0;
+        self.h = h0.min(h_max);
+        fill(&mut self.f0, n);
+        self.f0_valid = false;
+        for k in &mut self.k {
+            fill(k, n);
         }
+        fill(&mut self.fcn, n);
+        fill(&mut self.ytmp, n);
+        fill(&mut self.y_new, n);
+        fill(&mut self.jac, n * nc);
+        self.nc = nc;
+        fill(&mut self.lu, nc * nc);
+        self.piv.clear();
+        self.piv.resize(nc, 0);
+        self.dense.set_hermite(t0, 0.0, y0, y0, &self.f0, &self.f0);
     }
 
     /// The step size the next step will try (s).
@@ -301,8 +325,8 @@ impl Rodas3 {
                 // f at the new point: the Hermite end slope and the next step's first stage.
                 sys.rhs(self.t + h, &self.y_new, &mut self.fcn);
                 self.evals += 1;
-                self.dense =
-                    DenseStep::hermite(self.t, h, &self.y, &self.y_new, &self.f0, &self.fcn);
+                self.dense
+                    .set_hermite(self.t, h, &self.y, &self.y_new, &self.f0, &self.fcn);
                 std::mem::swap(&mut self.y, &mut self.y_new);
                 std::mem::swap(&mut self.f0, &mut self.fcn);
                 self.t = if last { t_end } else { self.t + h };

@@ -13,17 +13,16 @@ use crate::solver::rosenbrock::Rodas3;
 /// Consecutive stiff-flagged explicit steps before switching to RODAS3.
 pub const SWITCH_AFTER: usize = 4;
 
-/// The active method.
-#[derive(Clone, Debug)]
-enum Method {
-    Explicit(Dopri5),
-    Implicit(Rodas3),
-}
-
 /// An integrator that starts explicit and switches to implicit when the problem turns stiff.
-#[derive(Clone, Debug)]
+///
+/// Both methods are kept, with their buffers, so that a stepper can be [`Self::reset`] and
+/// rerun without allocating.
+#[derive(Clone, Debug, Default)]
 pub struct Stepper {
-    method: Method,
+    explicit: Dopri5,
+    implicit: Rodas3,
+    /// True once the run has switched to RODAS3.
+    stiff: bool,
     /// Statistics of the methods used before the current one: (steps, rejected, evals).
     earlier: (usize, usize, usize),
 }
@@ -38,68 +37,84 @@ impl Stepper {
         atol: Vec<f64>,
         h_max: f64,
     ) -> Self {
-        Self {
-            method: Method::Explicit(Dopri5::new(sys, t0, y0, rtol, atol, None, h_max)),
-            earlier: (0, 0, 0),
-        }
+        let mut s = Self::default();
+        s.reset(sys, t0, y0, rtol, &atol, h_max);
+        s
+    }
+
+    /// Starts afresh with Dormand–Prince at `(t0, y0)`, reusing the buffers.
+    pub fn reset(
+        &mut self,
+        sys: &impl OdeSystem,
+        t0: f64,
+        y0: &[f64],
+        rtol: f64,
+        atol: &[f64],
+        h_max: f64,
+    ) {
+        self.explicit.reset(sys, t0, y0, rtol, atol, None, h_max);
+        self.stiff = false;
+        self.earlier = (0, 0, 0);
     }
 
     /// Current time (s).
     pub fn t(&self) -> f64 {
-        match &self.method {
-            Method::Explicit(m) => m.t,
-            Method::Implicit(m) => m.t,
+        if self.stiff {
+            self.implicit.t
+        } else {
+            self.explicit.t
         }
     }
 
     /// Current state.
     pub fn y(&self) -> &[f64] {
-        match &self.method {
-            Method::Explicit(m) => &m.y,
-            Method::Implicit(m) => &m.y,
+        if self.stiff {
+            &self.implicit.y
+        } else {
+            &self.explicit.y
         }
     }
 
     /// Dense output of the last accepted step.
     pub fn dense(&self) -> &DenseStep {
-        match &self.method {
-            Method::Explicit(m) => &m.dense,
-            Method::Implicit(m) => &m.dense,
+        if self.stiff {
+            &self.implicit.dense
+        } else {
+            &self.explicit.dense
+        }
+    }
+
+    fn counts(&self) -> (usize, usize, usize) {
+        if self.stiff {
+            let m = &self.implicit;
+            (m.steps, m.rejected, m.evals)
+        } else {
+            let m = &self.explicit;
+            (m.steps, m.rejected, m.evals)
         }
     }
 
     /// Accepted steps, all methods.
     pub fn steps(&self) -> usize {
-        self.earlier.0
-            + match &self.method {
-                Method::Explicit(m) => m.steps,
-                Method::Implicit(m) => m.steps,
-            }
+        self.earlier.0 + self.counts().0
     }
 
     /// Rejected steps, all methods.
     pub fn rejected(&self) -> usize {
-        self.earlier.1
-            + match &self.method {
-                Method::Explicit(m) => m.rejected,
-                Method::Implicit(m) => m.rejected,
-            }
+        self.earlier.1 + self.counts().1
     }
 
     /// Right-hand-side evaluations, all methods.
     pub fn evals(&self) -> usize {
-        self.earlier.2
-            + match &self.method {
-                Method::Explicit(m) => m.evals,
-                Method::Implicit(m) => m.evals,
-            }
+        self.earlier.2 + self.counts().2
     }
 
     /// One accepted step ending no later than `t_end` (s).
     pub fn step(&mut self, sys: &impl OdeSystem, t_end: f64) -> Result<(), IntegratorError> {
-        match &mut self.method {
-            Method::Explicit(m) => m.step(sys, t_end),
-            Method::Implicit(m) => m.step(sys, t_end),
+        if self.stiff {
+            self.implicit.step(sys, t_end)
+        } else {
+            self.explicit.step(sys, t_end)
         }
     }
 
@@ -107,33 +122,34 @@ impl Stepper {
     /// has been flagging stiffness.
     pub fn restart(&mut self, sys: &impl OdeSystem, t: f64, y: &[f64]) {
         self.maybe_switch(sys, t, y);
-        match &mut self.method {
-            Method::Explicit(m) => m.restart(t, y),
-            Method::Implicit(m) => m.restart(t, y),
+        if self.stiff {
+            self.implicit.restart(t, y)
+        } else {
+            self.explicit.restart(t, y)
         }
     }
 
     /// Called after each accepted step that was not cut: switches when stiff.
     pub fn after_step(&mut self, sys: &impl OdeSystem) {
-        if let Method::Explicit(m) = &self.method
-            && m.stiff_steps >= SWITCH_AFTER
-        {
-            let (t, y) = (m.t, m.y.clone());
-            self.maybe_switch(sys, t, &y);
+        if !self.stiff && self.explicit.stiff_steps >= SWITCH_AFTER {
+            self.switch(sys, None);
         }
     }
 
     fn maybe_switch(&mut self, sys: &impl OdeSystem, t: f64, y: &[f64]) {
-        let Method::Explicit(m) = &self.method else {
-            return;
-        };
-        if m.stiff_steps < SWITCH_AFTER {
-            return;
+        if !self.stiff && self.explicit.stiff_steps >= SWITCH_AFTER {
+            self.switch(sys, Some((t, y)));
         }
+    }
+
+    /// Continues with RODAS3 from `(t, y)`, or from the explicit method's point.
+    fn switch(&mut self, sys: &impl OdeSystem, at: Option<(f64, &[f64])>) {
+        let m = &self.explicit;
         self.earlier = (m.steps, m.rejected, m.evals);
         // The explicit step was held by stability; the implicit one may be several times larger.
         let h0 = 2.0 * m.next_step();
-        let r = Rodas3::new(sys, t, y, m.rtol, m.atol.clone(), h0, m.h_max);
-        self.method = Method::Implicit(r);
+        let (t, y) = at.unwrap_or((m.t, &m.y));
+        self.implicit.reset(sys, t, y, m.rtol, &m.atol, h0, m.h_max);
+        self.stiff = true;
     }
 }
