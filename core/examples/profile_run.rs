@@ -3,8 +3,9 @@
 //! `valgrind --tool=callgrind --dump-instr=no target/release/examples/profile_run lee-1991-box.ron 1e-7 100`.
 //! Prints the summary's solver statistics so instruction counts can be put per run and step.
 
+use airbag_core::RunOptions;
 use airbag_core::document::presets::preset;
-use airbag_core::{RunOptions, simulate_with};
+use airbag_core::run::simulation::Simulator;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -14,8 +15,9 @@ fn main() {
     let mut d = preset(name).expect("known preset").expect("preset parses");
     d.solver.rtol = rtol;
     let mut last = None;
+    let mut sim = Simulator::new();
     for _ in 0..n {
-        last = Some(simulate_with(&d, RunOptions { trace: false }).expect("runs"));
+        last = Some(sim.run(&d, RunOptions { trace: false }).expect("runs"));
     }
     let s = last.expect("at least one run").summary;
     println!(

@@ -15,6 +15,7 @@
 //! Which vents have burst open is discrete state held here, changed by the simulation's events.
 
 use crate::document::design::Design;
+use crate::physics::discharge::DischargeModel;
 use crate::physics::gas::Isentrope;
 use crate::physics::orifice::{FlowRegime, Orifice};
 use crate::physics::shape::Shape;
@@ -43,14 +44,169 @@ pub struct BagModel {
     pub gas: Isentrope,
     /// Orifice constants for this gas.
     pub orifice: Orifice,
-    /// The vents.
-    pub vents: Vec<Vent>,
+    /// The vents, compiled.
+    pub vents: Vec<VentModel>,
+    /// The vents' names, in order.
+    pub vent_names: Vec<String>,
     /// Global index of this bag's first vent.
     pub first_vent: usize,
     /// `c_p/R = γ/(γ − 1)` (–).
     pub cp_over_r: f64,
     /// `(p_atm/K)^(1/γ)` (kg/m³): on the isentrope `(p_atm/p)^(1/γ)` is this over `ρ`.
     pub root_coeff: f64,
+    /// The volume law, compiled.
+    pub kernel: Kernel,
+    /// Smallest volume used for the pressure, a millionth of the inflated one (m³).
+    pub v_floor: f64,
+}
+
+/// A bag's volume law `V(h)`, `dV/dh` with its constants precomputed, for `0 ≤ h < h0`; the
+/// formulas are [`Shape::state`]'s (module [`crate::physics::shape`]), evaluated in the same
+/// order so the results are the same to the last bit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Kernel {
+    /// Box and vertical cylinder: `V = B·h`, `dV/dh = B` (B in m²).
+    Prism {
+        /// Base area `B` (m²).
+        base: f64,
+    },
+    /// Horizontal cylinder of diameter `d` and length `l`: `V = π·l·h·(2d − h)/4`,
+    /// `dV/dh = π·l·(d − h)/2`.
+    HorizontalCylinder {
+        /// `π·l` (m).
+        pi_l: f64,
+        /// `d` (m).
+        d: f64,
+    },
+    /// Constant-perimeter semicylinder of radius `r`, length `l`: `V = l·(r·h·k − h²)`,
+    /// `dV/dh = l·(r·k − 2h)`, `k = 1 + π/2`.
+    Semicylinder {
+        /// `l` (m).
+        l: f64,
+        /// `r` (m).
+        r: f64,
+        /// `r·k` (m).
+        rk: f64,
+    },
+    /// Pillow or table: [`Shape::state`] itself.
+    General,
+}
+
+impl Kernel {
+    /// The compiled form of `shape`.
+    pub fn of(shape: &Shape) -> Self {
+        match *shape {
+            Shape::Box {
+                length_m, width_m, ..
+            } => Kernel::Prism {
+                base: length_m * width_m,
+            },
+            Shape::VerticalCylinder { diameter_m, .. } => Kernel::Prism {
+                base: std::f64::consts::PI * diameter_m * diameter_m / 4.0,
+            },
+            Shape::HorizontalCylinder {
+                diameter_m,
+                length_m,
+            } => Kernel::HorizontalCylinder {
+                pi_l: std::f64::consts::PI * length_m,
+                d: diameter_m,
+            },
+            Shape::Semicylinder { radius_m, length_m } => Kernel::Semicylinder {
+                l: length_m,
+                r: radius_m,
+                rk: radius_m * (1.0 + std::f64::consts::PI / 2.0),
+            },
+            Shape::Pillow { .. } | Shape::Table { .. } => Kernel::General,
+        }
+    }
+}
+
+/// One vent, compiled: the numbers of a [`Vent`] without its name.
+#[derive(Clone, Debug, PartialEq)]
+pub struct VentModel {
+    /// Gauge pressure at which it first opens (Pa).
+    pub open_pressure: f64,
+    /// `A_fix`, or `A_Amax` for a lid (m²).
+    pub max_area: f64,
+    /// `(p_A-min, p_A-max)` gauge (Pa) for a variable lid; `None` for a fixed vent.
+    pub lid: Option<(f64, f64)>,
+    /// The discharge model.
+    pub discharge: DischargeModel,
+}
+
+impl VentModel {
+    /// The compiled form of `v`.
+    pub fn of(v: &Vent) -> Self {
+        Self {
+            open_pressure: v.open_pressure(),
+            max_area: v.max_area(),
+            lid: v.lid_close_pressure().zip(v.lid_open_pressure()),
+            discharge: v.discharge().clone(),
+        }
+    }
+
+    /// Open area (m²) at gauge pressure `p_gauge` (Pa) once burst: [`Vent::open_area`].
+    #[inline]
+    pub fn open_area(&self, p_gauge: f64) -> f64 {
+        match self.lid {
+            None => self.max_area,
+            Some((p_min, p_max)) => {
+                if p_gauge <= p_min {
+                    0.0
+                } else if p_gauge >= p_max {
+                    self.max_area
+                } else {
+                    self.max_area * (p_gauge - p_min) / (p_max - p_min)
+                }
+            }
+        }
+    }
+
+    /// Gauge pressure (Pa) at which the vent first opens.
+    pub fn open_pressure(&self) -> f64 {
+        self.open_pressure
+    }
+
+    /// `p_A-min` of a lid (Pa); `None` if fixed.
+    pub fn lid_close_pressure(&self) -> Option<f64> {
+        self.lid.map(|l| l.0)
+    }
+
+    /// `p_A-max` of a lid (Pa); `None` if fixed.
+    pub fn lid_open_pressure(&self) -> Option<f64> {
+        self.lid.map(|l| l.1)
+    }
+
+    /// The discharge model.
+    pub fn discharge(&self) -> &DischargeModel {
+        &self.discharge
+    }
+}
+
+impl BagModel {
+    /// Volume (m³) and `dV/dh` (m²) at payload height `h` (m): the shape's law below the
+    /// inflated height, the inflated volume and no push above it.
+    #[inline]
+    pub fn volume(&self, h: f64) -> (f64, f64) {
+        if h >= self.h0 {
+            return (self.v0, 0.0);
+        }
+        let h = h.clamp(0.0, self.h0);
+        match self.kernel {
+            Kernel::Prism { base } => (base * h, base),
+            Kernel::HorizontalCylinder { pi_l, d } => {
+                (pi_l * h * (2.0 * d - h) / 4.0, pi_l * (d - h) / 2.0)
+            }
+            Kernel::Semicylinder { l, r, rk } => {
+                let k = 1.0 + std::f64::consts::PI / 2.0;
+                (l * (r * h * k - h * h), l * (rk - 2.0 * h))
+            }
+            Kernel::General => {
+                let s = self.shape.state(h);
+                (s.volume_m3, s.dvdh_m2)
+            }
+        }
+    }
 }
 
 /// Per-vent values at one instant.
@@ -86,7 +242,7 @@ pub struct BagPoint {
 }
 
 /// The compiled system: constants, bags and the discrete vent state.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub struct Model {
     /// Payload mass `m` (kg).
     pub mass: f64,
@@ -109,43 +265,90 @@ pub struct Model {
 impl Model {
     /// Compiles a (validated) design.
     pub fn new(d: &Design) -> Self {
+        let mut m = Self {
+            mass: 0.0,
+            g: 0.0,
+            p_atm: 0.0,
+            t_atm: 0.0,
+            h0: 0.0,
+            v1: 0.0,
+            bags: Vec::new(),
+            open: Vec::new(),
+        };
+        m.assign(d);
+        m
+    }
+
+    /// Compiles a (validated) design into this model, reusing its buffers: no allocation when
+    /// the bags and vents are as many as before, their names no longer and the shapes not
+    /// tables.
+    pub fn assign(&mut self, d: &Design) {
         let (p_atm, t_atm) = d.environment.ambient.conditions();
         let mut first_vent = 0;
-        let bags: Vec<BagModel> = d
-            .bags
-            .iter()
-            .map(|b| {
-                let p0 = p_atm + b.gas.initial_gauge_pressure_pa;
-                let t0 = b.gas.initial_temperature_k.unwrap_or(t_atm);
-                let gas = Isentrope::through(b.gas.gamma, b.gas.gas_constant, p0, t0);
-                let v0 = b.shape.initial_volume();
-                let bm = BagModel {
-                    name: b.name.clone(),
+        self.bags.truncate(d.bags.len());
+        for (i, b) in d.bags.iter().enumerate() {
+            let p0 = p_atm + b.gas.initial_gauge_pressure_pa;
+            let t0 = b.gas.initial_temperature_k.unwrap_or(t_atm);
+            let gas = Isentrope::through(b.gas.gamma, b.gas.gas_constant, p0, t0);
+            let v0 = b.shape.initial_volume();
+            let fill = |bm: &mut BagModel| {
+                bm.name.clone_from(&b.name);
+                bm.shape.clone_from(&b.shape);
+                bm.h0 = b.shape.initial_height();
+                bm.v0 = v0;
+                bm.m0 = p0 / (b.gas.gas_constant * t0) * v0;
+                bm.gas = gas;
+                bm.orifice = Orifice::new(b.gas.gamma);
+                bm.vents.clear();
+                bm.vents.extend(b.vents.iter().map(VentModel::of));
+                bm.vent_names.truncate(b.vents.len());
+                for (j, v) in b.vents.iter().enumerate() {
+                    match bm.vent_names.get_mut(j) {
+                        Some(name) => {
+                            name.clear();
+                            name.push_str(v.name());
+                        }
+                        None => bm.vent_names.push(v.name().to_owned()),
+                    }
+                }
+                bm.first_vent = first_vent;
+                bm.cp_over_r = b.gas.gamma / (b.gas.gamma - 1.0);
+                bm.root_coeff = (p_atm / gas.k).powf(1.0 / b.gas.gamma);
+                bm.kernel = Kernel::of(&b.shape);
+                bm.v_floor = 1e-6 * v0;
+            };
+            if i < self.bags.len() {
+                fill(&mut self.bags[i]);
+            } else {
+                let mut bm = BagModel {
+                    name: String::new(),
                     shape: b.shape.clone(),
-                    h0: b.shape.initial_height(),
-                    v0,
-                    m0: p0 / (b.gas.gas_constant * t0) * v0,
+                    h0: 0.0,
+                    v0: 0.0,
+                    m0: 0.0,
                     gas,
                     orifice: Orifice::new(b.gas.gamma),
-                    vents: b.vents.clone(),
-                    first_vent,
-                    cp_over_r: b.gas.gamma / (b.gas.gamma - 1.0),
-                    root_coeff: (p_atm / gas.k).powf(1.0 / b.gas.gamma),
+                    vents: Vec::new(),
+                    vent_names: Vec::new(),
+                    first_vent: 0,
+                    cp_over_r: 0.0,
+                    root_coeff: 0.0,
+                    kernel: Kernel::General,
+                    v_floor: 0.0,
                 };
-                first_vent += b.vents.len();
-                bm
-            })
-            .collect();
-        Self {
-            mass: d.payload.mass_kg,
-            g: d.environment.gravity_mps2,
-            p_atm,
-            t_atm,
-            h0: d.initial_height(),
-            v1: d.impact_speed(),
-            open: vec![false; first_vent],
-            bags,
+                fill(&mut bm);
+                self.bags.push(bm);
+            }
+            first_vent += b.vents.len();
         }
+        self.mass = d.payload.mass_kg;
+        self.g = d.environment.gravity_mps2;
+        self.p_atm = p_atm;
+        self.t_atm = t_atm;
+        self.h0 = d.initial_height();
+        self.v1 = d.impact_speed();
+        self.open.clear();
+        self.open.resize(first_vent, false);
     }
 
     /// Number of vents in all bags.
@@ -175,20 +378,35 @@ impl Model {
 
     /// The state at touch-down.
     pub fn initial_state(&self) -> Vec<f64> {
-        let mut y = vec![0.0; self.dim()];
+        let mut y = Vec::new();
+        self.initial_state_into(&mut y);
+        y
+    }
+
+    /// The state at touch-down, into `y` (resized).
+    pub fn initial_state_into(&self, y: &mut Vec<f64>) {
+        y.clear();
+        y.resize(self.dim(), 0.0);
         y[H] = self.h0;
         y[V] = -self.v1;
         for (i, b) in self.bags.iter().enumerate() {
             y[self.mass_index(i)] = b.m0;
         }
-        y
     }
 
     /// Natural scale of each state, for absolute tolerances: `h0`, `v1`, `½·m·v1² + m·g·h0`,
     /// and each bag's initial gas mass and internal energy.
     pub fn state_scales(&self) -> Vec<f64> {
+        let mut s = Vec::new();
+        self.state_scales_into(&mut s);
+        s
+    }
+
+    /// [`Self::state_scales`] into `s` (resized).
+    pub fn state_scales_into(&self, s: &mut Vec<f64>) {
         let e0 = 0.5 * self.mass * self.v1 * self.v1 + self.mass * self.g * self.h0;
-        let mut s = vec![0.0; self.dim()];
+        s.clear();
+        s.resize(self.dim(), 0.0);
         s[H] = self.h0;
         s[V] = self.v1.max(1e-3);
         s[self.work_index()] = e0.max(1e-9);
@@ -199,7 +417,6 @@ impl Model {
                 s[self.vent_mass_index(b.first_vent + j)] = b.m0.max(1e-12);
             }
         }
-        s
     }
 
     /// Bag `i`'s state at payload height `h` with gas mass `m`: pressure, volume and `dV/dh`.
@@ -208,13 +425,8 @@ impl Model {
     #[inline]
     pub fn bag_pressure(&self, i: usize, h: f64, m: f64) -> (f64, f64, f64, f64) {
         let b = &self.bags[i];
-        let (vol, dvdh) = if h >= b.h0 {
-            (b.v0, 0.0)
-        } else {
-            let s = b.shape.state(h);
-            (s.volume_m3, s.dvdh_m2)
-        };
-        let vol = vol.max(1e-6 * b.v0);
+        let (vol, dvdh) = b.volume(h);
+        let vol = vol.max(b.v_floor);
         let rho = m.max(0.0) / vol;
         let p = b.gas.pressure(rho);
         (p, vol, dvdh, rho)
@@ -329,23 +541,54 @@ impl OdeSystem for Model {
         2 + self.bags.len()
     }
 
+    /// The equations of the module doc, bag by bag. The flux per unit area is computed once per
+    /// bag and only when a vent is open and the bag above ambient; a vent's `c_D` and area
+    /// only when it is open.
     fn rhs(&self, _t: f64, y: &[f64], dy: &mut [f64]) {
+        let nb = self.bags.len();
+        let n = 3 + 2 * nb + self.open.len();
+        let (y, dy) = (&y[..n], &mut dy[..n]);
         let (h, v) = (y[H], y[V]);
+        let p_atm = self.p_atm;
         let mut force = 0.0;
         for (i, b) in self.bags.iter().enumerate() {
-            let m = y[self.mass_index(i)];
-            let (p, _, dvdh, rho) = self.bag_pressure(i, h, m);
-            force += (p - self.p_atm) * dvdh;
+            let m = y[2 + i];
+            let (vol, dvdh) = b.volume(h);
+            let vol = vol.max(b.v_floor);
+            let rho = m.max(0.0) / vol;
+            let p = b.gas.pressure(rho);
+            let gauge = p - p_atm;
+            force += gauge * dvdh;
+            let nv = b.vents.len();
+            let open = &self.open[b.first_vent..b.first_vent + nv];
+            let dm = &mut dy[3 + 2 * nb + b.first_vent..][..nv];
             let mut out = 0.0;
-            let flux = self.flux(i, p, rho);
-            for j in 0..b.vents.len() {
-                let mdot = self.vent_point(i, j, p, flux).mass_flow_kgps;
-                dy[self.vent_mass_index(b.first_vent + j)] = mdot;
-                out += mdot;
+            if open.iter().any(|&o| o) {
+                let (flux, regime) = self.flux(i, p, rho);
+                let ratio = p_atm / p.max(1e-300);
+                for ((vent, &is_open), d) in b.vents.iter().zip(open).zip(dm.iter_mut()) {
+                    let area = if is_open { vent.open_area(gauge) } else { 0.0 };
+                    let mdot = if area <= 0.0 {
+                        0.0
+                    } else {
+                        let cd = if regime == FlowRegime::NoFlow {
+                            0.0
+                        } else {
+                            vent.discharge
+                                .coefficient(ratio, b.orifice.critical_ratio)
+                                .0
+                        };
+                        cd * area * flux
+                    };
+                    *d = mdot;
+                    out += mdot;
+                }
+            } else {
+                dm.fill(0.0);
             }
-            dy[self.mass_index(i)] = -out;
+            dy[2 + i] = -out;
             // c_p·T = γ/(γ − 1)·p/ρ.
-            dy[self.enthalpy_index(i)] = if rho > 0.0 {
+            dy[3 + nb + i] = if rho > 0.0 {
                 b.cp_over_r * (p / rho) * out
             } else {
                 0.0
@@ -353,6 +596,6 @@ impl OdeSystem for Model {
         }
         dy[H] = v;
         dy[V] = force / self.mass - self.g;
-        dy[self.work_index()] = -force * v;
+        dy[2 + nb] = -force * v;
     }
 }

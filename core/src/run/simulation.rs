@@ -68,20 +68,69 @@ pub fn simulate(design: &Design) -> Result<Run, SimError> {
 /// Simulates a design. Bags that are scaled copies of each other are simulated as one and
 /// split back afterwards ([`crate::run::symmetry`]); the result is the same as without.
 pub fn simulate_with(design: &Design, options: RunOptions) -> Result<Run, SimError> {
-    design.validate()?;
-    match crate::run::symmetry::reduce(design) {
-        Some(red) => {
-            let run = Simulation::new(&red.design, options).run()?;
-            Ok(crate::run::symmetry::expand(design, &red, run))
-        }
-        None => Simulation::new(design, options).run(),
-    }
+    Simulator::new().run(design, options)
 }
 
 /// Simulates a design bag by bag, without the symmetry reduction (for checking it).
 pub fn simulate_unreduced(design: &Design) -> Result<Run, SimError> {
     design.validate()?;
-    Simulation::new(design, RunOptions::default()).run()
+    Simulator::new().run_validated(design, RunOptions::default())
+}
+
+/// A reusable simulator: it keeps the model, the integrators' stages and every per-run
+/// buffer between runs, so that rerunning it (a sweep, an editor replotting on each edit)
+/// allocates nothing per step and, in summary mode, only the returned summary per run.
+/// Results are the same as [`simulate_with`]'s, bit for bit.
+#[derive(Debug, Default)]
+pub struct Simulator {
+    scratch: Scratch,
+}
+
+impl Simulator {
+    /// A simulator with empty buffers (they grow on the first run).
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Validates and simulates a design, as [`simulate_with`].
+    pub fn run(&mut self, design: &Design, options: RunOptions) -> Result<Run, SimError> {
+        design.validate()?;
+        match crate::run::symmetry::reduce(design) {
+            Some(red) => {
+                let run = self.run_validated(&red.design, options)?;
+                Ok(crate::run::symmetry::expand(design, &red, run))
+            }
+            None => self.run_validated(design, options),
+        }
+    }
+
+    /// Simulates a design that has passed validation, bag by bag.
+    fn run_validated(&mut self, design: &Design, options: RunOptions) -> Result<Run, SimError> {
+        let scratch = std::mem::take(&mut self.scratch);
+        let mut sim = Simulation::new(design, options, scratch);
+        let out = sim.run();
+        let out = out.map(|()| sim.finish());
+        self.scratch = sim.into_scratch();
+        out
+    }
+}
+
+/// The buffers a [`Simulation`] reuses from one run to the next.
+#[derive(Debug, Default)]
+struct Scratch {
+    model: Model,
+    integ: Stepper,
+    events: Vec<Event>,
+    burst_time: Vec<Option<f64>>,
+    lids: Vec<LidState>,
+    peak_p: Vec<Peak>,
+    prev_dense: DenseStep,
+    seg_start: Vec<f64>,
+    y1: Vec<f64>,
+    buf: Vec<f64>,
+    pbuf: Vec<f64>,
+    atol: Vec<f64>,
+    end_y: Vec<f64>,
 }
 
 /// Which part of the run the payload is in.
@@ -264,18 +313,41 @@ struct Simulation<'a> {
     y1: Vec<f64>,
     buf: Vec<f64>,
     pbuf: Vec<f64>,
+    atol: Vec<f64>,
     next_output: f64,
-    stroke_end: Option<(f64, Vec<f64>, EndReason)>,
+    /// End of the stroke: time and reason; the state is in `end_y`.
+    stroke_end: Option<(f64, EndReason)>,
+    end_y: Vec<f64>,
+    /// The state at the end of the run.
+    last_y: Vec<f64>,
     eq10_range: Option<(f64, f64)>,
     uses_eq10: bool,
 }
 
 impl<'a> Simulation<'a> {
-    fn new(design: &'a Design, options: RunOptions) -> Self {
-        let model = Model::new(design);
-        let y0 = model.initial_state();
+    fn new(design: &'a Design, options: RunOptions, sc: Scratch) -> Self {
+        let Scratch {
+            mut model,
+            mut integ,
+            mut events,
+            mut burst_time,
+            mut lids,
+            mut peak_p,
+            prev_dense,
+            seg_start: mut y0,
+            mut y1,
+            mut buf,
+            mut pbuf,
+            mut atol,
+            end_y,
+        } = sc;
+        model.assign(design);
+        model.initial_state_into(&mut y0);
         let rtol = design.solver.rtol;
-        let atol: Vec<f64> = model.state_scales().iter().map(|s| s * rtol).collect();
+        model.state_scales_into(&mut atol);
+        for a in &mut atol {
+            *a *= rtol;
+        }
         let mut h_max = (model.h0 / model.v1.max(1e-6)).min(design.solver.max_time_s);
         // A Table bag can have a steep segment between flat ones. Where the payload falls
         // freely the error estimate is zero and the step grows, so it could step over such a
@@ -291,54 +363,94 @@ impl<'a> Simulation<'a> {
             let v_top = (model.v1 * model.v1 + 2.0 * model.g * model.h0).sqrt();
             h_max = h_max.min(0.5 * finest / v_top.max(1e-6));
         }
-        let integ = Stepper::new(&model, 0.0, &y0, rtol, atol, h_max);
+        integ.reset(&model, 0.0, &y0, rtol, &atol, h_max);
         let n = model.dim();
         let nb = model.bags.len();
-        let mut pbuf = vec![0.0; nb];
+        pbuf.clear();
+        pbuf.resize(nb, 0.0);
         let n0 = model.pressures_and_accel(&y0, &mut pbuf);
-        let peak_p = pbuf.iter().map(|&p| Peak::new(0.0, p)).collect();
+        peak_p.clear();
+        peak_p.extend(pbuf.iter().map(|&p| Peak::new(0.0, p)));
         let uses_eq10 = design
             .bags
             .iter()
             .flat_map(|b| &b.vents)
             .any(|v| *v.discharge() == DischargeModel::PaperEq10);
+        events.clear();
+        burst_time.clear();
+        burst_time.resize(model.vent_count(), None);
+        lids.clear();
+        lids.resize(model.vent_count(), LidState::default());
+        y1.clear();
+        y1.resize(n, 0.0);
+        buf.clear();
+        buf.resize(n, 0.0);
         Self {
             design,
             options,
             integ,
             phase: Phase::Stroke,
             trace: Trace::default(),
-            events: Vec::new(),
-            burst_time: vec![None; model.vent_count()],
-            lids: vec![LidState::default(); model.vent_count()],
+            events,
+            burst_time,
+            lids,
             peak_g: Peak::new(0.0, n0),
             min_g: Peak::new(0.0, -n0),
             peak_p,
             peak_up: Peak::new(0.0, f64::NEG_INFINITY),
             g_threshold: design.criteria.g_threshold,
             time_above: 0.0,
-            prev_dense: DenseStep::default(),
+            prev_dense,
             prev_end: 0.0,
             prev_valid: false,
             seg_start: y0,
-            y1: vec![0.0; n],
-            buf: vec![0.0; n],
+            y1,
+            buf,
             pbuf,
+            atol,
             next_output: 0.0,
             stroke_end: None,
+            end_y,
+            last_y: Vec::new(),
             eq10_range: None,
             uses_eq10,
             model,
         }
     }
 
-    fn run(mut self) -> Result<Run, SimError> {
+    /// The buffers, for the next run.
+    fn into_scratch(self) -> Scratch {
+        let mut y1 = self.y1;
+        if y1.is_empty() {
+            y1 = self.last_y;
+        }
+        Scratch {
+            model: self.model,
+            integ: self.integ,
+            events: self.events,
+            burst_time: self.burst_time,
+            lids: self.lids,
+            peak_p: self.peak_p,
+            prev_dense: self.prev_dense,
+            seg_start: self.seg_start,
+            y1,
+            buf: self.buf,
+            pbuf: self.pbuf,
+            atol: self.atol,
+            end_y: self.end_y,
+        }
+    }
+
+    /// Integrates to the end of the run; [`Self::finish`] then makes the result.
+    fn run(&mut self) -> Result<(), SimError> {
         let t_max = self.design.solver.max_time_s;
         let max_steps = self.design.solver.max_steps;
         // Vents whose opening pressure is already reached at touch-down open at t = 0.
-        let y0 = self.seg_start.clone();
+        let mut y0 = std::mem::take(&mut self.y1);
+        y0.copy_from_slice(&self.seg_start);
         self.open_reached_vents(0.0, &y0);
         self.record_trace(0.0, &y0);
+        self.y1 = y0;
         if let Some(dt) = self.design.solver.output_interval_s {
             self.next_output = dt;
         }
@@ -411,7 +523,8 @@ impl<'a> Simulation<'a> {
             }
             self.seg_start.copy_from_slice(&y1);
             if done {
-                return Ok(self.finish(&y1));
+                self.last_y = y1;
+                return Ok(());
             }
             self.y1 = y1;
         }
@@ -600,7 +713,7 @@ impl<'a> Simulation<'a> {
                 self.next_output += dt;
             }
         }
-        self.prev_dense.clone_from(self.integ.dense());
+        self.prev_dense.copy_from(self.integ.dense());
         self.prev_end = t1;
         self.prev_valid = true;
     }
@@ -654,7 +767,9 @@ impl<'a> Simulation<'a> {
 
     fn end_stroke(&mut self, t: f64, y: &[f64], reason: EndReason) {
         self.refine_last_segment();
-        self.stroke_end = Some((t, y.to_vec(), reason));
+        self.stroke_end = Some((t, reason));
+        self.end_y.clear();
+        self.end_y.extend_from_slice(y);
         self.push_event(t, EventKind::EndOfStroke(reason), None, None);
     }
 
@@ -698,10 +813,10 @@ impl<'a> Simulation<'a> {
                 .map(|b| BagTrace {
                     name: b.name.clone(),
                     vents: b
-                        .vents
+                        .vent_names
                         .iter()
-                        .map(|v| VentTrace {
-                            name: v.name().to_owned(),
+                        .map(|name| VentTrace {
+                            name: name.clone(),
                             ..VentTrace::default()
                         })
                         .collect(),
@@ -730,13 +845,14 @@ impl<'a> Simulation<'a> {
         }
     }
 
-    fn finish(self, y_last: &[f64]) -> Run {
+    /// The run's result, once [`Self::run`] has ended it; the trace and events move into it.
+    fn finish(&mut self) -> Run {
+        let trace = std::mem::take(&mut self.trace);
+        let events = std::mem::take(&mut self.events);
         let Self {
             design,
             model,
             integ,
-            trace,
-            events,
             burst_time,
             lids,
             peak_g,
@@ -747,10 +863,24 @@ impl<'a> Simulation<'a> {
             time_above,
             stroke_end,
             eq10_range,
+            end_y,
+            last_y,
             ..
         } = self;
-        let (t_end, y_end, reason) =
-            stroke_end.unwrap_or((integ.t(), y_last.to_vec(), EndReason::TimeLimit));
+        let (design, peak_g, min_g, peak_up, g_threshold, time_above, eq10_range) = (
+            *design,
+            *peak_g,
+            *min_g,
+            *peak_up,
+            *g_threshold,
+            *time_above,
+            *eq10_range,
+        );
+        let y_last: &[f64] = last_y;
+        let (t_end, y_end, reason) = match *stroke_end {
+            Some((t, reason)) => (t, &end_y[..], reason),
+            None => (integ.t(), y_last, EndReason::TimeLimit),
+        };
         let m = model.mass;
         let g = model.g;
         let h_end = y_end[H];
@@ -759,11 +889,10 @@ impl<'a> Simulation<'a> {
         let work = y_end[model.work_index()];
         let n_limit = design.criteria.max_g.unwrap_or(g_threshold);
         let ideal = m * g * n_limit * stroke;
-        let y0 = model.initial_state();
         let mut gas_work = 0.0;
-        let mut bags = Vec::new();
+        let mut bags = Vec::with_capacity(model.bags.len());
         for (i, b) in model.bags.iter().enumerate() {
-            let (p0, vol0, _, _) = model.bag_pressure(i, y0[H], y0[model.mass_index(i)]);
+            let (p0, vol0, _, _) = model.bag_pressure(i, model.h0, b.m0);
             let (p1, vol1, _, _) = model.bag_pressure(i, h_end, y_end[model.mass_index(i)]);
             gas_work += b.gas.internal_energy(p1, vol1) - b.gas.internal_energy(p0, vol0)
                 + y_end[model.enthalpy_index(i)]
@@ -772,10 +901,10 @@ impl<'a> Simulation<'a> {
                 .vents
                 .iter()
                 .enumerate()
-                .map(|(j, v)| {
+                .map(|(j, _)| {
                     let k = b.first_vent + j;
                     VentSummary {
-                        name: v.name().to_owned(),
+                        name: b.vent_names[j].clone(),
                         burst_time_s: burst_time[k],
                         lid_closings: lids[k].closings,
                         lid_reopenings: lids[k].reopenings,
