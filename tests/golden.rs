@@ -89,7 +89,10 @@ fn results() -> BTreeMap<String, Golden> {
             let run = simulate(&d).unwrap_or_else(|e| panic!("{name}: {e}"));
             // The summary does not depend on whether a trace is recorded.
             let quiet = simulate_with(&d, RunOptions { trace: false }).unwrap();
-            assert_eq!(quiet.summary, run.summary, "{name}: summary-only run differs");
+            assert_eq!(
+                quiet.summary, run.summary,
+                "{name}: summary-only run differs"
+            );
             let s = &run.summary;
             let g = Golden {
                 peak_g: s.peak_g,
@@ -143,7 +146,10 @@ fn summaries_match_the_golden_fixture() {
     for (name, g) in &now {
         let s = &stored[name];
         if s.end_reason != g.end_reason {
-            failures.push(format!("{name}: end reason {} → {}", s.end_reason, g.end_reason));
+            failures.push(format!(
+                "{name}: end reason {} → {}",
+                s.end_reason, g.end_reason
+            ));
         }
         for ((key, old), (_, new)) in values(s).into_iter().zip(values(g)) {
             let diff = (new - old).abs();

@@ -74,3 +74,48 @@ fn the_2592_design_search_counts_and_ranks() {
         best.work_j
     );
 }
+
+#[test]
+fn early_exit_keeps_every_valid_row_and_count() {
+    let base = preset("tl-stream.ron").unwrap().unwrap();
+    let run = |early: bool| {
+        let mut s = spec();
+        s.early_exit = early;
+        let mut rows = Vec::new();
+        let r = run_sweep(&base, &s, &SweepControl::default(), |chunk| {
+            rows.extend_from_slice(chunk)
+        })
+        .unwrap();
+        (r, rows)
+    };
+    let (full, full_rows) = run(false);
+    let (early, early_rows) = run(true);
+    assert_eq!(full.valid, 832);
+    assert_eq!(early.best, full.best);
+    assert_eq!(
+        (
+            early.valid,
+            early.invalid_designs,
+            early.failed_runs,
+            early.oscillating
+        ),
+        (
+            full.valid,
+            full.invalid_designs,
+            full.failed_runs,
+            full.oscillating
+        )
+    );
+    let mut stopped = 0;
+    for (a, b) in full_rows.iter().zip(&early_rows) {
+        match (&a.outcome, &b.outcome) {
+            (Outcome::Ran(x), Outcome::Ran(y)) if x.valid || y.valid => assert_eq!(x, y),
+            (Outcome::Ran(x), Outcome::Ran(y)) => {
+                assert!(!y.passes && !x.passes, "{}", a.index);
+                stopped += usize::from(x != y);
+            }
+            (x, y) => assert_eq!(x, y),
+        }
+    }
+    assert!(stopped > 0, "no run was stopped early");
+}

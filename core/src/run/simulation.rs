@@ -84,12 +84,22 @@ pub fn simulate_unreduced(design: &Design) -> Result<Run, SimError> {
 #[derive(Debug, Default)]
 pub struct Simulator {
     scratch: Scratch,
+    early_exit: bool,
 }
 
 impl Simulator {
     /// A simulator with empty buffers (they grow on the first run).
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// Opt-in early exit for searches: when on, a stroke ends as soon as a criterion that can
+    /// only get worse has failed — `max_g` (a running maximum), `min_g` (a running minimum) or
+    /// `max_time_above_threshold_s` (an accumulating time) — since such a design cannot pass.
+    /// Its summary is then that of the stroke so far (`passes` false, a warning says when and
+    /// why it stopped); runs that do not fail early are exactly as without. Default off.
+    pub fn set_early_exit(&mut self, on: bool) {
+        self.early_exit = on;
     }
 
     /// Validates and simulates a design, as [`simulate_with`].
@@ -108,6 +118,7 @@ impl Simulator {
     fn run_validated(&mut self, design: &Design, options: RunOptions) -> Result<Run, SimError> {
         let scratch = std::mem::take(&mut self.scratch);
         let mut sim = Simulation::new(design, options, scratch);
+        sim.early_exit = self.early_exit;
         let out = sim.run();
         let out = out.map(|()| sim.finish());
         self.scratch = sim.into_scratch();
@@ -322,6 +333,10 @@ struct Simulation<'a> {
     last_y: Vec<f64>,
     eq10_range: Option<(f64, f64)>,
     uses_eq10: bool,
+    /// End the stroke as soon as a monotone criterion has failed ([`Simulator::set_early_exit`]).
+    early_exit: bool,
+    /// The criterion that ended the stroke early, and when (s).
+    failed_early: Option<(&'static str, f64)>,
 }
 
 impl<'a> Simulation<'a> {
@@ -414,7 +429,27 @@ impl<'a> Simulation<'a> {
             last_y: Vec::new(),
             eq10_range: None,
             uses_eq10,
+            early_exit: false,
+            failed_early: None,
             model,
+        }
+    }
+
+    /// The first criterion among those that can only get worse during the stroke (`max_g`,
+    /// `min_g`, `max_time_above_threshold_s`) that has already failed, if any.
+    fn failed_so_far(&self) -> Option<&'static str> {
+        let k = &self.design.criteria;
+        if k.max_g.is_some_and(|l| self.peak_g.best > l) {
+            Some("max_g")
+        } else if k.min_g.is_some_and(|l| -self.min_g.best < l) {
+            Some("min_g")
+        } else if k
+            .max_time_above_threshold_s
+            .is_some_and(|l| self.time_above > l)
+        {
+            Some("max_time_above_threshold_s")
+        } else {
+            None
         }
     }
 
@@ -503,6 +538,13 @@ impl<'a> Simulation<'a> {
                     done = true;
                 }
                 None => {}
+            }
+            if !done && self.early_exit && self.phase == Phase::Stroke {
+                if let Some(key) = self.failed_so_far() {
+                    self.failed_early = Some((key, t1));
+                    self.end_stroke(t1, &y1, EndReason::TimeLimit);
+                    done = true;
+                }
             }
             if !done && t1 >= t_max {
                 if self.phase == Phase::Stroke {
@@ -942,7 +984,11 @@ impl<'a> Simulation<'a> {
                  this run saw {lo:.3}–{hi:.3}, so c_D was held at the end of the range"
             ));
         }
-        if reason == EndReason::TimeLimit {
+        if let Some((key, t)) = self.failed_early {
+            warnings.push(format!(
+                "the stroke was stopped at t = {t:.6} s because `{key}` had already failed (early exit)"
+            ));
+        } else if reason == EndReason::TimeLimit {
             warnings.push(format!(
                 "the stroke did not end within solver.max_time_s = {} s",
                 design.solver.max_time_s
@@ -1179,6 +1225,38 @@ mod tests {
             "{}",
             s.peak_pressure_time_s
         );
+    }
+
+    #[test]
+    fn a_reused_simulator_gives_the_same_results_bit_for_bit() {
+        let mut sim = Simulator::new();
+        for _ in 0..2 {
+            for (name, _) in crate::document::presets::PRESETS {
+                let d = preset(name).unwrap().unwrap();
+                for trace in [false, true] {
+                    let fresh = simulate_with(&d, RunOptions { trace }).unwrap();
+                    assert_eq!(sim.run(&d, RunOptions { trace }).unwrap(), fresh, "{name}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn early_exit_stops_a_failing_stroke_and_leaves_passing_ones_alone() {
+        let mut sim = Simulator::new();
+        sim.set_early_exit(true);
+        // tl-stream.ron exceeds its 15 g limit (README, Table 2).
+        let d = preset("tl-stream.ron").unwrap().unwrap();
+        let full = simulate(&d).unwrap().summary;
+        let early = sim.run(&d, RunOptions { trace: false }).unwrap().summary;
+        assert!(!full.passes && !early.passes);
+        assert!(early.end_time_s < full.end_time_s);
+        assert!(early.peak_g > 15.0 && early.peak_g <= full.peak_g);
+        assert!(early.warnings.iter().any(|w| w.contains("early exit")));
+        let d = preset("tl-stream-2524.ron").unwrap().unwrap();
+        let full = simulate_with(&d, RunOptions { trace: false }).unwrap();
+        assert!(full.summary.passes);
+        assert_eq!(sim.run(&d, RunOptions { trace: false }).unwrap(), full);
     }
 
     #[test]

@@ -11,7 +11,7 @@
 use crate::document::design::{Criteria, Design};
 use crate::document::param::{ParamPath, PathError, Split, set};
 use crate::run::results::Summary;
-use crate::run::simulation::{RunOptions, SimError, simulate_with};
+use crate::run::simulation::{RunOptions, SimError, Simulator};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -146,6 +146,13 @@ pub struct SweepSpec {
     pub rtol: Option<f64>,
     /// How many valid rows to keep, best first. Default 100.
     pub keep_best: usize,
+    /// Stop a design's run as soon as it has failed a criterion that can only get worse
+    /// (`max_g`, `min_g`, `max_time_above_threshold_s`; [`Simulator::set_early_exit`]): it can
+    /// no longer be valid or ranked. Valid rows and the counts are exactly as without; a row
+    /// that failed early keeps the metrics of its stroke so far (its `peak_g` is a lower
+    /// bound). Default false.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub early_exit: bool,
 }
 
 impl Default for SweepSpec {
@@ -160,6 +167,7 @@ impl Default for SweepSpec {
             objective: Objective::MaxWork,
             rtol: Some(1e-5),
             keep_best: 100,
+            early_exit: false,
         }
     }
 }
@@ -420,8 +428,21 @@ impl Grid {
 
     /// Simulates one set of values.
     pub fn evaluate(&self, values: &[f64]) -> Outcome {
+        self.evaluate_with(&mut self.simulator(), values)
+    }
+
+    /// A simulator set up for this sweep (early exit as the spec says), to reuse across
+    /// [`Self::evaluate_with`] calls on one thread.
+    pub fn simulator(&self) -> Simulator {
+        let mut sim = Simulator::new();
+        sim.set_early_exit(self.spec.early_exit);
+        sim
+    }
+
+    /// [`Self::evaluate`] with a reused simulator (from [`Self::simulator`]).
+    pub fn evaluate_with(&self, sim: &mut Simulator, values: &[f64]) -> Outcome {
         let d = self.design(values);
-        match simulate_with(&d, RunOptions { trace: false }) {
+        match sim.run(&d, RunOptions { trace: false }) {
             Ok(run) => Outcome::Ran(self.metrics(&run.summary)),
             Err(SimError::Invalid(p)) => Outcome::Invalid(
                 p.0.first()
@@ -498,15 +519,18 @@ pub fn run_sweep(
         let end = (start + CHUNK).min(total);
         let rows: Vec<SweepRow> = (start..end)
             .into_par_iter()
-            .map(|index| {
-                let values = grid.point(index);
-                let outcome = grid.evaluate(&values);
-                SweepRow {
-                    index,
-                    values,
-                    outcome,
-                }
-            })
+            .map_init(
+                || grid.simulator(),
+                |sim, index| {
+                    let values = grid.point(index);
+                    let outcome = grid.evaluate_with(sim, &values);
+                    SweepRow {
+                        index,
+                        values,
+                        outcome,
+                    }
+                },
+            )
             .collect();
         for r in &rows {
             match &r.outcome {
