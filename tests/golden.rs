@@ -46,13 +46,20 @@ struct Golden {
 /// Absolute floor for each value, in its unit: a change below it passes whatever the relative
 /// change. Velocities and heights at the end of a stroke that stops are ~0 and carry the
 /// event locator's 1e-12 s times the acceleration; 1e-9 m/s and 1e-9 m are far below anything
-/// that matters. Accelerations get 1e-9 g, pressures 1e-6 Pa, times 1e-9 s, work 1e-6 J, and
-/// the DRI 1e-9.
+/// that matters. Accelerations get 1e-9 g, pressures 1e-6 Pa, the end time 1e-9 s, work
+/// 1e-6 J, and the DRI 1e-9.
+///
+/// The time of the pressure peak gets 2e-6 s: the time of a smooth maximum is ill-conditioned
+/// (an error δ in it changes the value by only ~curvature·δ²), and the fixture's values were
+/// found by 18 golden-section reductions, a final bracket of 1.7e-4 of the step, 0.5–2e-6 s for
+/// these steps of 3e-3–1e-2 s; Brent's method now finds them to 1e-6 of the step, and they
+/// moved by at most 5.2e-7 s (9.5e-6 relative), inside the old bracket.
 fn floor(key: &str) -> f64 {
     match key {
         "peak_g" | "min_g" | "dri" => 1e-9,
         "peak_pressure_pa" | "work_j" => 1e-6,
-        "peak_pressure_time_s" | "end_time_s" => 1e-9,
+        "peak_pressure_time_s" => 2e-6,
+        "end_time_s" => 1e-9,
         _ => 1e-9,
     }
 }

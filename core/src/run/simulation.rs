@@ -11,8 +11,8 @@
 //!
 //! Crossings that only need counting or timing — a lid shutting at `p_A-min` and reopening,
 //! the deceleration crossing the g threshold — are located the same way without cutting the
-//! step. Peaks of deceleration and pressure are refined between steps by a golden-section
-//! search on the dense output, so they do not depend on where the steps happen to fall.
+//! step. Peaks of deceleration and pressure are refined between steps by Brent's method
+//! on the dense output, so they do not depend on where the steps happen to fall.
 
 use crate::document::design::Design;
 use crate::document::validate::Problems;
@@ -206,41 +206,95 @@ impl Peak {
     }
 }
 
-/// Golden-section search for the maximum of `f(y(t))` on `[a, b]` of one dense step.
-fn golden_max(
+/// Relative width (of the searched segment) to which [`peak_max`] locates a maximum (–). The
+/// value there is then exact to ~1e-12 of its curvature term, far below the integration error.
+const PEAK_XTOL: f64 = 1e-6;
+
+/// Brent's method (parabolic interpolation safeguarded by golden section; Brent 1973,
+/// *Algorithms for Minimization without Derivatives*, ch. 5, as `fmin`) for the maximum of
+/// `f(y(t))` on `[a, b]` of one dense step, to [`PEAK_XTOL`] of `b − a`: about as many
+/// evaluations as the 18 fixed golden-section reductions it replaces (which left the time of
+/// the peak uncertain to 1.7e-4 of the step), for a time a hundred times sharper.
+fn peak_max(
     dense: &DenseStep,
     a: f64,
     b: f64,
     buf: &mut [f64],
     f: &impl Fn(&[f64]) -> f64,
 ) -> (f64, f64) {
-    const INV_PHI: f64 = 0.618_033_988_749_894_8;
-    let (mut lo, mut hi) = (a, b);
-    let mut eval = |t: f64| {
+    const CGOLD: f64 = 0.381_966_011_250_105_1;
+    // Minimise g = −f.
+    let mut g = |t: f64| {
         dense.eval(t, buf);
-        f(buf)
+        -f(buf)
     };
-    let mut x1 = hi - INV_PHI * (hi - lo);
-    let mut x2 = lo + INV_PHI * (hi - lo);
-    let (mut f1, mut f2) = (eval(x1), eval(x2));
-    // 18 reductions shrink the bracket to 2e-4 of the step: the peak value is then exact to
-    // ~1e-8 of its curvature term, below the integration error.
-    for _ in 0..18 {
-        if f1 < f2 {
-            lo = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = lo + INV_PHI * (hi - lo);
-            f2 = eval(x2);
+    let (mut lo, mut hi) = (a.min(b), a.max(b));
+    let tol = PEAK_XTOL * (hi - lo) + 4.0 * f64::EPSILON * hi.abs();
+    let mut x = lo + CGOLD * (hi - lo);
+    let (mut w, mut v) = (x, x);
+    let mut fx = g(x);
+    let (mut fw, mut fv) = (fx, fx);
+    let (mut d, mut e) = (0.0f64, 0.0f64);
+    for _ in 0..100 {
+        let m = 0.5 * (lo + hi);
+        if (x - m).abs() <= 2.0 * tol - 0.5 * (hi - lo) {
+            break;
+        }
+        let mut golden = true;
+        if e.abs() > tol {
+            // Parabola through (v, fv), (w, fw), (x, fx).
+            let r = (x - w) * (fx - fv);
+            let mut q = (x - v) * (fx - fw);
+            let mut p = (x - v) * q - (x - w) * r;
+            q = 2.0 * (q - r);
+            if q > 0.0 {
+                p = -p;
+            } else {
+                q = -q;
+            }
+            if p.abs() < (0.5 * q * e).abs() && p > q * (lo - x) && p < q * (hi - x) {
+                e = d;
+                d = p / q;
+                let u = x + d;
+                if u - lo < 2.0 * tol || hi - u < 2.0 * tol {
+                    d = if x < m { tol } else { -tol };
+                }
+                golden = false;
+            }
+        }
+        if golden {
+            e = if x < m { hi - x } else { lo - x };
+            d = CGOLD * e;
+        }
+        let u = if d.abs() >= tol {
+            x + d
+        } else if d > 0.0 {
+            x + tol
         } else {
-            hi = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = hi - INV_PHI * (hi - lo);
-            f1 = eval(x1);
+            x - tol
+        };
+        let fu = g(u);
+        if fu <= fx {
+            if u < x {
+                hi = x;
+            } else {
+                lo = x;
+            }
+            (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
+        } else {
+            if u < x {
+                lo = u;
+            } else {
+                hi = u;
+            }
+            if fu <= fw || w == x {
+                (v, fv, w, fw) = (w, fw, u, fu);
+            } else if fu <= fv || v == x || v == w {
+                (v, fv) = (u, fu);
+            }
         }
     }
-    if f1 > f2 { (x1, f1) } else { (x2, f2) }
+    (x, -fx)
 }
 
 /// Illinois false position for the crossing of `g(y(t))` on `[a, b]` of one dense step, where
@@ -665,11 +719,11 @@ impl<'a> Simulation<'a> {
                 if let Some((pd, pd_end)) = prev
                     && ta > pd.t0
                 {
-                    let (t, q) = golden_max(pd, pd.t0, ta.min(pd_end), buf, &f);
+                    let (t, q) = peak_max(pd, pd.t0, ta.min(pd_end), buf, &f);
                     peak.offer(t, q);
                 }
                 if tb > ta {
-                    let (t, q) = golden_max(dense, ta, tb, buf, &f);
+                    let (t, q) = peak_max(dense, ta, tb, buf, &f);
                     peak.offer(t, q);
                 }
             }
@@ -827,7 +881,7 @@ impl<'a> Simulation<'a> {
         let mut last = |peak: &mut Peak, f: &dyn Fn(&[f64]) -> f64| {
             let (ta, tb) = (peak.a.0, peak.b.0);
             if peak.samples >= 2 && peak.t_best == tb && tb > ta {
-                let (t, q) = golden_max(dense, ta, tb, buf, &|y: &[f64]| f(y));
+                let (t, q) = peak_max(dense, ta, tb, buf, &|y: &[f64]| f(y));
                 peak.offer(t, q);
             }
         };
@@ -1225,6 +1279,23 @@ mod tests {
             "{}",
             s.peak_pressure_time_s
         );
+    }
+
+    #[test]
+    fn peak_search_finds_the_maximum_of_a_cubic_step() {
+        // Hermite step on [1, 3] through 0 and 0 with slopes 2/h and −1/h: in θ = (t − 1)/2,
+        // y = θ·(1 − θ)·(2 − θ), whose maximum is at θ* = 1 − sqrt(12)/6.
+        let h = 2.0;
+        let d = DenseStep::hermite(1.0, h, &[0.0], &[0.0], &[2.0 / h], &[-1.0 / h]);
+        let mut buf = [0.0];
+        let th = 1.0 - 12f64.sqrt() / 6.0;
+        let (t, q) = peak_max(&d, 1.0, 3.0, &mut buf, &|y: &[f64]| y[0]);
+        assert!((t - (1.0 + h * th)).abs() < 2.0 * h * PEAK_XTOL, "{t}");
+        let q_star = th * (1.0 - th) * (2.0 - th);
+        assert!((q - q_star).abs() < 1e-12, "{q} vs {q_star}");
+        // A maximum at the end of the interval.
+        let (t, _) = peak_max(&d, 1.0, 1.5, &mut buf, &|y: &[f64]| y[0]);
+        assert!((t - 1.5).abs() < 4.0 * 0.5 * PEAK_XTOL, "{t}");
     }
 
     #[test]
