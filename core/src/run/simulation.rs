@@ -377,7 +377,10 @@ struct Simulation<'a> {
     /// Scratch for the state at the end of the current segment.
     y1: Vec<f64>,
     buf: Vec<f64>,
+    /// Gauge pressures (Pa) at the end of the last segment, the start of the next.
     pbuf: Vec<f64>,
+    /// Acceleration (g) at the end of the last segment.
+    n_prev: f64,
     atol: Vec<f64>,
     next_output: f64,
     /// End of the stroke: time and reason; the state is in `end_y`.
@@ -476,6 +479,7 @@ impl<'a> Simulation<'a> {
             y1,
             buf,
             pbuf,
+            n_prev: n0,
             atol,
             next_output: 0.0,
             stroke_end: None,
@@ -648,7 +652,12 @@ impl<'a> Simulation<'a> {
                 }
             };
         for (i, b) in model.bags.iter().enumerate() {
-            let (ga, gb) = (model.gauge(i, y0), model.gauge(i, y1));
+            let first = b.first_vent;
+            if model.open[first..first + b.vents.len()].iter().all(|&o| o) {
+                continue;
+            }
+            // The gauge pressures at the segment start were computed at the end of the last one.
+            let (ga, gb) = (self.pbuf[i], model.gauge(i, y1));
             for (j, v) in b.vents.iter().enumerate() {
                 if model.open[b.first_vent + j] {
                     continue;
@@ -707,8 +716,11 @@ impl<'a> Simulation<'a> {
         let dense = self.integ.dense();
         let buf = &mut self.buf;
         let y0 = &self.seg_start;
-        // Deceleration and pressures at the segment end.
+        // Deceleration and pressures at the segment end (those at its start are the last
+        // segment's end values).
+        let n0 = self.n_prev;
         let n1 = model.pressures_and_accel(y1, &mut self.pbuf);
+        self.n_prev = n1;
         let g_of = |y: &[f64]| model.acceleration(y) / model.g;
         let stroke = self.phase == Phase::Stroke;
         let prev = self.prev_valid.then_some((&self.prev_dense, self.prev_end));
@@ -737,7 +749,7 @@ impl<'a> Simulation<'a> {
             }
             // Time above the g threshold, with the crossings located.
             let thr = self.g_threshold;
-            let n0 = g_of(y0);
+
             let (a0, a1) = (n0 > thr, n1 > thr);
             self.time_above += match (a0, a1) {
                 (true, true) => t1 - t0,
