@@ -186,7 +186,7 @@ impl VentModel {
 impl BagModel {
     /// Volume (m³) and `dV/dh` (m²) at payload height `h` (m): the shape's law below the
     /// inflated height, the inflated volume and no push above it.
-    #[inline]
+    #[inline(always)]
     pub fn volume(&self, h: f64) -> (f64, f64) {
         if h >= self.h0 {
             return (self.v0, 0.0);
@@ -201,11 +201,16 @@ impl BagModel {
                 let k = 1.0 + std::f64::consts::PI / 2.0;
                 (l * (r * h * k - h * h), l * (rk - 2.0 * h))
             }
-            Kernel::General => {
-                let s = self.shape.state(h);
-                (s.volume_m3, s.dvdh_m2)
-            }
+            Kernel::General => self.general_volume(h),
         }
+    }
+
+    /// [`Self::volume`] for pillows and tables, out of line so that the common laws inline.
+    #[cold]
+    #[inline(never)]
+    fn general_volume(&self, h: f64) -> (f64, f64) {
+        let s = self.shape.state(h);
+        (s.volume_m3, s.dvdh_m2)
     }
 }
 

@@ -213,11 +213,15 @@ impl Rodas3 {
     fn jacobian(&mut self, sys: &impl OdeSystem) {
         let n = self.y.len();
         let nc = self.nc;
+        self.ytmp.copy_from_slice(&self.y);
         for j in 0..nc {
             let yj = self.y[j];
             let scale = self.atol[j] / self.rtol.max(1e-300);
             let delta = (f64::EPSILON.sqrt() * yj.abs().max(scale)).max(1e-300);
-            self.ytmp.copy_from_slice(&self.y);
+            // Perturb one state at a time, restoring the previous one.
+            if j > 0 {
+                self.ytmp[j - 1] = self.y[j - 1];
+            }
             self.ytmp[j] = yj + delta;
             sys.rhs(self.t, &self.ytmp, &mut self.fcn);
             let col = &mut self.jac[j * n..(j + 1) * n];
