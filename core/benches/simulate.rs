@@ -2,9 +2,11 @@
 //!
 //! `cargo bench -p airbag_core --bench simulate`. The tolerances are those of the presets
 //! (rtol 1e-7) and a looser 1e-5, whose peak pressure is within 0.1 % of a converged run
-//! (checked in `simulation::tests::peaks_do_not_depend_on_the_tolerance`).
+//! (checked in `simulation::tests::peaks_do_not_depend_on_the_tolerance`). "summary, reused"
+//! reruns one [`Simulator`], as a sweep does on each thread.
 
 use airbag_core::document::presets::preset;
+use airbag_core::run::simulation::Simulator;
 use airbag_core::{Design, RunOptions, simulate_with};
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -24,6 +26,11 @@ fn bench(c: &mut Criterion) {
             d.solver.rtol = rtol;
             g.bench_function(format!("{label}/rtol {rtol:e}/summary"), |b| {
                 b.iter(|| simulate_with(black_box(&d), RunOptions { trace: false }).unwrap())
+            });
+            // What a sweep does per design: one Simulator reused, its buffers kept.
+            let mut sim = Simulator::new();
+            g.bench_function(format!("{label}/rtol {rtol:e}/summary, reused"), |b| {
+                b.iter(|| sim.run(black_box(&d), RunOptions { trace: false }).unwrap())
             });
             g.bench_function(format!("{label}/rtol {rtol:e}/trace"), |b| {
                 b.iter(|| simulate_with(black_box(&d), RunOptions { trace: true }).unwrap())
