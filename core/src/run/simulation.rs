@@ -597,12 +597,14 @@ impl<'a> Simulation<'a> {
                 }
                 None => {}
             }
-            if !done && self.early_exit && self.phase == Phase::Stroke {
-                if let Some(key) = self.failed_so_far() {
-                    self.failed_early = Some((key, t1));
-                    self.end_stroke(t1, &y1, EndReason::TimeLimit);
-                    done = true;
-                }
+            if !done
+                && self.early_exit
+                && self.phase == Phase::Stroke
+                && let Some(key) = self.failed_so_far()
+            {
+                self.failed_early = Some((key, t1));
+                self.end_stroke(t1, &y1, EndReason::TimeLimit);
+                done = true;
             }
             if !done && t1 >= t_max {
                 if self.phase == Phase::Stroke {
