@@ -13,4 +13,5 @@ pub mod impact;
 pub mod orifice;
 pub mod parachute;
 pub mod shape;
+pub mod spine;
 pub mod vent;

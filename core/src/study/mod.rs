@@ -1,7 +1,12 @@
-//! Design studies over many runs: the grid sweep of the paper's section 1.12 and the optimiser
-//! that continues from its best point.
+//! Design studies over many runs: the grid sweep of the paper's section 1.12, the optimiser
+//! that continues from its best point, and landing dispersions (Monte Carlo over dispersed
+//! inputs, with their sampling and statistics).
 //!
-//! Uses [`crate::run`] and [`crate::document`] (parameter paths).
+//! Uses [`crate::run`], [`crate::document`] (parameter paths) and [`crate::physics`] (the
+//! spine model of the DRI).
 
+pub mod dispersion;
 pub mod optimize;
+pub mod sampling;
+pub mod stats;
 pub mod sweep;
