@@ -12,6 +12,7 @@ use std::process::ExitCode;
 mod budget_cmd;
 mod compare_cmd;
 mod design_report;
+mod dispersion_cmd;
 mod envelope_cmd;
 mod failure;
 mod input;
@@ -55,6 +56,12 @@ enum Command {
     },
     /// Run a design-space sweep (grid search) and print the best designs.
     Sweep(sweep_cmd::SweepArgs),
+    /// Run a landing dispersion (Monte Carlo or Latin hypercube over dispersed inputs) and
+    /// print the failure probabilities, percentiles and sensitivities.
+    Dispersion(dispersion_cmd::DispersionArgs),
+    /// Merge the `--json` outputs of `dispersion --shard` (or `sweep --shard`) runs into the
+    /// result of a single run.
+    Merge(dispersion_cmd::MergeArgs),
     /// Search continuously (Nelder–Mead) from the best grid point of a sweep.
     Optimize(sweep_cmd::OptimizeArgs),
     /// Print the weight budget of a design (sections 1.13–1.14): fabric, EDF inflation, power,
@@ -146,6 +153,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
         }
         Command::Sweep(args) => sweep_cmd::run_sweep_cmd(args),
         Command::Optimize(args) => sweep_cmd::run_optimize_cmd(args),
+        Command::Dispersion(args) => dispersion_cmd::run(args),
+        Command::Merge(args) => dispersion_cmd::run_merge(args),
         Command::Budget(args) => budget_cmd::run(args),
         Command::Envelope(args) => envelope_cmd::run(args),
         Command::Compare(args) => compare_cmd::run(*args),

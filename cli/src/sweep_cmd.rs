@@ -8,6 +8,7 @@ use airbag_core::study::optimize::{OptimizeSettings, optimize};
 use airbag_core::study::sweep::{
     Objective, Outcome, SweepControl, SweepReport, SweepRow, SweepSpec, run_sweep,
 };
+use airbag_core::study::sweep_shard::{merge_sweep_reports, run_sweep_range};
 use std::fmt::Write as _;
 use std::io::{IsTerminal, Write as _};
 use std::path::{Path, PathBuf};
@@ -36,7 +37,15 @@ pub struct SweepArgs {
     /// Print progress and ETA on stderr (on by default when stderr is a terminal).
     #[arg(long)]
     pub progress: bool,
+    /// Run only shard I of N of the grid (0 <= I < N; default from SLURM_ARRAY_TASK_ID minus
+    /// SLURM_ARRAY_TASK_MIN, and SLURM_ARRAY_TASK_COUNT, when set); with --json it prints a
+    /// part for `airbag merge`.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<String>,
 }
+
+/// What `--json` of a sweep shard carries: `kind` tells `airbag merge` what it reads.
+pub const SWEEP_PART_KIND: &str = "airbag-sweep-part";
 
 /// The objectives, as command-line values.
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -115,7 +124,7 @@ fn load(file: &Path, objective: Option<ObjectiveArg>) -> Result<(SweepSpec, Desi
     Ok((spec, base))
 }
 
-fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool, Failure> {
+pub(crate) fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool, Failure> {
     let mut b = rayon::ThreadPoolBuilder::new();
     if let Some(n) = threads {
         if n == 0 {
@@ -183,7 +192,7 @@ fn csv_row(out: &mut String, r: &SweepRow) {
 }
 
 /// A CSV written to a temporary file and renamed over the target when complete.
-struct CsvOut {
+pub(crate) struct CsvOut {
     path: PathBuf,
     tmp: PathBuf,
     out: std::io::BufWriter<std::fs::File>,
@@ -191,7 +200,7 @@ struct CsvOut {
 }
 
 impl CsvOut {
-    fn create(path: &Path) -> Result<Self, Failure> {
+    pub(crate) fn create(path: &Path) -> Result<Self, Failure> {
         let name = path
             .file_name()
             .map_or("sweep.csv".into(), |n| n.to_string_lossy());
@@ -209,7 +218,7 @@ impl CsvOut {
         })
     }
 
-    fn write(&mut self, text: &str) {
+    pub(crate) fn write(&mut self, text: &str) {
         if self.error.is_none()
             && let Err(e) = self.out.write_all(text.as_bytes())
         {
@@ -217,7 +226,7 @@ impl CsvOut {
         }
     }
 
-    fn finish(mut self) -> Result<(), Failure> {
+    pub(crate) fn finish(mut self) -> Result<(), Failure> {
         let result = match self.error.take() {
             Some(e) => Err(e),
             None => self
@@ -234,7 +243,7 @@ impl CsvOut {
 }
 
 /// Prints `evaluated/total, rate, ETA` to stderr twice a second until `done` is set.
-fn progress_loop(
+pub(crate) fn progress_loop(
     control: &SweepControl,
     done: &std::sync::atomic::AtomicBool,
     total: usize,
@@ -282,9 +291,18 @@ pub fn run_sweep_cmd(args: SweepArgs) -> Result<(), Failure> {
         c.write(&h);
     }
     let started = Instant::now();
-    let total = airbag_core::study::sweep::Grid::new(&base, &spec)
+    let grid_total = airbag_core::study::sweep::Grid::new(&base, &spec)
         .map(|g| g.len())
         .unwrap_or(0);
+    let shard = crate::dispersion_cmd::shard_of(args.shard.as_deref())?;
+    let range = match shard {
+        Some((i, n)) => {
+            let at = |k: u64| (k as u128 * grid_total as u128 / n as u128) as usize;
+            at(i)..at(i + 1)
+        }
+        None => 0..grid_total,
+    };
+    let total = range.len();
     let show_progress = args.progress || std::io::stderr().is_terminal();
     let done_flag = std::sync::atomic::AtomicBool::new(false);
     let report = std::thread::scope(|scope| {
@@ -292,14 +310,17 @@ pub fn run_sweep_cmd(args: SweepArgs) -> Result<(), Failure> {
             let (control, done_flag) = (&control, &done_flag);
             scope.spawn(move || progress_loop(control, done_flag, total, started));
         }
-        let r = pool.install(|| {
-            run_sweep(&base, &spec, &control, |rows| {
-                if let Some(c) = csv.as_mut() {
-                    let mut chunk = String::new();
-                    rows.iter().for_each(|r| csv_row(&mut chunk, r));
-                    c.write(&chunk);
-                }
-            })
+        let mut write_rows = |rows: &[SweepRow]| {
+            if let Some(c) = csv.as_mut() {
+                let mut chunk = String::new();
+                rows.iter().for_each(|r| csv_row(&mut chunk, r));
+                c.write(&chunk);
+            }
+        };
+        let r = pool.install(|| match shard {
+            // Unsharded: the whole grid, exactly as before.
+            None => run_sweep(&base, &spec, &control, &mut write_rows),
+            Some(_) => run_sweep_range(&base, &spec, range.clone(), &control, &mut write_rows),
         });
         done_flag.store(true, std::sync::atomic::Ordering::Relaxed);
         r
@@ -309,29 +330,98 @@ pub fn run_sweep_cmd(args: SweepArgs) -> Result<(), Failure> {
     if let Some(c) = csv {
         c.finish()?;
     }
-    if args.json {
-        let best: Vec<_> = report
-            .best
-            .iter()
-            .map(|r| row_json(&report.paths, r))
-            .collect();
+    if let Some((i, n)) = shard
+        && args.json
+    {
         let v = serde_json::json!({
-            "name": spec.name,
-            "total": report.total,
-            "evaluated": report.evaluated,
-            "valid": report.valid,
-            "invalid_designs": report.invalid_designs,
-            "failed_runs": report.failed_runs,
-            "oscillating": report.oscillating,
-            "cancelled": report.cancelled,
-            "objective": format!("{:?}", spec.objective),
-            "best": best,
+            "kind": SWEEP_PART_KIND,
+            "shard": [i, n],
+            "range": [range.start, range.end],
+            "spec": spec,
+            "report": report,
             "elapsed_s": elapsed,
         });
-        println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
+        println!("{v}");
+    } else if args.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&sweep_json(&spec, &report, elapsed)).unwrap_or_default()
+        );
     } else {
         print_report(&spec, &report, args.top, elapsed);
     }
+    Ok(())
+}
+
+/// The sweep's `--json` object.
+fn sweep_json(spec: &SweepSpec, report: &SweepReport, elapsed: f64) -> serde_json::Value {
+    let best: Vec<_> = report
+        .best
+        .iter()
+        .map(|r| row_json(&report.paths, r))
+        .collect();
+    serde_json::json!({
+        "name": spec.name,
+        "total": report.total,
+        "evaluated": report.evaluated,
+        "valid": report.valid,
+        "invalid_designs": report.invalid_designs,
+        "failed_runs": report.failed_runs,
+        "oscillating": report.oscillating,
+        "cancelled": report.cancelled,
+        "objective": format!("{:?}", spec.objective),
+        "best": best,
+        "elapsed_s": elapsed,
+    })
+}
+
+/// `airbag merge` of sweep parts: prints what the unsharded `sweep --json` prints.
+pub fn merge_parts(
+    values: Vec<(&PathBuf, serde_json::Value)>,
+    elapsed: f64,
+) -> Result<(), Failure> {
+    let mut spec: Option<SweepSpec> = None;
+    let mut reports = Vec::new();
+    let mut ranges = Vec::new();
+    for (p, v) in values {
+        let bad = |e: serde_json::Error| Failure::usage(format!("{}: {e}", p.display()));
+        let s: SweepSpec = serde_json::from_value(v["spec"].clone()).map_err(bad)?;
+        let r: SweepReport = serde_json::from_value(v["report"].clone()).map_err(bad)?;
+        let range: [usize; 2] = serde_json::from_value(v["range"].clone()).map_err(bad)?;
+        if spec.as_ref().is_some_and(|x| *x != s) {
+            return Err(Failure::usage(format!(
+                "merge: {} is a part of another sweep",
+                p.display()
+            )));
+        }
+        spec = Some(s);
+        reports.push(r);
+        ranges.push(range);
+    }
+    let Some(spec) = spec else {
+        return Err(Failure::usage("merge: no parts"));
+    };
+    ranges.sort_unstable();
+    let covered = ranges.windows(2).all(|w| w[0][1] == w[1][0]);
+    let report = merge_sweep_reports(&reports, spec.keep_best)
+        .filter(|_| covered)
+        .ok_or_else(|| {
+            Failure::usage("merge: the parts overlap, leave gaps or are of different grids")
+        })?;
+    if ranges.first().is_some_and(|r| r[0] != 0)
+        || ranges.last().is_some_and(|r| r[1] != report.total)
+    {
+        eprintln!(
+            "airbag: merge: the parts cover grid points {}..{} of {}",
+            ranges[0][0],
+            ranges[ranges.len() - 1][1],
+            report.total
+        );
+    }
+    println!(
+        "{}",
+        serde_json::to_string_pretty(&sweep_json(&spec, &report, elapsed)).unwrap_or_default()
+    );
     Ok(())
 }
 

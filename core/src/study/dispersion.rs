@@ -1158,4 +1158,28 @@ mod tests {
         let ours = trace_dri(&run.trace.time_s, &run.trace.accel_g);
         assert_eq!(ours, crate::sizing::crew::dri(&run));
     }
+
+    #[test]
+    fn the_tl_stream_preset_runs_and_states_its_sources() {
+        let spec: DispersionSpec = crate::document::io::parse(
+            include_str!("../../../presets/tl-stream-dispersion.ron"),
+            crate::document::io::Format::Ron,
+            Some("tl-stream-dispersion.ron"),
+        )
+        .unwrap();
+        assert!(spec.parameters.iter().all(|p| p.description.len() > 40));
+        let d = preset("tl-stream.ron").unwrap().unwrap();
+        let study = Study::new(&d, &spec).unwrap();
+        // A few samples run, each in range.
+        for i in [0, 4999, 9999] {
+            let v = study.inputs(i);
+            assert!(
+                (10.2..=13.8).contains(&v[0]) && (450.0..=600.0).contains(&v[1]),
+                "{v:?}"
+            );
+            assert_eq!(study.evaluate(i).status, Status::Ran);
+        }
+        let alt = ParamPath::parse("environment.ambient.altitude_m").unwrap();
+        assert_eq!(alt.values(&study.design(0)), vec![study.inputs(0)[3]]);
+    }
 }

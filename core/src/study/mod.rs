@@ -10,3 +10,4 @@ pub mod optimize;
 pub mod sampling;
 pub mod stats;
 pub mod sweep;
+pub mod sweep_shard;
