@@ -348,29 +348,43 @@ fn print_report(r: &DispersionReport, elapsed: f64) {
 /// `airbag merge`: dispersion parts into the single run's report, sweep parts into the
 /// single sweep's JSON.
 pub fn run_merge(args: MergeArgs) -> Result<(), Failure> {
-    let mut values = Vec::new();
+    // Each file is parsed twice: for its `kind` (the rest skipped), then as what it is, straight
+    // into typed columns (a `serde_json::Value` of 10^7 samples would take gigabytes).
+    #[derive(serde::Deserialize)]
+    struct Kind {
+        kind: Option<String>,
+        elapsed_s: Option<f64>,
+    }
+    #[derive(serde::Deserialize)]
+    struct PartFile {
+        part: DispersionPart,
+    }
+    let mut texts = Vec::new();
     for p in &args.parts {
         let text = std::fs::read_to_string(p)
             .map_err(|e| Failure::usage(format!("cannot read {}: {e}", p.display())))?;
-        let v: serde_json::Value = serde_json::from_str(&text)
+        let k: Kind = serde_json::from_str(&text)
             .map_err(|e| Failure::usage(format!("{}: {e}", p.display())))?;
-        values.push((p, v));
+        texts.push((p, k, text));
     }
-    let kind = values[0].1["kind"].as_str().unwrap_or("").to_owned();
-    if values.iter().any(|(_, v)| v["kind"] != values[0].1["kind"]) {
+    let kind = texts[0].1.kind.clone().unwrap_or_default();
+    if texts
+        .iter()
+        .any(|(_, k, _)| k.kind.as_deref() != Some(kind.as_str()))
+    {
         return Err(Failure::usage("merge: the parts are of different kinds"));
     }
-    let elapsed: f64 = values
+    let elapsed: f64 = texts
         .iter()
-        .map(|(_, v)| v["elapsed_s"].as_f64().unwrap_or(0.0))
+        .map(|(_, k, _)| k.elapsed_s.unwrap_or(0.0))
         .sum();
     match kind.as_str() {
         PART_KIND => {
             let mut parts = Vec::new();
-            for (p, v) in values {
-                let part: DispersionPart = serde_json::from_value(v["part"].clone())
+            for (p, _, text) in texts {
+                let f: PartFile = serde_json::from_str(&text)
                     .map_err(|e| Failure::usage(format!("{}: {e}", p.display())))?;
-                parts.push(part);
+                parts.push(f.part);
             }
             let merged = merge(parts).map_err(|e| Failure::usage(e.to_string()))?;
             if merged.start != 0 || merged.start + merged.evaluated != merged.spec.samples {
@@ -388,7 +402,15 @@ pub fn run_merge(args: MergeArgs) -> Result<(), Failure> {
             );
             Ok(())
         }
-        sweep_cmd::SWEEP_PART_KIND => sweep_cmd::merge_parts(values, elapsed),
+        sweep_cmd::SWEEP_PART_KIND => {
+            let mut values = Vec::new();
+            for (p, _, text) in texts {
+                let v: serde_json::Value = serde_json::from_str(&text)
+                    .map_err(|e| Failure::usage(format!("{}: {e}", p.display())))?;
+                values.push((p, v));
+            }
+            sweep_cmd::merge_parts(values, elapsed)
+        }
         other => Err(Failure::usage(format!(
             "merge: `{other}` is not a part (run with --shard I/N --json)"
         ))),

@@ -200,3 +200,48 @@ fn sweep_shards_merge_into_the_unsharded_sweep() {
         std::fs::remove_file(f).unwrap();
     }
 }
+
+#[test]
+fn the_slurm_scripts_run_an_array_and_merge_it() {
+    let out = tmp("slurm");
+    let result = tmp("slurm-result.json");
+    let bin = env!("CARGO_BIN_EXE_airbag");
+    let env = |extra: &[(&'static str, String)]| -> Vec<(&'static str, String)> {
+        let mut v = vec![
+            ("AIRBAG", bin.to_owned()),
+            ("OUT", out.display().to_string()),
+            ("SAMPLES", "120".to_owned()),
+            ("RESULT", result.display().to_string()),
+        ];
+        v.extend(extra.iter().cloned());
+        v
+    };
+    let run = |script: &str, vars: Vec<(&str, String)>| {
+        let mut c = Command::new("bash");
+        c.arg(script)
+            .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))
+            .env_remove("SLURM_ARRAY_TASK_MIN");
+        for (k, v) in vars {
+            c.env(k, v);
+        }
+        let o = c.output().unwrap();
+        assert!(o.status.success(), "{script}: {}", stderr(&o));
+    };
+    for task in 0..4 {
+        run(
+            "cli/slurm/dispersion-array.sh",
+            env(&[
+                ("SLURM_ARRAY_TASK_ID", task.to_string()),
+                ("SLURM_ARRAY_TASK_COUNT", "4".to_owned()),
+                ("SLURM_CPUS_PER_TASK", "1".to_owned()),
+            ]),
+        );
+    }
+    run("cli/slurm/merge.sh", env(&[]));
+    let merged: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&result).unwrap()).unwrap();
+    let single = json(&airbag(&["dispersion", SPEC, "--samples", "120", "--json"]));
+    assert_eq!(without_timing(merged), without_timing(single));
+    std::fs::remove_dir_all(out).unwrap();
+    std::fs::remove_file(result).unwrap();
+}
