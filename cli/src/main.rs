@@ -11,6 +11,7 @@ use std::process::ExitCode;
 
 mod budget_cmd;
 mod compare_cmd;
+mod dakota_cmd;
 mod design_report;
 mod dispersion_cmd;
 mod envelope_cmd;
@@ -62,6 +63,11 @@ enum Command {
     /// Merge the `--json` outputs of `dispersion --shard` (or `sweep --shard`) runs into the
     /// result of a single run.
     Merge(dispersion_cmd::MergeArgs),
+    /// Run a design for Dakota: read its parameters file (variable descriptors are parameter
+    /// paths), write its results file (response descriptors are keys of `simulate --json`).
+    Dakota(dakota_cmd::DakotaArgs),
+    /// Run a design once per row of a whitespace matrix (SALib, OpenMDAO ExternalCodeComp).
+    Eval(dakota_cmd::EvalArgs),
     /// Search continuously (Nelder–Mead) from the best grid point of a sweep.
     Optimize(sweep_cmd::OptimizeArgs),
     /// Print the weight budget of a design (sections 1.13–1.14): fabric, EDF inflation, power,
@@ -155,6 +161,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Optimize(args) => sweep_cmd::run_optimize_cmd(args),
         Command::Dispersion(args) => dispersion_cmd::run(args),
         Command::Merge(args) => dispersion_cmd::run_merge(args),
+        Command::Dakota(args) => dakota_cmd::run_dakota(args),
+        Command::Eval(args) => dakota_cmd::run_eval(args),
         Command::Budget(args) => budget_cmd::run(args),
         Command::Envelope(args) => envelope_cmd::run(args),
         Command::Compare(args) => compare_cmd::run(*args),
