@@ -55,7 +55,7 @@ pub enum Command {
     SetCursor(f64),
     /// Show the sweep window.
     ShowSweep,
-    /// Show one of the tool windows (budget, crew, validation, drop test).
+    /// Show one of the tool windows (budget, crew, validation, drop test, dispersion).
     ShowTool(Tool),
     /// Make this design the current design (an undoable edit, e.g. a sweep row).
     EditDesign(Box<airbag_core::Design>),
@@ -88,14 +88,17 @@ pub enum Tool {
     Validation,
     /// A measured drop test against the simulation.
     DropTest,
+    /// Landing dispersion: the probability that the design meets its criteria.
+    Dispersion,
 }
 
 impl Tool {
     /// Every tool, in menu order, with its menu label.
-    pub const ALL: [(Tool, &'static str); 4] = [
+    pub const ALL: [(Tool, &'static str); 5] = [
         (Tool::Budget, "Weight budget and rescue envelope…"),
         (Tool::Crew, "Crew tolerance (DRI)…"),
         (Tool::Validation, "Validation report…"),
         (Tool::DropTest, "Compare with a drop test…"),
+        (Tool::Dispersion, "Dispersion…"),
     ];
 }

@@ -7,6 +7,7 @@
 
 pub mod baselines;
 pub mod command;
+pub mod dispersion_worker;
 pub mod document;
 pub mod export;
 pub mod files;

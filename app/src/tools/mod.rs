@@ -1,9 +1,10 @@
 //! The tool windows beside the sweep: weight budget and rescue envelope, crew tolerance,
-//! validation report and drop-test comparison. Each view is a self-contained widget; this
+//! validation report, drop-test comparison and landing dispersion. Each view is a self-contained widget; this
 //! file owns their windows and turns what they ask for into app [`Command`]s.
 
 pub mod budget;
 pub mod crew;
+pub mod dispersion;
 pub mod droptest;
 pub(crate) mod sweep;
 pub mod validation;
@@ -11,6 +12,7 @@ pub mod validation;
 use crate::state::{Command, Tool};
 use crate::tools::budget::{BudgetCommand, BudgetView};
 use crate::tools::crew::{CrewCommand, CrewView};
+use crate::tools::dispersion::{DispersionCommand, DispersionView};
 use crate::tools::droptest::{DropTestCommand, DropTestView};
 use crate::tools::validation::{ValidationCommand, ValidationView};
 use airbag_core::validation::metrics::Overlay;
@@ -23,7 +25,8 @@ pub struct Tools {
     crew: CrewView,
     validation: ValidationView,
     droptest: DropTestView,
-    open: [bool; 4],
+    dispersion: DispersionView,
+    open: [bool; 5],
     /// Measured curves from the drop-test view, overlaid on the live plots.
     pub measured: Vec<Overlay>,
 }
@@ -35,6 +38,7 @@ impl Tools {
             Tool::Crew => 1,
             Tool::Validation => 2,
             Tool::DropTest => 3,
+            Tool::Dispersion => 4,
         }
     }
 
@@ -62,6 +66,7 @@ impl Tools {
             crew,
             validation,
             droptest,
+            dispersion,
             open,
             measured,
         } = self;
@@ -117,6 +122,15 @@ impl Tools {
                 DropTestCommand::Overlay(v) => *measured = v,
                 DropTestCommand::ClearOverlay => measured.clear(),
                 DropTestCommand::None => {}
+            }
+        }
+        if open[4] {
+            let mut c = DispersionCommand::None;
+            window("Dispersion")
+                .open(&mut open[4])
+                .show(ctx, |ui| c = dispersion.ui(ui, design));
+            if let DispersionCommand::Edit(d) = c {
+                commands.push(Command::EditDesign(d));
             }
         }
         commands
