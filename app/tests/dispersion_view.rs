@@ -17,9 +17,19 @@ fn harness() -> Harness<'static, WorkbenchApp> {
     h
 }
 
+/// The first label or button whose text (AccessKit label or value) starts with `prefix`.
 fn find_label(h: &Harness<'_, WorkbenchApp>, prefix: &str) -> Option<String> {
-    h.query_by(|n| n.label().is_some_and(|l| l.starts_with(prefix)))
-        .and_then(|n| n.accesskit_node().label())
+    h.query_all_by(|n| {
+        n.label().is_some_and(|l| l.starts_with(prefix))
+            || n.value().is_some_and(|v| v.starts_with(prefix))
+    })
+    .next()
+    .and_then(|n| {
+        let n = n.accesskit_node();
+        n.label()
+            .filter(|l| l.starts_with(prefix))
+            .or_else(|| n.value())
+    })
 }
 
 #[test]
@@ -30,23 +40,30 @@ fn a_dispersion_runs_on_the_worker_and_a_worst_sample_loads_as_an_undoable_edit(
     h.get_by_label("Dispersion…").click();
     h.run();
     // Defined from the current design (the TL Stream): speed, mass, c_D, elevation.
-    assert!(
-        h.query_by_label("impact.speed_mps").is_some()
-            || find_label(&h, "Assumption: 5 % scatter of the impact").is_some()
-    );
+    let first = h
+        .get_by_label("Dispersed parameter 0: path")
+        .accesskit_node()
+        .value()
+        .unwrap_or_default();
+    assert_eq!(first, "impact.speed_mps");
+    assert!(h.query_by_label("Dispersed parameter 3: path").is_some());
     h.get_by_label("▶ Run dispersion").click();
-    h.run();
+    h.step();
     let start = Instant::now();
     let summary = loop {
         std::thread::sleep(Duration::from_millis(50));
-        h.run();
+        // The window repaints while the worker runs: step, don't wait to settle.
+        h.step();
         if let Some(s) = find_label(&h, "P(fail, all criteria)") {
             break s;
         }
-        assert!(
-            start.elapsed() < Duration::from_secs(120),
-            "the study did not finish"
-        );
+        if start.elapsed() > Duration::from_secs(60) {
+            let labels: Vec<String> = h
+                .query_all(egui_kittest::kittest::by())
+                .filter_map(|n| n.accesskit_node().label())
+                .collect();
+            panic!("the study did not finish: {labels:?}");
+        }
     };
     assert!(summary.contains("Wilson 95 %"), "{summary}");
     // The TL Stream exceeds 15 g at its nominal point, so most samples fail.
@@ -59,7 +76,8 @@ fn a_dispersion_runs_on_the_worker_and_a_worst_sample_loads_as_an_undoable_edit(
     assert!(p > 0.5 && p <= 1.0, "{summary}");
     let before = h.state().design().clone();
     let button = find_label(&h, "Load sample ").unwrap();
-    h.get_by_label(&button).click();
+    // The button sits below the window's fold: click it through AccessKit.
+    h.get_by_label(&button).click_accesskit();
     h.run();
     let after = h.state().design().clone();
     assert_ne!(after.payload.mass_kg, before.payload.mass_kg);

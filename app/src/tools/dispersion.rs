@@ -303,7 +303,9 @@ impl DispersionView {
                     let ok = ParamPath::parse(&p.path)
                         .map(|q| !q.values(design).is_empty())
                         .unwrap_or(false);
-                    let edit = ui.add(egui::TextEdit::singleline(&mut p.path).desired_width(260.0));
+                    let edit = ui
+                        .add(egui::TextEdit::singleline(&mut p.path).desired_width(260.0))
+                        .accessible_name(format!("Dispersed parameter {k}: path"));
                     if !ok {
                         edit.on_hover_text("selects no field of this design");
                     }
@@ -316,9 +318,17 @@ impl DispersionView {
                                     p.distribution = convert(&p.distribution, kind);
                                 }
                             }
-                        });
-                    ui.horizontal(|ui| distribution_fields(ui, &mut p.distribution));
-                    if ui.small_button("🗑").on_hover_text("Remove").clicked() {
+                        })
+                        .response
+                        .accessible_name(format!("Dispersed parameter {k}: distribution"));
+                    let name = p.path.clone();
+                    ui.horizontal(|ui| distribution_fields(ui, &name, &mut p.distribution));
+                    if ui
+                        .small_button("🗑")
+                        .on_hover_text("Remove")
+                        .accessible_name(format!("Remove dispersed parameter {k}"))
+                        .clicked()
+                    {
                         remove = Some(k);
                     }
                     ui.end_row();
@@ -348,7 +358,8 @@ impl DispersionView {
                 .on_hover_text("Number of samples")
                 .accessible_name("Samples");
             ui.label("seed");
-            ui.add(egui::DragValue::new(&mut self.spec.seed));
+            ui.add(egui::DragValue::new(&mut self.spec.seed))
+                .accessible_name("Seed");
             egui::ComboBox::from_id_salt("dispersion_sampling")
                 .selected_text(match self.spec.sampling {
                     Sampling::MonteCarlo => "Monte Carlo",
@@ -365,7 +376,9 @@ impl DispersionView {
                         Sampling::LatinHypercube,
                         "Latin hypercube",
                     );
-                });
+                })
+                .response
+                .accessible_name("Sampling");
         });
     }
 
@@ -446,7 +459,12 @@ impl DispersionView {
         // Histogram with the limit line.
         ui.horizontal(|ui| {
             ui.label("histogram of");
-            output_combo(ui, "dispersion_hist", &mut self.histogram);
+            output_combo(
+                ui,
+                "dispersion_hist",
+                "Histogram output",
+                &mut self.histogram,
+            );
         });
         let col = &res.part.outputs[self.histogram.index()];
         let finite: Vec<f64> = col.iter().copied().filter(|v| v.is_finite()).collect();
@@ -518,7 +536,12 @@ impl DispersionView {
         }
         self.scatter_x = self.scatter_x.min(paths.len() - 1);
         ui.horizontal(|ui| {
-            output_combo(ui, "dispersion_scatter_y", &mut self.scatter_y);
+            output_combo(
+                ui,
+                "dispersion_scatter_y",
+                "Scatter output",
+                &mut self.scatter_y,
+            );
             ui.label("against");
             egui::ComboBox::from_id_salt("dispersion_scatter_x")
                 .selected_text(short(&paths[self.scatter_x]))
@@ -526,7 +549,9 @@ impl DispersionView {
                     for (k, p) in paths.iter().enumerate() {
                         ui.selectable_value(&mut self.scatter_x, k, p);
                     }
-                });
+                })
+                .response
+                .accessible_name("Scatter input");
         });
         let ycol = &res.part.outputs[self.scatter_y.index()];
         let (mut pass, mut fail, mut all) = (Vec::new(), Vec::new(), Vec::new());
@@ -599,22 +624,25 @@ impl DispersionView {
     }
 }
 
-fn output_combo(ui: &mut Ui, id: &str, o: &mut Output) {
+fn output_combo(ui: &mut Ui, id: &str, name: &str, o: &mut Output) {
     egui::ComboBox::from_id_salt(id)
         .selected_text(o.key())
         .show_ui(ui, |ui| {
             for k in Output::ALL {
                 ui.selectable_value(o, k, k.key());
             }
-        });
+        })
+        .response
+        .accessible_name(name);
 }
 
 /// The number fields of one distribution.
-fn distribution_fields(ui: &mut Ui, d: &mut Distribution) {
+fn distribution_fields(ui: &mut Ui, path: &str, d: &mut Distribution) {
     let field = |ui: &mut Ui, label: &str, v: &mut f64| {
         ui.label(label);
         let speed = (v.abs() * 0.005).max(1e-6);
-        ui.add(egui::DragValue::new(v).speed(speed).max_decimals(6));
+        ui.add(egui::DragValue::new(v).speed(speed).max_decimals(6))
+            .accessible_name(format!("{path}: {label}"));
     };
     match d {
         Distribution::Normal { mean, std_dev } => {
