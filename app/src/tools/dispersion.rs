@@ -164,9 +164,9 @@ pub fn defaults_for(design: &Design) -> Vec<DispersedParameter> {
             "c_D known to +-0.05 (issue 13) as a 2-sigma band; one value for every vent.",
         );
     }
-    if let Some(a) = value("environment.altitude_m") {
+    if let Some(a) = value("environment.ambient.altitude_m") {
         add(
-            "environment.altitude_m",
+            "environment.ambient.altitude_m",
             Distribution::Uniform {
                 lower: a,
                 upper: a + 1500.0,
@@ -698,7 +698,7 @@ mod tests {
                 "impact.speed_mps",
                 "payload.mass_kg",
                 "bags[*].vents[*].discharge",
-                "environment.altitude_m"
+                "environment.ambient.altitude_m"
             ]
         );
         for p in &p {
