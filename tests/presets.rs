@@ -18,12 +18,16 @@ fn every_preset_file_loads_validates_and_simulates() {
             continue;
         }
         let Ok(design) = io::load_design(&path) else {
-            // Sidecar files (sweep specs) are not designs.
-            assert!(
-                path.to_string_lossy().contains("sweep"),
-                "{} does not load",
-                path.display()
-            );
+            // Sidecar files (sweep and dispersion specs) are not designs.
+            let name = path.to_string_lossy();
+            if name.contains("dispersion") {
+                let text = std::fs::read_to_string(&path).unwrap();
+                let spec: airbag_core::study::dispersion::DispersionSpec =
+                    io::parse(&text, Format::Ron, Some(&name)).unwrap();
+                assert!(!spec.description.is_empty(), "{name} needs a description");
+            } else {
+                assert!(name.contains("sweep"), "{} does not load", path.display());
+            }
             continue;
         };
         design

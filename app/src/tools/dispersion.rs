@@ -243,7 +243,6 @@ impl DispersionView {
     }
 
     /// Draws the window's contents.
-    #[must_use]
     pub fn ui(&mut self, ui: &mut Ui, design: &Design) -> DispersionCommand {
         if !self.initialised {
             self.spec.parameters = defaults_for(design);
@@ -556,9 +555,9 @@ impl DispersionView {
         let ycol = &res.part.outputs[self.scatter_y.index()];
         let (mut pass, mut fail, mut all) = (Vec::new(), Vec::new(), Vec::new());
         let n = (res.part.evaluated as usize).min(MAX_SCATTER);
-        for i in 0..n {
+        for (i, &y) in ycol.iter().enumerate().take(n) {
             let index = res.part.start + i as u64;
-            let (x, y) = (res.study.inputs(index)[self.scatter_x], ycol[i]);
+            let x = res.study.inputs(index)[self.scatter_x];
             if !(x.is_finite() && y.is_finite()) {
                 continue;
             }
