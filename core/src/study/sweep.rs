@@ -484,7 +484,7 @@ impl Grid {
 }
 
 /// Best first: higher score, then lower grid index.
-fn better(a: &SweepRow, b: &SweepRow) -> std::cmp::Ordering {
+pub(crate) fn better(a: &SweepRow, b: &SweepRow) -> std::cmp::Ordering {
     let (sa, sb) = (
         a.metrics().map_or(f64::NEG_INFINITY, |m| m.score),
         b.metrics().map_or(f64::NEG_INFINITY, |m| m.score),
@@ -500,6 +500,19 @@ pub fn run_sweep(
     base: &Design,
     spec: &SweepSpec,
     control: &SweepControl,
+    on_rows: impl FnMut(&[SweepRow]),
+) -> Result<SweepReport, SweepError> {
+    run_sweep_range(base, spec, 0..usize::MAX, control, on_rows)
+}
+
+/// Runs the grid points `range` (clamped to the grid) of a sweep, like [`run_sweep`] does for
+/// the whole grid (one shard of it: [`crate::study::sweep_shard`]); `total` in the report is the
+/// whole grid's size, `evaluated` and the counts are the range's.
+pub fn run_sweep_range(
+    base: &Design,
+    spec: &SweepSpec,
+    range: std::ops::Range<usize>,
+    control: &SweepControl,
     mut on_rows: impl FnMut(&[SweepRow]),
 ) -> Result<SweepReport, SweepError> {
     let grid = Grid::new(base, spec)?;
@@ -510,13 +523,13 @@ pub fn run_sweep(
         ..SweepReport::default()
     };
     let keep = spec.keep_best.max(1);
-    let mut start = 0;
-    while start < total {
+    let (mut start, stop) = (range.start.min(total), range.end.min(total));
+    while start < stop {
         if control.cancel.load(Ordering::Relaxed) {
             report.cancelled = true;
             break;
         }
-        let end = (start + CHUNK).min(total);
+        let end = (start + CHUNK).min(stop);
         let rows: Vec<SweepRow> = (start..end)
             .into_par_iter()
             .map_init(

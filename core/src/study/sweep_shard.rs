@@ -5,86 +5,9 @@
 //! order (score descending, then grid index), so the best `k` of the union of the shards' best
 //! `k` are the whole sweep's best `k`, and the counts add up.
 
-use crate::document::design::Design;
-use crate::study::sweep::{CHUNK, Grid, Outcome, SweepControl, SweepError, SweepReport, SweepRow};
-use rayon::prelude::*;
-use std::ops::Range;
-use std::sync::atomic::Ordering;
+use crate::study::sweep::{SweepReport, better};
 
-/// Best first: higher score, then lower grid index (the order of `run_sweep`).
-fn better(a: &SweepRow, b: &SweepRow) -> std::cmp::Ordering {
-    let (sa, sb) = (
-        a.metrics().map_or(f64::NEG_INFINITY, |m| m.score),
-        b.metrics().map_or(f64::NEG_INFINITY, |m| m.score),
-    );
-    sb.total_cmp(&sa).then(a.index.cmp(&b.index))
-}
-
-/// Runs the grid points `range` (clamped to the grid) of a sweep on the rayon pool, like
-/// `run_sweep` does for the whole grid; `total` in the report is the whole grid's size.
-pub fn run_sweep_range(
-    base: &Design,
-    spec: &crate::study::sweep::SweepSpec,
-    range: Range<usize>,
-    control: &SweepControl,
-    mut on_rows: impl FnMut(&[SweepRow]),
-) -> Result<SweepReport, SweepError> {
-    let grid = Grid::new(base, spec)?;
-    let total = grid.len();
-    let mut report = SweepReport {
-        total,
-        paths: spec.parameters.iter().map(|p| p.path.clone()).collect(),
-        ..SweepReport::default()
-    };
-    let keep = spec.keep_best.max(1);
-    let (mut start, stop) = (range.start.min(total), range.end.min(total));
-    while start < stop {
-        if control.cancel.load(Ordering::Relaxed) {
-            report.cancelled = true;
-            break;
-        }
-        let end = (start + CHUNK).min(stop);
-        let rows: Vec<SweepRow> = (start..end)
-            .into_par_iter()
-            .map(|index| {
-                let values = grid.point(index);
-                let outcome = grid.evaluate(&values);
-                SweepRow {
-                    index,
-                    values,
-                    outcome,
-                }
-            })
-            .collect();
-        count(&mut report, &rows);
-        report
-            .best
-            .extend(rows.iter().filter(|r| r.is_valid()).cloned());
-        report.best.sort_by(better);
-        report.best.truncate(keep);
-        report.evaluated += rows.len();
-        control.done.store(report.evaluated, Ordering::Relaxed);
-        on_rows(&rows);
-        start = end;
-    }
-    Ok(report)
-}
-
-fn count(report: &mut SweepReport, rows: &[SweepRow]) {
-    for r in rows {
-        match &r.outcome {
-            Outcome::Invalid(_) => report.invalid_designs += 1,
-            Outcome::Failed(_) => report.failed_runs += 1,
-            Outcome::Ran(m) => {
-                if m.valid {
-                    report.valid += 1;
-                } else if m.passes && m.oscillating {
-                    report.oscillating += 1;
-                }
-            }
-        }
-    }
-}
+pub use crate::study::sweep::run_sweep_range;
 
 /// Merges shards' reports of one sweep (same spec, disjoint ranges) into the whole sweep's;
 /// `keep_best` is the spec's. `None` for no reports or reports of different grids.
@@ -120,7 +43,7 @@ mod tests {
     use super::*;
     use crate::document::param::Split;
     use crate::document::presets::preset;
-    use crate::study::sweep::{SweepParameter, SweepSpec, Values, run_sweep};
+    use crate::study::sweep::{SweepControl, SweepParameter, SweepSpec, Values, run_sweep};
 
     #[test]
     fn merged_shards_equal_the_whole_sweep() {
