@@ -53,7 +53,13 @@ fn results(params: &str) -> String {
 #[test]
 fn standard_and_aprepro_parameters_give_the_simulated_values() {
     let want = expected(550.0, 11.5);
-    for params in ["params.in", "params.aprepro"] {
+    // Dakota 6.16 and newer append a metadata block to each evaluation.
+    for params in [
+        "params.in",
+        "params.aprepro",
+        "params-metadata.in",
+        "params-metadata.aprepro",
+    ] {
         let text = results(params);
         let lines: Vec<(f64, &str)> = text
             .lines()
