@@ -79,7 +79,8 @@ fn designs() -> Vec<(String, Design)> {
         let case = case.unwrap();
         out.push((format!("reference/{file}"), case.resolve_design().unwrap()));
     }
-    for name in ["lee-1991-box.ron", "tl-stream.ron"] {
+    // The TL Stream as benchmarked: set 2509 (the default design, `tl-stream.ron`, is 2524).
+    for name in ["lee-1991-box.ron", "tl-stream-2509.ron"] {
         for rtol in [1e-6, 1e-5] {
             let mut d = preset(name).unwrap().unwrap();
             d.solver.rtol = rtol;

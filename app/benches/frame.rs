@@ -1,5 +1,7 @@
-//! Frame time of one edit → rerun → replot of `tl-stream`: the mass slider is moved through
-//! AccessKit and one frame of the real app (layout, simulation, plots) is run headless.
+//! Frame time of one edit → rerun → replot of `tl-stream-2509` (the three-bag TL Stream with
+//! the paper's recommended vent set, the design the README's figure was measured on): the mass
+//! slider is moved through AccessKit and one frame of the real app (layout, simulation, plots)
+//! is run headless.
 
 use airbag_workbench::WorkbenchApp;
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -12,11 +14,15 @@ fn frame(c: &mut Criterion) {
         .with_size([1440.0, 900.0])
         .build_ui_state(
             |ui, app: &mut WorkbenchApp| app.ui(ui),
-            WorkbenchApp::default(),
+            WorkbenchApp::with_design(
+                airbag_core::document::presets::preset("tl-stream-2509.ron")
+                    .expect("preset exists")
+                    .expect("preset parses"),
+            ),
         );
     h.run();
     let mut mass = 600.0;
-    c.bench_function("edit mass, rerun, replot (tl-stream)", |b| {
+    c.bench_function("edit mass, rerun, replot (tl-stream-2509)", |b| {
         b.iter(|| {
             mass = if mass == 600.0 { 610.0 } else { 600.0 };
             h.get_by_role_and_label(Role::Slider, "Mass")
@@ -24,7 +30,7 @@ fn frame(c: &mut Criterion) {
             h.step();
         });
     });
-    c.bench_function("idle frame (tl-stream)", |b| b.iter(|| h.step()));
+    c.bench_function("idle frame (tl-stream-2509)", |b| b.iter(|| h.step()));
     eprintln!(
         "app-measured CPU time of the last frame: {:?}",
         h.state().frame_time()

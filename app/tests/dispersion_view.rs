@@ -11,7 +11,12 @@ fn harness() -> Harness<'static, WorkbenchApp> {
         .with_size([1600.0, 3200.0])
         .build_ui_state(
             |ui, app: &mut WorkbenchApp| app.ui(ui),
-            WorkbenchApp::default(),
+            // Set 2509, the paper's recommended one (the default design is set 2524).
+            WorkbenchApp::with_design(
+                airbag_core::document::presets::preset("tl-stream-2509.ron")
+                    .unwrap()
+                    .unwrap(),
+            ),
         );
     h.run();
     h
@@ -66,7 +71,7 @@ fn a_dispersion_runs_on_the_worker_and_a_worst_sample_loads_as_an_undoable_edit(
         }
     };
     assert!(summary.contains("Wilson 95 %"), "{summary}");
-    // The TL Stream exceeds 15 g at its nominal point, so most samples fail.
+    // Set 2509 exceeds 15 g at its nominal point, so most samples fail.
     let p: f64 = summary
         .split('=')
         .nth(1)

@@ -18,7 +18,7 @@ fn bench(c: &mut Criterion) {
     )
     .expect("dispersion spec parses");
     spec.samples = 100_000;
-    let base = preset("tl-stream.ron").unwrap().unwrap();
+    let base = preset("tl-stream-2509.ron").unwrap().unwrap();
     let mut g = c.benchmark_group("dispersion");
     g.sample_size(10);
     g.bench_function("tl-stream 1e5 samples", |b| {

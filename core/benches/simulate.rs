@@ -19,7 +19,8 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("simulate");
     for (label, name) in [
         ("lee-box", "lee-1991-box.ron"),
-        ("tl-stream", "tl-stream.ron"),
+        // Set 2509, the paper's recommended set, as measured in the README.
+        ("tl-stream-2509", "tl-stream-2509.ron"),
     ] {
         for rtol in [1e-5, 1e-7] {
             let mut d = load(name);
@@ -43,8 +44,8 @@ fn bench(c: &mut Criterion) {
 criterion_group!(benches, bench);
 
 fn bench_parts(c: &mut Criterion) {
-    let d = load("tl-stream.ron");
-    c.bench_function("validate/tl-stream", |b| {
+    let d = load("tl-stream-2509.ron");
+    c.bench_function("validate/tl-stream-2509", |b| {
         b.iter(|| black_box(&d).validate().unwrap())
     });
 }

@@ -1330,8 +1330,8 @@ mod tests {
     fn early_exit_stops_a_failing_stroke_and_leaves_passing_ones_alone() {
         let mut sim = Simulator::new();
         sim.set_early_exit(true);
-        // tl-stream.ron exceeds its 15 g limit (README, Table 2).
-        let d = preset("tl-stream.ron").unwrap().unwrap();
+        // Set 2509, the paper's recommended one, exceeds its 15 g limit (README, Table 2).
+        let d = preset("tl-stream-2509.ron").unwrap().unwrap();
         let full = simulate(&d).unwrap().summary;
         let early = sim.run(&d, RunOptions { trace: false }).unwrap().summary;
         assert!(!full.passes && !early.passes);

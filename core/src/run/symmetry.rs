@@ -374,7 +374,7 @@ mod tests {
 
     #[test]
     fn merged_and_unmerged_runs_agree() {
-        for name in ["tl-stream.ron", "tl-stream-2524.ron"] {
+        for name in ["tl-stream-2509.ron", "tl-stream-2524.ron"] {
             let mut d = preset(name).unwrap().unwrap();
             d.solver.rtol = 1e-9;
             let merged = crate::simulate(&d).unwrap();

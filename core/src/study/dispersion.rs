@@ -1168,7 +1168,7 @@ mod tests {
         )
         .unwrap();
         assert!(spec.parameters.iter().all(|p| p.description.len() > 40));
-        let d = preset("tl-stream.ron").unwrap().unwrap();
+        let d = preset(spec.design.as_deref().unwrap()).unwrap().unwrap();
         let study = Study::new(&d, &spec).unwrap();
         // A few samples run, each in range.
         for i in [0, 4999, 9999] {
