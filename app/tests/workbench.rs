@@ -247,3 +247,71 @@ fn the_dri_criterion_is_switched_on_and_set_in_the_criteria_section() {
     h.run();
     assert_eq!(h.state().design().criteria.max_dri, None);
 }
+
+/// The published value the results panel should show for `key` of the case `file`.
+fn published(file: &str, key: &str) -> String {
+    let (_, text) = airbag_core::validation::reference::BUILTIN
+        .iter()
+        .find(|(f, _)| *f == file)
+        .unwrap();
+    let case = airbag_core::validation::reference::ReferenceCase::parse(text, file).unwrap();
+    let e = case.expected.iter().find(|e| e.key == key).unwrap();
+    match e.published {
+        airbag_core::validation::reference::Published::Value(v) => {
+            airbag_core::validation::reference::fmt_num(v)
+        }
+        ref other => panic!("{file}: {key} is {other:?}"),
+    }
+}
+
+#[test]
+fn the_results_show_table_2s_published_values_for_a_table_2_preset() {
+    // The default design is Table 2's set 2524: the paper's n_max beside ours.
+    let mut h = harness(WorkbenchApp::default());
+    let shown = result(&h, "Published peak deceleration n_max");
+    let peak = airbag_core::simulate(&airbag_core::document::presets::default_design())
+        .unwrap()
+        .summary
+        .peak_g;
+    let want = format!(
+        "{} g · here {} g",
+        published("tl-stream-2524.ron", "peak_g"),
+        airbag_core::validation::reference::fmt_num(peak)
+    );
+    assert_eq!(shown, want);
+    assert!(
+        h.query_all_by(|n| n
+            .value()
+            .is_some_and(|l| l.starts_with("Why they differ: README")))
+            .next()
+            .is_some()
+    );
+    // The paper's recommended set 2509, through the built-in presets menu.
+    h.get_by_label("File").click();
+    h.run();
+    h.get_by_label("Built-in presets").click();
+    h.run();
+    h.get_by_label("tl-stream-2509.ron").click();
+    h.run();
+    let shown = result(&h, "Published peak deceleration n_max");
+    assert!(
+        shown.starts_with(&format!(
+            "{} g · here ",
+            published("tl-stream-2509.ron", "peak_g")
+        )),
+        "{shown}"
+    );
+    let w = result(&h, "Published work W");
+    assert!(
+        w.starts_with(&published("tl-stream-2509.ron", "work_j")),
+        "{w}"
+    );
+    // An edited design is no longer the published one.
+    h.get_by_role_and_label(Role::Slider, "Mass")
+        .set_value_accesskit(700.0);
+    h.run();
+    assert!(
+        h.query_by(|n| n.label().as_deref() == Some("Published peak deceleration n_max"))
+            .is_none()
+    );
+}

@@ -6,6 +6,7 @@ use crate::state::baselines::Baseline;
 use crate::widgets::param::ERROR_COLOR;
 use crate::widgets::units::{Unit, format_sig};
 use airbag_core::run::results::EventKind;
+use airbag_core::validation::reference::{self, RowReport, fmt_num};
 use airbag_core::{Design, Run, SimError};
 use egui::{Color32, Grid, RichText, Ui};
 
@@ -27,6 +28,62 @@ fn row(ui: &mut Ui, name: &str, value: String, color: Option<Color32>, tooltip: 
     ui.ctx()
         .accesskit_node_builder(value_response.id, |node| node.set_value(value));
     ui.end_row();
+}
+
+/// A published value (or range, or closed form) for people.
+fn published_text(r: &RowReport) -> String {
+    let unit = &r.unit;
+    match (r.published, r.published_high, r.closed_form) {
+        (Some(v), _, true) => format!("{} {unit} (closed form)", fmt_num(v)),
+        (Some(lo), Some(hi), _) => format!("{}–{} {unit}", fmt_num(lo), fmt_num(hi)),
+        (Some(v), None, _) => format!("{} {unit}", fmt_num(v)),
+        (None, ..) => "—".into(),
+    }
+}
+
+/// When the run's design is a reference case's (a Table 2 set, the validation box, …): what
+/// the source published beside our value, and where the README explains the difference. Each
+/// value's accessible name is `Published <quantity>`, its value the text shown.
+fn published_ui(ui: &mut Ui, design: &Design, s: &airbag_core::Summary) {
+    let Some(found) = reference::case_for_design(design) else {
+        return;
+    };
+    let case = &found.case;
+    ui.add_space(6.0);
+    ui.strong(format!("Published: {}", case.name))
+        .on_hover_text(format!("{}\n\n{}", case.source, case.notes));
+    Grid::new("published_grid")
+        .num_columns(2)
+        .striped(true)
+        .show(ui, |ui| {
+            for r in reference::compare_summary(case, design, s) {
+                let here = r
+                    .computed
+                    .map_or("—".into(), |c| format!("{} {}", fmt_num(c), r.unit));
+                let value = format!("{} · here {here}", published_text(&r));
+                let tooltip = format!(
+                    "{}: as published, and this run's value. Source: {}",
+                    r.label, r.source
+                );
+                ui.label(RichText::new(&r.label).small())
+                    .on_hover_text(&tooltip);
+                let response = ui
+                    .label(RichText::new(&value).strong())
+                    .on_hover_text(&tooltip);
+                ui.ctx().accesskit_node_builder(response.id, |node| {
+                    node.set_label(format!("Published {}", r.label));
+                    node.set_value(value);
+                });
+                ui.end_row();
+            }
+        });
+    if !case.discussion.is_empty() {
+        ui.label(
+            RichText::new(format!("Why they differ: {}", case.discussion))
+                .small()
+                .weak(),
+        );
+    }
 }
 
 /// What the results panel shows.
@@ -96,6 +153,7 @@ pub fn ui(ui: &mut Ui, input: &ResultsInput<'_>, baselines: &mut [Baseline]) -> 
             row(ui, "Lid reopenings", format!("{} (oscillation)", s.lid_reopenings), Some(ERROR_COLOR), "A lid shut and reopened while the bag still stroked (section 1.12).");
         }
     });
+    published_ui(ui, design, s);
     ui.add_space(6.0);
     ui.strong("Criteria");
     Grid::new("checks_grid").num_columns(2).striped(true).show(ui, |ui| {

@@ -161,6 +161,10 @@ pub struct ReferenceCase {
     /// fail the report.
     #[serde(default)]
     pub known_discrepancy: Option<String>,
+    /// Where the agreement and the differences are explained, in one line for people (the
+    /// workbench shows it under the published values), e.g. `README, 'Reference cases'`.
+    #[serde(default)]
+    pub discussion: String,
     /// The expected quantities.
     pub expected: Vec<Expected>,
 }
@@ -477,14 +481,27 @@ pub fn run_case(file: &str, case: &ReferenceCase) -> CaseReport {
             return report;
         }
     };
-    let s = &run.summary;
-    report.end_reason = Some(s.end_reason);
-    let mut all_ok = true;
+    report.end_reason = Some(run.summary.end_reason);
+    report.rows = compare_summary(case, &design, &run.summary);
+    let all_ok = report.rows.iter().all(|r| r.passed);
+    report.status = if all_ok {
+        CaseStatus::Pass
+    } else if case.known_discrepancy.is_some() {
+        CaseStatus::KnownDiscrepancy
+    } else {
+        CaseStatus::Fail
+    };
+    report
+}
+
+/// Each expected quantity of `case` against the run of `design` whose summary is `s`.
+pub fn compare_summary(case: &ReferenceCase, design: &Design, s: &Summary) -> Vec<RowReport> {
+    let mut rows = Vec::new();
     for e in &case.expected {
         let (label, unit) = key_info(&e.key).unwrap_or(("?", ""));
         let computed = summary_value(s, &e.key);
         let (closed, mut error) = match e.published {
-            Published::ClosedForm => match closed_form(&design, &e.key) {
+            Published::ClosedForm => match closed_form(design, &e.key) {
                 Ok(v) => (Some(v), None),
                 Err(msg) => (None, Some(msg)),
             },
@@ -513,8 +530,7 @@ pub fn run_case(file: &str, case: &ReferenceCase) -> CaseReport {
             (Some(d), Some(v)) if v != 0.0 => Some(d / v.abs()),
             _ => None,
         };
-        all_ok &= passed;
-        report.rows.push(RowReport {
+        rows.push(RowReport {
             key: e.key.clone(),
             label: label.to_owned(),
             unit: unit.to_owned(),
@@ -530,14 +546,7 @@ pub fn run_case(file: &str, case: &ReferenceCase) -> CaseReport {
             error,
         });
     }
-    report.status = if all_ok {
-        CaseStatus::Pass
-    } else if case.known_discrepancy.is_some() {
-        CaseStatus::KnownDiscrepancy
-    } else {
-        CaseStatus::Fail
-    };
-    report
+    rows
 }
 
 /// Runs cases `(file, parsed case or load error)` into a report. A case that could not be
@@ -580,6 +589,74 @@ pub fn builtin_cases() -> Vec<LoadedCase> {
 /// Runs every built-in case.
 pub fn builtin_report() -> ValidationReport {
     run_cases(&builtin_cases())
+}
+
+/// A built-in case with its design resolved, for [`case_for_design`].
+#[derive(Debug)]
+pub struct BuiltinCase {
+    /// The case file, e.g. `tl-stream-2524.ron`.
+    pub file: &'static str,
+    /// The case.
+    pub case: ReferenceCase,
+    /// The parts of its design that decide the run ([`physics`]).
+    physics: serde_json::Value,
+}
+
+/// Every built-in case that parses and whose design resolves, parsed once.
+fn resolved_builtins() -> &'static [BuiltinCase] {
+    static CASES: std::sync::OnceLock<Vec<BuiltinCase>> = std::sync::OnceLock::new();
+    CASES.get_or_init(|| {
+        BUILTIN
+            .iter()
+            .filter_map(|(file, text)| {
+                let case = ReferenceCase::parse(text, file).ok()?;
+                let physics = physics(&case.resolve_design().ok()?)?;
+                Some(BuiltinCase {
+                    file,
+                    case,
+                    physics,
+                })
+            })
+            .collect()
+    })
+}
+
+/// What decides a design's run: payload, impact, environment and bags. The name, description,
+/// criteria, solver settings, budget and rescue sections are left out: they do not change
+/// the physics a published value describes.
+fn physics(d: &Design) -> Option<serde_json::Value> {
+    serde_json::to_value((&d.payload, &d.impact, &d.environment, &d.bags)).ok()
+}
+
+/// True when two [`physics`] values are the same design: equal strings and structure, numbers
+/// equal to 1e-9 relative (a design rebuilt from a sweep row differs in the last bits).
+fn same_physics(a: &serde_json::Value, b: &serde_json::Value) -> bool {
+    use serde_json::Value;
+    match (a, b) {
+        (Value::Number(x), Value::Number(y)) => match (x.as_f64(), y.as_f64()) {
+            (Some(x), Some(y)) => (x - y).abs() <= 1e-9 * x.abs().max(y.abs()),
+            _ => x == y,
+        },
+        (Value::Array(x), Value::Array(y)) => {
+            x.len() == y.len() && x.iter().zip(y).all(|(x, y)| same_physics(x, y))
+        }
+        (Value::Object(x), Value::Object(y)) => {
+            x.len() == y.len()
+                && x.iter()
+                    .all(|(k, v)| y.get(k).is_some_and(|w| same_physics(v, w)))
+        }
+        _ => a == b,
+    }
+}
+
+/// The built-in case whose design is `design` (the same payload, impact, environment and
+/// bags; see [`physics`]): its published values belong beside the run of `design`
+/// ([`compare_summary`]). `None` when no case describes this design, e.g. after an edit.
+pub fn case_for_design(design: &Design) -> Option<&'static BuiltinCase> {
+    let p = physics(design)?;
+    resolved_builtins()
+        .iter()
+        .find(|c| same_physics(&c.physics, &p))
 }
 
 /// Reads every `*.ron` file of a folder as a case, in file-name order.
@@ -754,6 +831,43 @@ mod tests {
         let w = closed_form(&b, "work_j").unwrap();
         let h = closed_form(&b, "end_height_m").unwrap();
         assert!((w - (0.5 * 630.0 * 6.4 * 6.4 + 630.0 * 9.80665 * (1.2 - h))).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_default_design_is_table_2s_set_2524_and_shows_its_published_values() {
+        let d = crate::document::presets::default_design();
+        let found = case_for_design(&d).expect("the default design is a reference case");
+        assert_eq!(found.file, "tl-stream-2524.ron");
+        assert!(found.case.discussion.contains("TL Stream against Table 2"));
+        let s = simulate(&d).unwrap().summary;
+        let rows = compare_summary(&found.case, &d, &s);
+        assert_eq!(rows.len(), found.case.expected.len());
+        for (r, e) in rows.iter().zip(&found.case.expected) {
+            let Published::Value(v) = e.published else {
+                panic!("{}: Table 2 prints single values", e.key)
+            };
+            assert_eq!(r.published, Some(v), "{}", e.key);
+            assert_eq!(r.computed, summary_value(&s, &e.key), "{}", e.key);
+        }
+        // And the default passes its criteria in this model, unlike the paper's set 2509.
+        assert!(s.passes, "{s:?}");
+    }
+
+    #[test]
+    fn every_preset_case_is_found_by_its_design_and_an_edit_leaves_it() {
+        for (file, text) in BUILTIN {
+            let case = ReferenceCase::parse(text, file).unwrap();
+            let mut d = case.resolve_design().unwrap();
+            // Name, description and solver settings do not change the physics.
+            d.name = "renamed".into();
+            d.solver.rtol *= 10.0;
+            assert_eq!(case_for_design(&d).map(|c| c.file), Some(*file), "{file}");
+            // Last-bit differences (a design rebuilt from a sweep row) still match.
+            d.payload.mass_kg *= 1.0 + 1e-13;
+            assert_eq!(case_for_design(&d).map(|c| c.file), Some(*file), "{file}");
+            d.payload.mass_kg *= 1.001;
+            assert!(case_for_design(&d).is_none(), "{file}: an edited design");
+        }
     }
 
     #[test]
