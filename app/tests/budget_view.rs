@@ -116,3 +116,23 @@ fn problems_are_shown_as_text() {
     assert!(shown("The weight budget cannot be computed"));
     assert!(shown("budget.fabric.areal_density_kg_m2: must be positive"));
 }
+
+#[test]
+fn each_bags_fan_count_is_labelled_with_its_bag() {
+    let d = airbag_core::document::presets::default_design();
+    let h = harness(d.clone());
+    // One "Fans (<bag>)" row per bag of the inflation plan, shown as the row's label.
+    for plan in &d.budget.inflation.bags {
+        let label = format!("Fans ({})", plan.bag);
+        let shown = h
+            .query_all_by(|n| n.role() == Role::Label && n.value().as_deref() == Some(&label))
+            .count();
+        assert_eq!(shown, 1, "{label}");
+    }
+    assert_eq!(
+        h.query_all_by(|n| n.role() == Role::Label && n.value().as_deref() == Some("Fans"))
+            .count(),
+        0,
+        "no anonymous Fans row"
+    );
+}

@@ -11,7 +11,7 @@ use airbag_core::sizing::envelope::Limiter;
 use airbag_core::sizing::worksheet::{LimitKind, Worksheet};
 use airbag_core::{BudgetReport, Design, EnvelopeReport, Problems, rescue_envelope, weight_budget};
 use egui::{CollapsingHeader, Color32, Grid, RichText, Ui};
-use egui_plot::{Bar, BarChart, HLine, Legend, Line, Plot, PlotPoints, VLine};
+use egui_plot::{Bar, BarChart, Corner, HLine, Legend, Line, Plot, PlotPoints, VLine};
 
 /// Colour of a passed check.
 const PASS: Color32 = Color32::from_rgb(0x5c, 0xd6, 0x7a);
@@ -191,7 +191,8 @@ fn inputs_ui(ui: &mut Ui, d: &mut Design, budget: Option<&Problems>, rescue: Opt
             b.inflation.default_fans_per_bag = per_bag.round().clamp(0.0, 1000.0) as u32;
             for (i, bag) in b.inflation.bags.iter_mut().enumerate() {
                 let mut count = f64::from(bag.count);
-                Param::new("Fans", format!("budget.inflation.bags[{i}].count"), 1.0..=10.0)
+                let label = format!("Fans ({})", bag.bag);
+                Param::new(&label, format!("budget.inflation.bags[{i}].count"), 1.0..=10.0)
                     .name(format!("Budget: fans in {}", bag.bag))
                     .integer()
                     .tooltip("k: fans filling this bag.")
@@ -523,11 +524,15 @@ fn mass_chart(ui: &mut Ui, b: &BudgetReport) {
         charts.push(chart);
     }
     let limit = fraction_limit(b).map(|f| f * b.mtow_kg);
+    // The bars stand at x = 0 and 1 (±0.3); the x range runs on to 2.6 so that the legend, in
+    // the top right corner, sits beside the bars instead of on them.
     Plot::new("budget_mass_chart")
         .height(200.0)
-        .legend(Legend::default())
+        .legend(Legend::default().position(Corner::RightTop))
         .allow_drag(false)
         .allow_scroll(false)
+        .include_x(-0.5)
+        .include_x(2.6)
         .include_y(0.0)
         .y_axis_label("mass (kg)")
         .x_axis_formatter(|mark, _| match mark.value {
