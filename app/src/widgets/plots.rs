@@ -8,8 +8,9 @@ use crate::widgets::sample;
 use crate::widgets::units::{Unit, format_sig};
 use airbag_core::run::results::EventKind;
 use airbag_core::{Design, Run, Vent};
-use egui::{Color32, Id, Rect, RichText, Ui};
-use egui_plot::{Corner, HLine, Legend, Line, LineStyle, Plot, PlotPoint, PlotPoints, Text, VLine};
+use egui::{Color32, Id, Rect, RichText, Sense, Stroke, Ui};
+use egui_plot::{HLine, Line, LineStyle, Plot, PlotPoint, PlotPoints, Text, VLine};
+use std::collections::HashSet;
 
 /// Colours of the current run's series, in turn.
 const SERIES: [Color32; 8] = [
@@ -27,6 +28,8 @@ const SERIES: [Color32; 8] = [
 const LIMIT: Color32 = Color32::from_rgb(0xff, 0x55, 0x44);
 /// Colour of the time cursor.
 const CURSOR: Color32 = Color32::from_rgb(0xff, 0xff, 0xff);
+/// Colour of measured drop-test curves.
+const MEASURED: Color32 = Color32::from_rgb(0xf0, 0xf0, 0xf0);
 
 /// One named series of a run, in display units.
 struct Series {
@@ -34,10 +37,98 @@ struct Series {
     points: Vec<[f64; 2]>,
 }
 
-/// The plots' persistent state: a pending zoom reset.
+/// The plots' persistent state: a pending zoom reset, the legend entries hidden per plot, and
+/// the height a legend strip took in the last frame (to share the height between the plots).
 #[derive(Default, Debug)]
 pub struct Plots {
     reset: bool,
+    hidden: HashSet<(Curve, String)>,
+    legend_h: f32,
+}
+
+/// How a legend entry's line is drawn.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Swatch {
+    /// The current run.
+    Solid,
+    /// A pinned baseline.
+    Dashed,
+    /// A measured drop test.
+    Dotted,
+}
+
+/// One entry of a plot's legend strip.
+struct LegendEntry {
+    name: String,
+    color: Color32,
+    swatch: Swatch,
+}
+
+/// The legend strip above a plot: one entry per series, baseline and measured curve, each
+/// clickable to hide or show it. Above the plot, so it never covers the curves (the built-in
+/// plot legend sits on the data; six vent series fill a 120-pixel plot).
+fn legend_strip(
+    ui: &mut Ui,
+    curve: Curve,
+    entries: &[LegendEntry],
+    hidden: &mut HashSet<(Curve, String)>,
+) {
+    ui.horizontal_wrapped(|ui| {
+        ui.spacing_mut().item_spacing.x = 10.0;
+        for e in entries {
+            let key = (curve, e.name.clone());
+            let off = hidden.contains(&key);
+            let color = if off {
+                e.color.gamma_multiply(0.3)
+            } else {
+                e.color
+            };
+            let response = ui
+                .scope(|ui| {
+                    ui.spacing_mut().item_spacing.x = 3.0;
+                    let (rect, _) = ui.allocate_exact_size(egui::vec2(16.0, 8.0), Sense::hover());
+                    let (a, b) = (rect.left_center(), rect.right_center());
+                    let stroke = Stroke::new(2.0, color);
+                    match e.swatch {
+                        Swatch::Solid => {
+                            ui.painter().line_segment([a, b], stroke);
+                        }
+                        Swatch::Dashed => {
+                            ui.painter().extend(egui::Shape::dashed_line(
+                                &[a, b],
+                                stroke,
+                                4.0,
+                                2.0,
+                            ));
+                        }
+                        Swatch::Dotted => {
+                            ui.painter()
+                                .extend(egui::Shape::dotted_line(&[a, b], color, 3.0, 1.0));
+                        }
+                    }
+                    let text = RichText::new(&e.name).small();
+                    let text = if off {
+                        text.weak().strikethrough()
+                    } else {
+                        text.color(color)
+                    };
+                    ui.add(egui::Label::new(text).sense(Sense::click()))
+                })
+                .inner
+                .on_hover_text(if off {
+                    "Hidden: click to show"
+                } else {
+                    "Click to hide this curve"
+                });
+            if response.clicked() {
+                if off {
+                    hidden.remove(&key);
+                } else {
+                    hidden.insert(key);
+                }
+            }
+        }
+    });
 }
 
 /// The y unit of each plot.
@@ -263,7 +354,11 @@ impl Plots {
         view: &ViewSettings,
         input: &PlotInput<'_>,
     ) -> (Vec<Command>, Rect) {
-        let Self { reset } = self;
+        let Self {
+            reset,
+            hidden,
+            legend_h: last_legend_h,
+        } = self;
         let mut commands = Vec::new();
         let top = ui.cursor().min;
         let Some((design, run)) = input.current else {
@@ -281,7 +376,20 @@ impl Plots {
         let group = Id::unique("airbag_plots");
         let n = curves.len() as f32;
         let spacing = ui.spacing().item_spacing.y;
-        let height = ((ui.available_height() - spacing * (n - 1.0)) / n).max(120.0);
+        // Legend strips take one line of small text above their plots.
+        let shown_baselines = view.baselines && input.baselines.iter().any(|b| b.visible);
+        let legend_h = last_legend_h.max(ui.text_style_height(&egui::TextStyle::Small) + spacing);
+        let legends = curves
+            .iter()
+            .filter(|&&c| {
+                view.legend
+                    && (shown_baselines
+                        || columns(c, run).len() > 1
+                        || !measured_series(c, input.measured).is_empty())
+            })
+            .count() as f32;
+        let height =
+            ((ui.available_height() - spacing * (n - 1.0) - legends * legend_h) / n).max(90.0);
         let t_end_ms = run.summary.end_time_s.max(1e-6) * 1e3;
         let mut rect = Rect::NOTHING;
         let do_reset = std::mem::take(reset);
@@ -341,13 +449,41 @@ impl Plots {
                                 ),
                             })
                         });
-                    if view.legend && (current.len() > 1 || !base.is_empty()) {
-                        plot = plot.legend(
-                            Legend::default()
-                                .position(Corner::RightTop)
-                                .background_alpha(0.6),
-                        );
+                    if view.legend
+                        && (current.len() > 1 || !base.is_empty() || !measured.is_empty())
+                    {
+                        let mut entries: Vec<LegendEntry> = current
+                            .iter()
+                            .enumerate()
+                            .map(|(i, s)| LegendEntry {
+                                name: s.name.clone(),
+                                color: SERIES[i % SERIES.len()],
+                                swatch: Swatch::Solid,
+                            })
+                            .collect();
+                        entries.extend(base.iter().map(|(b, _)| LegendEntry {
+                            name: b.name.clone(),
+                            color: b.color(),
+                            swatch: Swatch::Dashed,
+                        }));
+                        entries.extend(measured.iter().map(|s| LegendEntry {
+                            name: s.name.clone(),
+                            color: MEASURED,
+                            swatch: Swatch::Dotted,
+                        }));
+                        let top = ui.cursor().min.y;
+                        legend_strip(ui, curve, &entries, hidden);
+                        *last_legend_h = ui.cursor().min.y - top;
                     }
+                    let shown = |name: &str| !hidden.contains(&(curve, name.to_owned()));
+                    let base: Vec<_> = base.into_iter().filter(|(b, _)| shown(&b.name)).collect();
+                    let measured: Vec<Series> =
+                        measured.into_iter().filter(|s| shown(&s.name)).collect();
+                    let current: Vec<(usize, Series)> = current
+                        .into_iter()
+                        .enumerate()
+                        .filter(|(_, s)| shown(&s.name))
+                        .collect();
                     if last {
                         plot = plot.x_axis_label("time since touch-down t [ms]");
                     }
@@ -376,12 +512,12 @@ impl Plots {
                         for s in measured {
                             pui.line(
                                 Line::new(s.name, PlotPoints::new(s.points))
-                                    .color(Color32::from_rgb(0xf0, 0xf0, 0xf0))
+                                    .color(MEASURED)
                                     .style(LineStyle::dotted_dense())
                                     .width(1.5),
                             );
                         }
-                        for (i, s) in current.into_iter().enumerate() {
+                        for (i, s) in current {
                             let color = SERIES[i % SERIES.len()];
                             let color = if stale {
                                 color.gamma_multiply(0.45)
