@@ -3,7 +3,7 @@
 //! defaults and validation. `sizing::budget` computes the budget from them.
 
 use crate::document::design::Design;
-use crate::document::validate::{Checker, Problem};
+use crate::document::validate::{Checker, Problem, fmt_value};
 use serde::{Deserialize, Serialize};
 
 /// Every budget input, saved in the design file as `budget: (...)`. Omitted fields take the
@@ -405,7 +405,8 @@ pub fn validate_budget(d: &Design, out: &mut Vec<Problem>) {
             "budget.power.voltage_v",
             format!(
                 "needs more than 10 000 cells in series ({} V / {} V)",
-                p.voltage_v, p.cell_voltage_v
+                fmt_value(p.voltage_v),
+                fmt_value(p.cell_voltage_v)
             ),
         );
     }

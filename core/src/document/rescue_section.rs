@@ -4,7 +4,7 @@
 //! validation. `sizing::envelope` computes the envelope from them.
 
 use crate::document::design::Design;
-use crate::document::validate::{Checker, Problem};
+use crate::document::validate::{Checker, Problem, fmt_value};
 use crate::physics::parachute::{Canopy, descent_speed};
 use serde::{Deserialize, Serialize};
 
@@ -231,8 +231,9 @@ pub fn validate_rescue(d: &Design, out: &mut Vec<Problem>) {
     if steps.is_finite() && steps > MAX_STEPS as f64 {
         ck.push("rescue.time_step_s",
             format!(
-                "would need about {steps:.0} steps to fall {} m (at most {MAX_STEPS}): use a larger step or a smaller max_height_m",
-                r.max_height_m
+                "would need about {} steps to fall {} m (at most {MAX_STEPS}): use a larger step or a smaller max_height_m",
+                fmt_value(steps.round()),
+                fmt_value(r.max_height_m)
             ),
         );
     }

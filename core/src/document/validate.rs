@@ -46,6 +46,42 @@ impl Problems {
     }
 }
 
+/// A number in a message for people, compact whatever its size: up to six significant digits,
+/// plain for ordinary magnitudes (`600`, `0.0125`, `-5`), scientific at or above 1e6 and
+/// below 1e-3 (`1e308`, `2.5e-7`; Rust's `{}` prints 1e308 as 309 digits), and `NaN`,
+/// `infinity`, `-infinity` in words. Every problem and error message that quotes a value
+/// uses it.
+pub fn fmt_value(x: f64) -> String {
+    if x.is_nan() {
+        return "NaN".into();
+    }
+    if x.is_infinite() {
+        return if x > 0.0 { "infinity" } else { "-infinity" }.into();
+    }
+    if x == 0.0 {
+        return "0".into();
+    }
+    // Rounded to six significant digits first, so that the rounded value's exponent decides
+    // (999999.7 is 1e6, not 1000000).
+    let sci = format!("{x:.5e}");
+    let (mantissa, exponent) = sci.split_once('e').unwrap_or((&sci, "0"));
+    let exponent: i32 = exponent.parse().unwrap_or(0);
+    if !(-3..6).contains(&exponent) {
+        return format!("{}e{exponent}", trim_zeros(mantissa));
+    }
+    let decimals = (5 - exponent).max(0) as usize;
+    trim_zeros(&format!("{x:.decimals$}")).to_owned()
+}
+
+/// `1.50000` → `1.5`, `2.000` → `2`; a number without a decimal point is left alone.
+fn trim_zeros(s: &str) -> &str {
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        s
+    }
+}
+
 /// A field path, rendered only when a problem is reported (validation runs once per
 /// simulation, and a sweep runs thousands).
 pub(crate) trait PathLike: Copy {
@@ -86,10 +122,16 @@ impl Checker {
     /// Finite and strictly positive.
     pub(crate) fn positive(&mut self, path: impl PathLike, v: f64) -> bool {
         if !v.is_finite() {
-            self.push(path.render(), format!("must be a finite number, got {v}"));
+            self.push(
+                path.render(),
+                format!("must be a finite number, got {}", fmt_value(v)),
+            );
             false
         } else if v <= 0.0 {
-            self.push(path.render(), format!("must be positive, got {v}"));
+            self.push(
+                path.render(),
+                format!("must be positive, got {}", fmt_value(v)),
+            );
             false
         } else {
             true
@@ -121,10 +163,16 @@ impl Checker {
     /// Finite and not negative.
     pub(crate) fn non_negative(&mut self, path: impl PathLike, v: f64) -> bool {
         if !v.is_finite() {
-            self.push(path.render(), format!("must be a finite number, got {v}"));
+            self.push(
+                path.render(),
+                format!("must be a finite number, got {}", fmt_value(v)),
+            );
             false
         } else if v < 0.0 {
-            self.push(path.render(), format!("must not be negative, got {v}"));
+            self.push(
+                path.render(),
+                format!("must not be negative, got {}", fmt_value(v)),
+            );
             false
         } else {
             true
@@ -135,7 +183,10 @@ impl Checker {
         if v.is_finite() {
             true
         } else {
-            self.push(path.render(), format!("must be a finite number, got {v}"));
+            self.push(
+                path.render(),
+                format!("must be a finite number, got {}", fmt_value(v)),
+            );
             false
         }
     }
@@ -155,7 +206,12 @@ impl Checker {
         if v < lo || v > hi {
             self.push(
                 path.render(),
-                format!("must be between {lo} and {hi} {unit}, got {v}"),
+                format!(
+                    "must be between {} and {} {unit}, got {}",
+                    fmt_value(lo),
+                    fmt_value(hi),
+                    fmt_value(v)
+                ),
             );
             return false;
         }
@@ -186,7 +242,10 @@ impl Design {
         if c.positive("payload.mass_kg", self.payload.mass_kg) && self.payload.mass_kg > 1e6 {
             c.push(
                 "payload.mass_kg",
-                format!("must be at most 1e6 kg, got {}", self.payload.mass_kg),
+                format!(
+                    "must be at most 1e6 kg, got {}",
+                    fmt_value(self.payload.mass_kg)
+                ),
             );
         }
         match self.impact {
@@ -290,8 +349,9 @@ impl Design {
                 c.push(
                     "solver.bottom_out_height_m",
                     format!(
-                        "must be below the initial height {h0} m, got {}",
-                        s.bottom_out_height_m
+                        "must be below the initial height {} m, got {}",
+                        fmt_value(h0),
+                        fmt_value(s.bottom_out_height_m)
                     ),
                 );
             }
@@ -302,7 +362,10 @@ impl Design {
         {
             c.push(
                 "solver.output_interval_s",
-                format!("would give more than a million trace points ({dt} s)"),
+                format!(
+                    "would give more than a million trace points ({} s)",
+                    fmt_value(dt)
+                ),
             );
         }
         let k = &self.criteria;
@@ -337,7 +400,10 @@ impl Design {
         {
             c.push(
                 "criteria.max_dri",
-                format!("must be a finite number, not negative, got {v}"),
+                format!(
+                    "must be a finite number, not negative, got {}",
+                    fmt_value(v)
+                ),
             );
         }
         if c.0.is_empty() {
@@ -402,8 +468,9 @@ fn check_shape(c: &mut Checker, p: &str, shape: &Shape) {
                 c.push(
                     format!("{p}.diameter_m"),
                     format!(
-                        "must exceed 1.684 × height ({} m) so the pillow still pushes at full height, got {diameter_m}",
-                        1.684 * height_m
+                        "must exceed 1.684 × height ({} m) so the pillow still pushes at full height, got {}",
+                        fmt_value(1.684 * height_m),
+                        fmt_value(*diameter_m)
                     ),
                 );
             }
@@ -437,7 +504,11 @@ fn check_shape(c: &mut Checker, p: &str, shape: &Shape) {
                 {
                     c.push(
                         path,
-                        format!("heights must increase, got {h} after {}", heights_m[i - 1]),
+                        format!(
+                            "heights must increase, got {} after {}",
+                            fmt_value(*h),
+                            fmt_value(heights_m[i - 1])
+                        ),
                     );
                 }
             }
@@ -447,8 +518,9 @@ fn check_shape(c: &mut Checker, p: &str, shape: &Shape) {
                     c.push(
                         path,
                         format!(
-                            "volumes must not decrease, got {v} after {}",
-                            volumes_m3[i - 1]
+                            "volumes must not decrease, got {} after {}",
+                            fmt_value(*v),
+                            fmt_value(volumes_m3[i - 1])
                         ),
                     );
                 }
@@ -473,7 +545,9 @@ fn check_shape(c: &mut Checker, p: &str, shape: &Shape) {
                         c.push(
                             format!("{p}.volumes_m3[{i}]"),
                             format!(
-                                "must be positive above the ground (at least 1e-6 of the inflated volume), got {v} at {h} m"
+                                "must be positive above the ground (at least 1e-6 of the inflated volume), got {} at {} m",
+                                fmt_value(*v),
+                                fmt_value(*h)
                             ),
                         );
                     }
@@ -531,7 +605,9 @@ fn check_vent(c: &mut Checker, p: &str, vent: &Vent) {
                 c.push(
                     format!("{p}.min_pressure_pa"),
                     format!(
-                        "p_A-min ({min_pressure_pa} Pa) must be below p_A-max ({max_pressure_pa} Pa)"
+                        "p_A-min ({} Pa) must be below p_A-max ({} Pa)",
+                        fmt_value(*min_pressure_pa),
+                        fmt_value(*max_pressure_pa)
                     ),
                 );
             }
@@ -544,6 +620,58 @@ fn check_vent(c: &mut Checker, p: &str, vent: &Vent) {
 mod tests {
     use super::*;
     use crate::physics::bag::Bag;
+
+    #[test]
+    fn values_in_messages_are_compact() {
+        for (x, want) in [
+            (600.0, "600"),
+            (-5.0, "-5"),
+            (0.0125, "0.0125"),
+            (12.3456789, "12.3457"),
+            (123456.7, "123457"),
+            (0.001, "0.001"),
+            (0.0009999, "9.999e-4"),
+            (2.5e-7, "2.5e-7"),
+            (1e6, "1e6"),
+            (999999.7, "1e6"),
+            (1234567.0, "1.23457e6"),
+            (1e308, "1e308"),
+            (-1.7976931348623157e308, "-1.79769e308"),
+            (5e-324, "4.94066e-324"),
+            (0.0, "0"),
+            (-0.0, "0"),
+            (f64::NAN, "NaN"),
+            (f64::INFINITY, "infinity"),
+            (f64::NEG_INFINITY, "-infinity"),
+        ] {
+            assert_eq!(fmt_value(x), want, "{x:e}");
+        }
+    }
+
+    #[test]
+    fn a_huge_value_is_reported_in_a_few_characters() {
+        let mut d = crate::document::presets::default_design();
+        d.payload.mass_kg = 1e308;
+        d.bags[0].shape = Shape::Box {
+            length_m: 1e300,
+            width_m: 1.0,
+            height_m: 1.0,
+        };
+        let p = d.validate().unwrap_err();
+        for problem in &p.0 {
+            assert!(problem.message.len() < 120, "{problem}");
+        }
+        assert_eq!(
+            p.at("payload.mass_kg").unwrap().message,
+            "must be at most 1e6 kg, got 1e308"
+        );
+        assert!(
+            p.at("bags[0].shape.length_m")
+                .unwrap()
+                .message
+                .ends_with("got 1e300")
+        );
+    }
 
     #[test]
     fn default_design_is_valid() {

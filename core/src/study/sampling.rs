@@ -26,6 +26,7 @@
 //! Every value is drawn by inversion, `x = F⁻¹(u)`, so a Latin hypercube is stratified in each
 //! input's own distribution.
 
+use crate::document::validate::fmt_value;
 use crate::study::stats::{normal_cdf, normal_quantile};
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
@@ -95,7 +96,10 @@ impl Distribution {
             if v.is_finite() {
                 Ok(())
             } else {
-                Err((name.to_owned(), format!("{v} is not a finite number")))
+                Err((
+                    name.to_owned(),
+                    format!("{} is not a finite number", fmt_value(v)),
+                ))
             }
         };
         let positive = |name: &str, v: f64| {
@@ -103,7 +107,10 @@ impl Distribution {
             if v > 0.0 {
                 Ok(())
             } else {
-                Err((name.to_owned(), format!("must be positive, is {v}")))
+                Err((
+                    name.to_owned(),
+                    format!("must be positive, is {}", fmt_value(v)),
+                ))
             }
         };
         let ordered = |lower: f64, upper: f64| {
@@ -114,7 +121,11 @@ impl Distribution {
             } else {
                 Err((
                     "upper".to_owned(),
-                    format!("must be above lower ({lower}), is {upper}"),
+                    format!(
+                        "must be above lower ({}), is {}",
+                        fmt_value(lower),
+                        fmt_value(upper)
+                    ),
                 ))
             }
         };
@@ -138,7 +149,13 @@ impl Distribution {
                     return Err((
                         "lower".to_owned(),
                         format!(
-                            "[{lower}, {upper}] holds {mass:e} of N({mean}, {std_dev}); at least {MIN_TRUNCATED_MASS:e} is needed"
+                            "[{}, {}] holds {} of N({}, {}); at least {} is needed",
+                            fmt_value(*lower),
+                            fmt_value(*upper),
+                            fmt_value(mass),
+                            fmt_value(*mean),
+                            fmt_value(*std_dev),
+                            fmt_value(MIN_TRUNCATED_MASS)
                         ),
                     ));
                 }
@@ -157,7 +174,12 @@ impl Distribution {
                 } else {
                     Err((
                         "mode".to_owned(),
-                        format!("must lie in [{lower}, {upper}], is {mode}"),
+                        format!(
+                            "must lie in [{}, {}], is {}",
+                            fmt_value(*lower),
+                            fmt_value(*upper),
+                            fmt_value(*mode)
+                        ),
                     ))
                 }
             }

@@ -10,6 +10,7 @@
 
 use crate::document::design::{Criteria, Design};
 use crate::document::param::{ParamPath, PathError, Split, set};
+use crate::document::validate::fmt_value;
 use crate::run::results::Summary;
 use crate::run::simulation::{RunOptions, SimError, Simulator};
 use rayon::prelude::*;
@@ -379,7 +380,7 @@ impl Grid {
             if let Some(bad) = v.iter().find(|x| !x.is_finite()) {
                 return Err(SweepError::BadValues {
                     index,
-                    reason: format!("{bad} is not a finite number"),
+                    reason: format!("{} is not a finite number", fmt_value(*bad)),
                 });
             }
             total = total

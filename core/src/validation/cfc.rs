@@ -26,6 +26,7 @@
 //! odd (point-mirrored) extension of the record before filtering and the padding is dropped
 //! afterwards (the usual `filtfilt` practice; this choice is ours, not J211's).
 
+use crate::document::validate::fmt_value;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -49,12 +50,15 @@ pub enum CfcError {
     #[error("CFC {0} is not a J211 channel frequency class (use 60, 180, 600 or 1000)")]
     UnknownClass(u32),
     /// The sample period is not a positive finite number.
-    #[error("the sample period {0} s is not a positive number")]
+    #[error("the sample period {} s is not a positive number", fmt_value(*.0))]
     BadSamplePeriod(f64),
     /// The sampling is too slow for the class: `ω_d·T/2` reaches π/2 and the pre-warped
     /// frequency is infinite. J211 asks for a sample rate of at least 10·`F_H`.
     #[error(
-        "a sample rate of {rate_hz:.0} Hz is too low for CFC {class} (needs more than {min_hz:.0} Hz; J211 recommends at least {recommended_hz:.0} Hz)"
+        "a sample rate of {} Hz is too low for CFC {class} (needs more than {} Hz; J211 recommends at least {} Hz)",
+        fmt_value(.rate_hz.round()),
+        fmt_value(.min_hz.round()),
+        fmt_value(.recommended_hz.round())
     )]
     SampleRateTooLow {
         /// The class number.

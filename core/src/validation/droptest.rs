@@ -15,6 +15,7 @@
 //!
 //! Units are converted once, here, at the import edge; everything after is SI.
 
+use crate::document::validate::fmt_value;
 use crate::physics::atmosphere::STANDARD_GRAVITY;
 use crate::validation::cfc::{Cfc, CfcError};
 use serde::{Deserialize, Serialize};
@@ -592,7 +593,9 @@ pub enum DropTestError {
     },
     /// Time does not increase from one row to the next.
     #[error(
-        "{source_name}: line {line} (data row {row}), column `{column}`: time {time_s} s does not increase (previous row {previous_s} s)"
+        "{source_name}: line {line} (data row {row}), column `{column}`: time {} s does not increase (previous row {} s)",
+        fmt_value(*.time_s),
+        fmt_value(*.previous_s)
     )]
     TimeNotIncreasing {
         /// The file.
@@ -727,7 +730,8 @@ pub enum DropTestError {
     },
     /// The alignment threshold is never reached.
     #[error(
-        "the {side} {quantity} never reaches the alignment threshold {threshold} {}",
+        "the {side} {quantity} never reaches the alignment threshold {} {}",
+        fmt_value(*.threshold),
         quantity.si_unit()
     )]
     ThresholdNotReached {

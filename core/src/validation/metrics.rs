@@ -14,6 +14,7 @@
 //! Positive errors mean the simulation is higher, or later.
 
 use crate::document::design::Design;
+use crate::document::validate::fmt_value;
 use crate::physics::atmosphere::STANDARD_GRAVITY;
 use crate::physics::vent::Vent;
 use crate::run::results::Run;
@@ -46,7 +47,7 @@ pub enum CompareError {
     #[error("the run has no trace to compare against")]
     NoTrace,
     /// The comparison window is empty or inverted.
-    #[error("the comparison window {0} s to {1} s is empty")]
+    #[error("the comparison window {} s to {} s is empty", fmt_value(*.0), fmt_value(*.1))]
     BadWindow(f64, f64),
 }
 
