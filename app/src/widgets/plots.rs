@@ -9,7 +9,9 @@ use crate::widgets::units::{Unit, format_sig};
 use airbag_core::run::results::EventKind;
 use airbag_core::{Design, Run, Vent};
 use egui::{Color32, Id, Rect, RichText, Sense, Stroke, Ui};
-use egui_plot::{HLine, Line, LineStyle, Plot, PlotPoint, PlotPoints, Text, VLine};
+use egui_plot::{
+    GridInput, GridMark, HLine, Line, LineStyle, Plot, PlotPoint, PlotPoints, Text, VLine,
+};
 use std::collections::HashSet;
 
 /// Colours of the current run's series, in turn.
@@ -30,6 +32,85 @@ const LIMIT: Color32 = Color32::from_rgb(0xff, 0x55, 0x44);
 const CURSOR: Color32 = Color32::from_rgb(0xff, 0xff, 0xff);
 /// Colour of measured drop-test curves.
 const MEASURED: Color32 = Color32::from_rgb(0xf0, 0xf0, 0xf0);
+
+/// Grid lines closer than this (px) are not drawn; the plots set it so that [`time_grid`]
+/// can turn egui_plot's `base_step_size` back into milliseconds per pixel.
+const GRID_MIN_PX: f32 = 8.0;
+/// Spacing (px) of labelled time ticks at least: egui_plot hides x tick labels closer than
+/// 60 px and fades them in up to 80 px.
+const TIME_LABEL_PX: f64 = 80.0;
+
+/// The labelled time step (ms): the smallest 1-2-5 step whose ticks are at least
+/// [`TIME_LABEL_PX`] apart at `ms_per_px`. egui_plot's default decade grid labels only
+/// steps of 1, 10, 100 …: a 94 ms stroke across 530 px has its 10 ms ticks 56 px apart
+/// (too close to label) and a single 100 ms tick, "0", in range.
+fn time_step_ms(ms_per_px: f64) -> f64 {
+    let want = (TIME_LABEL_PX * ms_per_px).max(f64::MIN_POSITIVE);
+    let decade = 10f64.powf(want.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * decade)
+        .find(|&step| step >= want * (1.0 - 1e-9))
+        .unwrap_or(10.0 * decade)
+}
+
+/// The time axis' grid: labelled ticks every [`time_step_ms`], thin lines between them (a
+/// fifth of a 1 or 5 step, a quarter of a 2 step) and thick ones every ten labelled steps;
+/// and the labelled step (ms), whose [`tick_decimals`] every label uses.
+fn time_grid(input: GridInput) -> (Vec<GridMark>, f64) {
+    let (lo, hi) = input.bounds;
+    let ms_per_px = input.base_step_size / f64::from(GRID_MIN_PX);
+    if !(lo.is_finite() && hi.is_finite() && ms_per_px.is_finite() && ms_per_px > 0.0) {
+        return (Vec::new(), 1.0);
+    }
+    let step = time_step_ms(ms_per_px);
+    // 2·10^k splits in quarters, 1·10^k and 5·10^k in fifths.
+    let leading = step / 10f64.powf(step.log10().floor());
+    let parts: i64 = if (leading - 2.0).abs() < 1e-6 { 4 } else { 5 };
+    let fine = step / parts as f64;
+    let (first, last) = ((lo / fine).ceil(), (hi / fine).floor());
+    // At most one fine line per GRID_MIN_PX of a very wide plot; more is a degenerate range.
+    let count = last - first;
+    if count.is_nan() || count >= 100_000.0 {
+        return (Vec::new(), step);
+    }
+    let marks = (first as i64..=last as i64)
+        .map(|k| GridMark {
+            value: k as f64 * fine,
+            step_size: if k % (10 * parts) == 0 {
+                10.0 * step
+            } else if k % parts == 0 {
+                step
+            } else {
+                fine
+            },
+        })
+        .collect();
+    (marks, step)
+}
+
+/// Decimals that show a multiple of `step` exactly: 0 for 1, 2, 5, 10 …, 1 for 0.1, 0.2,
+/// 0.5, 2 for 0.05 … (egui_plot's default rounds log10 of the step, so a 0.5 step got no
+/// decimals and 1.5 showed as "2").
+fn tick_decimals(step: f64) -> usize {
+    (-step.log10() - 1e-9).ceil().clamp(0.0, 12.0) as usize
+}
+
+/// A time tick's label (ms) with `decimals` decimals ([`tick_decimals`] of the labelled
+/// step), the same for every label of the axis: "0.5", "1.0", "1.5" on a 0.5 ms step.
+fn time_tick(value_ms: f64, decimals: usize) -> String {
+    let text = format!("{value_ms:.decimals$}");
+    // No "-0" at the origin.
+    if text
+        .trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
+        text.trim_start_matches('-').to_owned()
+    } else {
+        text
+    }
+}
 
 /// One named series of a run, in display units.
 struct Series {
@@ -417,6 +498,10 @@ impl Plots {
                     } else {
                         Vec::new()
                     };
+                    // The grid spacer finds the labelled step; the tick formatter, called
+                    // after it, shows every label with that step's decimals.
+                    let decimals_out = std::rc::Rc::new(std::cell::Cell::new(0_usize));
+                    let decimals_in = decimals_out.clone();
                     let mut plot = Plot::new(("plot", curve))
                         .height(height)
                         .link_axis(group, [true, false])
@@ -426,6 +511,13 @@ impl Plots {
                         .allow_zoom([true, false])
                         .include_x(0.0)
                         .include_x(t_end_ms)
+                        .grid_spacing(egui::Rangef::new(GRID_MIN_PX, 300.0))
+                        .x_grid_spacer(move |input| {
+                            let (marks, step) = time_grid(input);
+                            decimals_out.set(tick_decimals(step));
+                            marks
+                        })
+                        .x_axis_formatter(move |mark, _| time_tick(mark.value, decimals_in.get()))
                         .y_axis_label(format!("{} [{}]", curve.axis_label(), unit.symbol))
                         .y_axis_min_width(56.0)
                         .label_formatter(move |hover| {
@@ -625,4 +717,81 @@ fn readout(ui: &mut Ui, run: &Run, t: f64, stale: bool) {
         ui.label(RichText::new(format!("Cursor  {}", parts.join("  ·  "))).monospace().small())
             .on_hover_text("Values at the time cursor. Click or drag in a plot to move it; the animation follows. Hover a curve for its value; box-zoom with the right mouse button, Ctrl+scroll to zoom, double-click to reset.\n\nMarkers: yellow dotted = a vent opened, cyan = a lid shut or reopened, white dashed = end of stroke. Red lines: limits (solid) and vent pressures.");
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The labelled ticks of a plot `width_px` wide showing `0..t_end_ms`, as shown.
+    fn labels(t_end_ms: f64, width_px: f64) -> Vec<String> {
+        let base = f64::from(GRID_MIN_PX) * t_end_ms / width_px;
+        let (marks, step) = time_grid(GridInput {
+            bounds: (0.0, t_end_ms),
+            base_step_size: base,
+        });
+        let ms_per_px = t_end_ms / width_px;
+        // egui_plot draws a label when its step is at least 60 px wide.
+        marks
+            .into_iter()
+            .filter(|m| m.step_size / ms_per_px >= 60.0)
+            .map(|m| time_tick(m.value, tick_decimals(step)))
+            .collect()
+    }
+
+    #[test]
+    fn a_94_ms_stroke_gets_more_than_one_time_label() {
+        // The 5000 kg TL Stream: a 94 ms stroke across a 530-pixel plot showed only "0".
+        assert_eq!(labels(94.0, 530.0), ["0", "20", "40", "60", "80"]);
+        // The default design's 1359 ms: 200 ms steps would be 78 px apart.
+        assert_eq!(labels(1359.0, 530.0), ["0", "500", "1000"]);
+    }
+
+    #[test]
+    fn short_strokes_get_decimals() {
+        // Every label carries the labelled step's decimals.
+        assert_eq!(labels(2.0, 530.0), ["0.0", "0.5", "1.0", "1.5", "2.0"]);
+        assert_eq!(
+            labels(0.6, 530.0),
+            ["0.0", "0.1", "0.2", "0.3", "0.4", "0.5", "0.6"]
+        );
+        assert_eq!(
+            labels(0.02, 530.0),
+            ["0.000", "0.005", "0.010", "0.015", "0.020"]
+        );
+        assert_eq!(time_tick(-0.0001, 2), "0.00", "no -0");
+    }
+
+    #[test]
+    fn time_steps_are_1_2_5_and_wide_enough() {
+        for ms_per_px in [1e-6, 3e-4, 0.0177, 0.177, 0.5, 2.6, 41.0] {
+            let step = time_step_ms(ms_per_px);
+            assert!(
+                step / ms_per_px >= TIME_LABEL_PX * (1.0 - 1e-9),
+                "{ms_per_px}"
+            );
+            assert!(step / ms_per_px < 2.5 * TIME_LABEL_PX + 1e-9, "{ms_per_px}");
+            let lead = step / 10f64.powf(step.log10().floor());
+            assert!(
+                [1.0, 2.0, 5.0].iter().any(|m| (lead - m).abs() < 1e-6),
+                "{step}"
+            );
+        }
+        assert!(
+            time_grid(GridInput {
+                bounds: (0.0, f64::INFINITY),
+                base_step_size: 1.0
+            })
+            .0
+            .is_empty()
+        );
+        assert!(
+            time_grid(GridInput {
+                bounds: (0.0, 1.0),
+                base_step_size: 0.0
+            })
+            .0
+            .is_empty()
+        );
+    }
 }
