@@ -49,6 +49,11 @@ enum Command {
         /// (every selected field gets the value; repeatable; `airbag params` lists the paths).
         #[arg(long = "set", value_name = "PATH=VALUE")]
         set: Vec<String>,
+        /// Write the CSV with one row every SECONDS (t = 0, SECONDS, 2·SECONDS, …), taken from
+        /// the solver's dense output (it sets `solver.output_interval_s`), instead of one row
+        /// per solver step and event: e.g. 0.0002 for a 5 kHz drop test.
+        #[arg(long, value_name = "SECONDS", requires = "csv")]
+        interval: Option<f64>,
     },
     /// Check a design; exit 0 when valid, else print every problem and exit 1.
     Validate {
@@ -129,13 +134,21 @@ fn run(cli: Cli) -> Result<(), Failure> {
             json,
             csv,
             set,
+            interval,
         } => {
             let mut design = read_design(&file)?;
             params_cmd::apply_sets(&mut design, &set)?;
+            if interval.is_some() {
+                design.solver.output_interval_s = interval;
+            }
             let mut run = simulate(&design).map_err(sim_failure)?;
             airbag_core::sizing::crew::append_dri_check(&design, &mut run);
             if let Some(out) = csv {
-                io::write_atomic(&out, run.trace.to_csv().as_bytes())
+                let text = match interval {
+                    Some(dt) => run.trace.to_csv_rows(run.trace.interval_rows(dt)),
+                    None => run.trace.to_csv(),
+                };
+                io::write_atomic(&out, text.as_bytes())
                     .map_err(|e| Failure::invalid(vec![e.to_string()]))?;
             }
             if json {

@@ -128,6 +128,91 @@ fn csv_has_a_header_with_units_and_one_row_per_point() {
     std::fs::remove_file(&out).unwrap();
 }
 
+/// The rows of a trace CSV written by `simulate ARGS --csv OUT`: (time, column 6 = the first
+/// bag's gauge pressure).
+fn csv_rows(tag: &str, args: &[&str]) -> Vec<(f64, f64)> {
+    let out = std::env::temp_dir().join(format!("airbag-{tag}-{}.csv", std::process::id()));
+    let mut all = args.to_vec();
+    all.extend(["--csv", out.to_str().unwrap()]);
+    let o = airbag(&all);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&out).unwrap();
+    std::fs::remove_file(&out).unwrap();
+    let mut lines = text.lines();
+    assert!(lines.next().unwrap().contains(",box gauge pressure [Pa],"));
+    lines
+        .map(|l| {
+            let f: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+            (f[0], f[5])
+        })
+        .collect()
+}
+
+#[test]
+fn interval_gives_rows_spaced_by_it() {
+    let steps = csv_rows("steps", &["simulate", "presets/lee-1991-box.ron"]);
+    let dt = 0.0002;
+    let rows = csv_rows(
+        "interval",
+        &[
+            "simulate",
+            "presets/lee-1991-box.ron",
+            "--interval",
+            "0.0002",
+        ],
+    );
+    // From t = 0, every 0.2 ms, to the end of the run, where the step trace ends too.
+    let t: Vec<f64> = rows.iter().map(|r| r.0).collect();
+    assert_eq!(t[0], 0.0);
+    for w in t.windows(2) {
+        assert!((w[1] - w[0] - dt).abs() < 1e-12, "{} then {}", w[0], w[1]);
+    }
+    let end = steps.last().unwrap().0;
+    let last = *t.last().unwrap();
+    assert!(last <= end && end - last < dt, "{last} vs {end}");
+    assert_eq!(t.len(), (end / dt).floor() as usize + 1);
+    assert!(
+        t.len() > 10 * steps.len(),
+        "{} rows vs {} steps",
+        t.len(),
+        steps.len()
+    );
+    // The rows are the same run sampled finer: their largest pressure is the run's refined
+    // peak to 0.1 % (not above it), closer than the step trace's.
+    let o = airbag(&["simulate", "presets/lee-1991-box.ron", "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let peak_pa = v["peak_pressure_pa"].as_f64().unwrap();
+    let largest = |r: &[(f64, f64)]| r.iter().map(|r| r.1).fold(f64::MIN, f64::max);
+    let (fine, coarse) = (largest(&rows), largest(&steps));
+    assert!(
+        fine <= peak_pa * (1.0 + 1e-9) && fine > 0.999 * peak_pa,
+        "{fine} vs {peak_pa}"
+    );
+    assert!(peak_pa - fine < peak_pa - coarse, "{fine} vs {coarse}");
+    // Without --csv it is a usage error; a bad interval is the design's problem.
+    let o = airbag(&[
+        "simulate",
+        "presets/lee-1991-box.ron",
+        "--interval",
+        "0.001",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "--interval needs --csv");
+    let out = std::env::temp_dir().join(format!("airbag-bad-interval-{}.csv", std::process::id()));
+    let o = airbag(&[
+        "simulate",
+        "presets/lee-1991-box.ron",
+        "--csv",
+        out.to_str().unwrap(),
+        "--interval=-1",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("solver.output_interval_s: must be positive, got -1"),
+        "{}",
+        stderr(&o)
+    );
+}
+
 #[test]
 fn validate_exits_zero_when_valid_and_one_with_every_problem() {
     let ok = airbag(&["validate", "presets/tl-stream.ron"]);

@@ -127,6 +127,32 @@ impl Trace {
     /// The trace as CSV: a header row of `name [unit]` columns, then one row per point.
     /// Regimes are coded 0 closed, 1 no flow, 2 subsonic, 3 choked.
     pub fn to_csv(&self) -> String {
+        self.to_csv_rows(0..self.len())
+    }
+
+    /// The indices of the points at `t = k·dt`, `k = 0, 1, 2, …`, one per `k` (the first):
+    /// with `solver.output_interval_s = dt` the trace holds these points, interpolated by the
+    /// dense output, plus one at each event; this picks the uniformly spaced ones. A time
+    /// counts as on the grid within 1e-9·dt.
+    pub fn interval_rows(&self, dt: f64) -> Vec<usize> {
+        let mut rows = Vec::new();
+        if !(dt.is_finite() && dt > 0.0) {
+            return rows;
+        }
+        let mut next = 0.0_f64;
+        for (i, &t) in self.time_s.iter().enumerate() {
+            let k = (t / dt).round();
+            if k >= next && (t - k * dt).abs() <= 1e-9 * dt {
+                rows.push(i);
+                next = k + 1.0;
+            }
+        }
+        rows
+    }
+
+    /// Like [`Self::to_csv`], with only the points `rows` (in the order given; indices past
+    /// the end are skipped).
+    pub fn to_csv_rows(&self, rows: impl IntoIterator<Item = usize>) -> String {
         let mut s = String::from("time [s],height [m],velocity [m/s],acceleration [g],force [N]");
         for b in &self.bags {
             let n = &b.name;
@@ -143,7 +169,7 @@ impl Trace {
             }
         }
         s.push('\n');
-        for k in 0..self.len() {
+        for k in rows.into_iter().filter(|&k| k < self.len()) {
             let _ = write!(
                 s,
                 "{},{},{},{},{}",
@@ -377,4 +403,23 @@ pub struct Run {
     pub trace: Trace,
     /// Events in time order.
     pub events: Vec<Event>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn interval_rows_pick_the_uniform_points_once_each() {
+        let trace = Trace {
+            // Grid points at k·0.1 with events at 0.15 and 0.2 (twice: an event on the grid).
+            time_s: vec![0.0, 0.1, 0.15, 0.2, 0.2, 0.30000000000000004, 0.31],
+            ..Trace::default()
+        };
+        assert_eq!(trace.interval_rows(0.1), vec![0, 1, 3, 5]);
+        assert!(trace.interval_rows(0.0).is_empty());
+        assert!(trace.interval_rows(f64::NAN).is_empty());
+        // Rows past the end are skipped: the header only.
+        assert_eq!(trace.to_csv_rows([99]).lines().count(), 1);
+    }
 }

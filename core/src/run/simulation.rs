@@ -382,7 +382,9 @@ struct Simulation<'a> {
     /// Acceleration (g) at the end of the last segment.
     n_prev: f64,
     atol: Vec<f64>,
-    next_output: f64,
+    /// Index `k` of the next interval output point, at `k·output_interval_s` (a product, not
+    /// a running sum, so the points fall on the grid to the last bit).
+    next_output: u64,
     /// End of the stroke: time and reason; the state is in `end_y`.
     stroke_end: Option<(f64, EndReason)>,
     end_y: Vec<f64>,
@@ -481,7 +483,7 @@ impl<'a> Simulation<'a> {
             pbuf,
             n_prev: n0,
             atol,
-            next_output: 0.0,
+            next_output: 0,
             stroke_end: None,
             end_y,
             last_y: Vec::new(),
@@ -544,8 +546,8 @@ impl<'a> Simulation<'a> {
         self.open_reached_vents(0.0, &y0);
         self.record_trace(0.0, &y0);
         self.y1 = y0;
-        if let Some(dt) = self.design.solver.output_interval_s {
-            self.next_output = dt;
+        if self.design.solver.output_interval_s.is_some() {
+            self.next_output = 1;
         }
         loop {
             if self.integ.steps() >= max_steps {
@@ -815,12 +817,15 @@ impl<'a> Simulation<'a> {
         }
         // Interval output from the dense output.
         if let Some(dt) = self.design.solver.output_interval_s {
-            while self.next_output < t1 {
-                let t = self.next_output;
+            loop {
+                let t = self.next_output as f64 * dt;
+                if t >= t1 {
+                    break;
+                }
                 self.integ.dense().eval(t, &mut self.buf);
                 let y = self.buf.clone();
                 self.record_trace(t, &y);
-                self.next_output += dt;
+                self.next_output += 1;
             }
         }
         self.prev_dense.copy_from(self.integ.dense());
