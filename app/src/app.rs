@@ -85,6 +85,14 @@ impl WorkbenchApp {
     /// The app as eframe starts it: the last session if there is one, else the default design.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
         let session = cc.storage.and_then(Session::load).unwrap_or_default();
+        let mut app = Self::from_session(session, Some(cc.egui_ctx.clone()));
+        app.recovery = Recovery::new(Some(Recovery::default_dir()));
+        app
+    }
+
+    /// The app as `session` left it (no crash recovery): its design, file, view, baselines and
+    /// sweep window; the default design when the session has none.
+    pub(crate) fn from_session(session: Session, ctx: Option<Context>) -> Self {
         let doc = match session.design.clone() {
             Some(design) => {
                 let saved = session.saved.clone().unwrap_or_else(|| design.clone());
@@ -96,9 +104,7 @@ impl WorkbenchApp {
                 Some(PRESETS[0].0.to_owned()),
             ),
         };
-        let mut app = Self::from_parts(doc, Some(cc.egui_ctx.clone()), session);
-        app.recovery = Recovery::new(Some(Recovery::default_dir()));
-        app
+        Self::from_parts(doc, ctx, session)
     }
 
     /// The app on `design` with crash recovery in `dir`: unsaved edits are autosaved there,
@@ -160,7 +166,7 @@ impl WorkbenchApp {
             dark: None,
             allow_close: false,
             after_save: None,
-            sweep: SweepView::default(),
+            sweep: session.sweep.map(SweepView::restored).unwrap_or_default(),
             tools: Tools::default(),
             recovery: Recovery::new(None),
         }
@@ -177,6 +183,7 @@ impl WorkbenchApp {
             recent: self.recent.clone(),
             baselines: self.baselines.iter().map(SavedBaseline::from).collect(),
             cursor_s: self.cursor_s,
+            sweep: Some(self.sweep.saved()),
         }
     }
 

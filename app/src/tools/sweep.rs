@@ -3,6 +3,7 @@
 //! a row loads into the editor or is pinned as a baseline.
 
 use crate::state::Command;
+use crate::state::session::{SavedResults, SavedSweep};
 use crate::state::sweep_worker::{MAX_ROWS, SweepJob};
 use crate::widgets::param::{ERROR_COLOR, entry_row};
 use airbag_core::Design;
@@ -280,6 +281,10 @@ impl FileJob {
     }
 }
 
+/// Most rows the session keeps of the last sweep (the TL Stream Table 1 search has 2592, 0.9 MB
+/// of RON); above it only the report and its best rows are kept, with a note on restoring.
+pub const MAX_SAVED_ROWS: usize = 3000;
+
 /// The sweep window's state.
 pub struct SweepView {
     /// The window is shown.
@@ -365,6 +370,66 @@ impl SweepView {
         self.use_spec_base = base.is_some();
         self.spec_base = base;
         self.spec = spec;
+    }
+
+    /// The window's spec and last results, for the session. A sweep still running is not
+    /// kept (only its spec); rows beyond [`MAX_SAVED_ROWS`] are dropped for the best rows.
+    pub fn saved(&self) -> SavedSweep {
+        let results = match (&self.grid, &self.report, &self.job) {
+            (Some(grid), Some(report), None) => {
+                let keep_rows = !self.best_only && self.rows.len() <= MAX_SAVED_ROWS;
+                Some(SavedResults {
+                    base: grid.base().clone(),
+                    spec: grid.spec().clone(),
+                    rows: if keep_rows {
+                        self.rows.clone()
+                    } else {
+                        Vec::new()
+                    },
+                    report: Some(report.clone()),
+                    best_only: !keep_rows,
+                })
+            }
+            _ => None,
+        };
+        SavedSweep {
+            spec: self.spec.clone(),
+            lists: self.lists.clone(),
+            spec_base: self.spec_base.clone(),
+            use_spec_base: self.use_spec_base,
+            results,
+        }
+    }
+
+    /// The window as the session left it. Results whose grid no longer builds (a format
+    /// change) are dropped with a message; the spec stays.
+    pub fn restored(saved: SavedSweep) -> Self {
+        let mut view = Self::default();
+        view.set_spec(saved.spec, saved.spec_base);
+        view.use_spec_base = saved.use_spec_base && view.spec_base.is_some();
+        if saved.lists.len() == view.lists.len() {
+            view.lists = saved.lists;
+        }
+        if let Some(r) = saved.results {
+            match Grid::new(&r.base, &r.spec) {
+                Ok(grid) => {
+                    view.grid = Some(grid);
+                    view.rows = r.rows;
+                    view.report = r.report;
+                    view.best_only = r.best_only;
+                    view.order_dirty = true;
+                    view.message = Some(if r.best_only {
+                        "Restored the last sweep's best rows from the previous session (all rows were too many to keep)".into()
+                    } else {
+                        "Restored the last sweep from the previous session".into()
+                    });
+                }
+                Err(e) => {
+                    view.message = Some(format!("The last sweep's results were not restored: {e}"));
+                }
+            }
+        }
+        view
     }
 
     /// Loads the built-in TL Stream Table 1 spec (2592 designs over `tl-stream.ron`).
