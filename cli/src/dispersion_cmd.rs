@@ -2,7 +2,7 @@
 //! array tasks) and merged back into exactly the single run's result.
 
 use crate::failure::Failure;
-use crate::input::read_design;
+use crate::input::read_base_design;
 use crate::sweep_cmd::{self, CsvOut, pool};
 use airbag_core::Design;
 use airbag_core::document::io::{self, Format};
@@ -112,21 +112,7 @@ fn load(file: &Path) -> Result<(DispersionSpec, Design), Failure> {
         Some(&file.display().to_string()),
     )
     .map_err(|e| Failure::usage(e.to_string()))?;
-    let Some(design) = &spec.design else {
-        return Err(Failure::usage(format!(
-            "{}: the study names no base design (design: Some(\"file.ron\"))",
-            file.display()
-        )));
-    };
-    let path = file.parent().unwrap_or(Path::new(".")).join(design);
-    let base = read_design(&path.display().to_string())?;
-    if let Err(p) = base.validate() {
-        return Err(Failure::invalid(
-            p.0.iter()
-                .map(|p| format!("{}: {p}", path.display()))
-                .collect(),
-        ));
-    }
+    let base = read_base_design(file, spec.design.as_deref(), "study")?;
     Ok((spec, base))
 }
 

@@ -19,3 +19,28 @@ pub fn read_design(file: &str) -> Result<Design, Failure> {
     };
     parsed.map_err(|e| Failure::usage(e.to_string()))
 }
+
+/// Reads and validates the base design a sidecar spec (a sweep or a dispersion study) names,
+/// relative to the spec file; `what` names the spec in the error ("sweep", "study").
+pub fn read_base_design(
+    spec_file: &Path,
+    design: Option<&str>,
+    what: &str,
+) -> Result<Design, Failure> {
+    let Some(design) = design else {
+        return Err(Failure::usage(format!(
+            "{}: the {what} names no base design (design: Some(\"file.ron\"))",
+            spec_file.display()
+        )));
+    };
+    let path = spec_file.parent().unwrap_or(Path::new(".")).join(design);
+    let base = read_design(&path.display().to_string())?;
+    if let Err(p) = base.validate() {
+        return Err(Failure::invalid(
+            p.0.iter()
+                .map(|p| format!("{}: {p}", path.display()))
+                .collect(),
+        ));
+    }
+    Ok(base)
+}

@@ -1,7 +1,7 @@
 //! `airbag sweep` and `airbag optimize`: the design-space search of the paper's section 1.12.
 
 use crate::failure::Failure;
-use crate::input::read_design;
+use crate::input::read_base_design;
 use airbag_core::Design;
 use airbag_core::document::io::{self, Format};
 use airbag_core::study::optimize::{OptimizeSettings, optimize};
@@ -106,21 +106,7 @@ fn load(file: &Path, objective: Option<ObjectiveArg>) -> Result<(SweepSpec, Desi
     if let Some(o) = objective {
         spec.objective = o.into();
     }
-    let Some(design) = &spec.design else {
-        return Err(Failure::usage(format!(
-            "{}: the sweep names no base design (design: Some(\"file.ron\"))",
-            file.display()
-        )));
-    };
-    let path = file.parent().unwrap_or(Path::new(".")).join(design);
-    let base = read_design(&path.display().to_string())?;
-    if let Err(p) = base.validate() {
-        return Err(Failure::invalid(
-            p.0.iter()
-                .map(|p| format!("{}: {p}", path.display()))
-                .collect(),
-        ));
-    }
+    let base = read_base_design(file, spec.design.as_deref(), "sweep")?;
     Ok((spec, base))
 }
 

@@ -7,6 +7,7 @@
 
 use crate::state::dispersion_worker::{DispersionJob, DispersionResult};
 use crate::widgets::param::ERROR_COLOR;
+use crate::widgets::progress::progress_row;
 use airbag_core::Design;
 use airbag_core::document::io::{self, Format};
 use airbag_core::document::param::{ParamPath, Split};
@@ -384,22 +385,7 @@ impl DispersionView {
     fn run_ui(&mut self, ui: &mut Ui, design: &Design) {
         ui.horizontal(|ui| match &self.job {
             Some(job) => {
-                let done = job.done();
-                let frac = done as f32 / job.total.max(1) as f32;
-                let eta = job
-                    .eta()
-                    .map_or("…".to_owned(), |d| format!("{:.1} s", d.as_secs_f64()));
-                ui.add(
-                    egui::ProgressBar::new(frac)
-                        .desired_width(360.0)
-                        .text(format!("{done} / {} — ETA {eta}", job.total)),
-                );
-                let label = if job.cancelling() {
-                    "Cancelling…"
-                } else {
-                    "Cancel"
-                };
-                if ui.button(label).clicked() {
+                if progress_row(ui, job.done(), job.total, job.eta(), job.cancelling()) {
                     job.cancel();
                 }
             }

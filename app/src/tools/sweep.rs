@@ -6,6 +6,7 @@ use crate::state::Command;
 use crate::state::session::{SavedResults, SavedSweep};
 use crate::state::sweep_worker::{MAX_ROWS, SweepJob};
 use crate::widgets::param::{ERROR_COLOR, entry_row};
+use crate::widgets::progress::progress_row;
 use airbag_core::Design;
 use airbag_core::document::catalog::{self, Entry, Scope};
 use airbag_core::document::io::{self, Format};
@@ -1033,20 +1034,13 @@ impl SweepView {
             let points = self.grid_points();
             match &self.job {
                 Some(job) => {
-                    let done = job.done();
-                    let frac = done as f32 / job.total.max(1) as f32;
-                    let eta = job.eta().map_or("…".to_owned(), format_duration);
-                    ui.add(
-                        egui::ProgressBar::new(frac)
-                            .desired_width(360.0)
-                            .text(format!("{done} / {} — ETA {eta}", job.total)),
-                    );
-                    let label = if job.cancelling() {
-                        "Cancelling…"
-                    } else {
-                        "Cancel"
-                    };
-                    if ui.button(label).clicked() {
+                    if progress_row(
+                        ui,
+                        job.done() as u64,
+                        job.total as u64,
+                        job.eta(),
+                        job.cancelling(),
+                    ) {
                         job.cancel();
                     }
                 }
@@ -1378,17 +1372,6 @@ fn fmt(v: f64) -> String {
     } else {
         let digits = (3 - a.log10().floor() as i32).max(0) as usize;
         format!("{v:.digits$}")
-    }
-}
-
-fn format_duration(d: Duration) -> String {
-    let s = d.as_secs();
-    if s >= 3600 {
-        format!("{}h{:02}m", s / 3600, (s % 3600) / 60)
-    } else if s >= 60 {
-        format!("{}m{:02}s", s / 60, s % 60)
-    } else {
-        format!("{:.1} s", d.as_secs_f64())
     }
 }
 

@@ -8,6 +8,7 @@ pub mod animation;
 pub mod editor;
 pub mod param;
 pub mod plots;
+pub mod progress;
 pub mod results;
 pub mod sample;
 pub mod units;
