@@ -7,6 +7,7 @@
 
 use crate::state::dispersion_worker::{DispersionJob, DispersionResult};
 use crate::widgets::param::ERROR_COLOR;
+use crate::widgets::pick::clicked_point;
 use crate::widgets::progress::progress_row;
 use airbag_core::Design;
 use airbag_core::document::io::{self, Format};
@@ -571,17 +572,8 @@ impl DispersionView {
                         .radius(2.0),
                 );
             });
-        if response.response.clicked()
-            && let Some(pos) = response.response.interact_pointer_pos()
-        {
-            let nearest = all
-                .iter()
-                .map(|(i, p)| (*i, response.transform.position_from_point(p).distance(pos)))
-                .filter(|(_, d)| *d < 8.0)
-                .min_by(|a, b| a.1.total_cmp(&b.1));
-            if let Some((i, _)) = nearest {
-                *command = DispersionCommand::Edit(Box::new(res.study.design(i)));
-            }
+        if let Some(i) = clicked_point(&response, &all) {
+            *command = DispersionCommand::Edit(Box::new(res.study.design(i)));
         }
         ui.label(format!("Worst samples by {}:", r.worst_by));
         for w in r.worst.iter().take(5) {

@@ -6,6 +6,7 @@ use crate::state::Command;
 use crate::state::session::{SavedResults, SavedSweep};
 use crate::state::sweep_worker::{MAX_ROWS, SweepJob};
 use crate::widgets::param::{ERROR_COLOR, entry_row};
+use crate::widgets::pick::clicked_point;
 use crate::widgets::progress::progress_row;
 use airbag_core::Design;
 use airbag_core::document::catalog::{self, Entry, Scope};
@@ -1303,17 +1304,8 @@ impl SweepView {
                     );
                 }
             });
-        if response.response.clicked()
-            && let Some(pos) = response.response.interact_pointer_pos()
-        {
-            let nearest = all
-                .iter()
-                .map(|(i, p)| (*i, response.transform.position_from_point(p).distance(pos)))
-                .filter(|(_, d)| *d < 8.0)
-                .min_by(|a, b| a.1.total_cmp(&b.1));
-            if let Some((i, _)) = nearest {
-                *clicked = Some(i);
-            }
+        if let Some(i) = clicked_point(&response, &all) {
+            *clicked = Some(i);
         }
     }
 }

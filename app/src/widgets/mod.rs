@@ -7,6 +7,7 @@
 pub mod animation;
 pub mod editor;
 pub mod param;
+pub mod pick;
 pub mod plots;
 pub mod progress;
 pub mod results;
