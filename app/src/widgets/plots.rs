@@ -655,7 +655,10 @@ impl Plots {
                                         Color32::from_rgb(0xe0, 0xe0, 0xe0),
                                         LineStyle::dashed_loose(),
                                     ),
-                                    EventKind::EndOfRebound => (
+                                    EventKind::Strike(_) => {
+                                        (Color32::from_rgb(0xff, 0x50, 0x50), LineStyle::Solid)
+                                    }
+                                    EventKind::EndOfRebound | EventKind::EndOfLanding => (
                                         Color32::from_rgb(0xa0, 0xa0, 0xa0),
                                         LineStyle::dashed_loose(),
                                     ),

@@ -260,6 +260,15 @@ pub fn ui(ui: &mut Ui, input: &ResultsInput<'_>, baselines: &mut [Baseline]) -> 
                     EventKind::LidReopened => format!("{who} lid reopened"),
                     EventKind::EndOfStroke(r) => format!("end of stroke: {}", r.describe()),
                     EventKind::EndOfRebound => "end of rebound".to_owned(),
+                    EventKind::Strike(k) => format!(
+                        "{} strikes the ground",
+                        design
+                            .landing
+                            .as_ref()
+                            .and_then(|l| l.points.get(*k))
+                            .map_or("an airframe point", |p| p.name.as_str())
+                    ),
+                    EventKind::EndOfLanding => "end of landing".to_owned(),
                 };
                 if ui
                     .link(format!("{} ms  {what}", format_sig(e.t * 1e3, 4)))

@@ -35,6 +35,10 @@ pub struct Design {
     pub budget: crate::document::budget_section::Budget,
     /// Rescue-parachute data for the activation-height envelope. Default: the TL Stream's.
     pub rescue: crate::document::rescue_section::Rescue,
+    /// The rigid-body landing model (attitude, drift, bag positions, friction, seats, airframe
+    /// points). Default `None`: the vertical model, a payload falling straight down.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub landing: Option<crate::document::landing_section::Landing>,
 }
 
 impl Default for Design {
@@ -51,6 +55,7 @@ impl Default for Design {
             criteria: Criteria::default(),
             budget: crate::document::budget_section::Budget::default(),
             rescue: crate::document::rescue_section::Rescue::default(),
+            landing: None,
         }
     }
 }
@@ -136,6 +141,25 @@ pub struct Criteria {
     /// 18 is the usual limit (MIL-S-9479; see `crew`). Default `None`: the paper's criteria
     /// do not include it, so it is opt-in (the DRI is always reported).
     pub max_dri: Option<f64>,
+    /// Largest allowed pitch from level during the landing (degrees); rigid-body designs only.
+    /// Default `None`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_pitch_deg: Option<f64>,
+    /// Largest allowed roll from level during the landing (degrees); rigid-body designs only.
+    /// Default `None`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_roll_deg: Option<f64>,
+    /// Largest allowed peak acceleration at any crew seat along the seat's spine axis (g);
+    /// rigid-body designs only. Default `None`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_seat_g: Option<f64>,
+    /// Let an airframe point touch the ground without failing; rigid-body designs only.
+    /// Default false: a strike fails.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub allow_strike: bool,
+    /// Let the body tip over without failing; rigid-body designs only. Default false.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub allow_tip_over: bool,
 }
 
 impl Default for Criteria {
@@ -149,6 +173,11 @@ impl Default for Criteria {
             g_threshold: 15.0,
             max_time_above_threshold_s: None,
             max_dri: None,
+            max_pitch_deg: None,
+            max_roll_deg: None,
+            max_seat_g: None,
+            allow_strike: false,
+            allow_tip_over: false,
         }
     }
 }

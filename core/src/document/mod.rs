@@ -8,6 +8,7 @@ pub mod budget_section;
 pub mod catalog;
 pub mod design;
 pub mod io;
+pub mod landing_section;
 pub mod param;
 pub mod presets;
 pub mod rescue_section;

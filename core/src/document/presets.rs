@@ -26,6 +26,18 @@ pub const PRESETS: &[(&str, &str)] = &[
         include_str!("../../../presets/tl-stream-2509.ron"),
     ),
     (
+        "tl-stream-level.ron",
+        include_str!("../../../presets/tl-stream-level.ron"),
+    ),
+    (
+        "tl-stream-drift.ron",
+        include_str!("../../../presets/tl-stream-drift.ron"),
+    ),
+    (
+        "tl-stream-crosswind.ron",
+        include_str!("../../../presets/tl-stream-crosswind.ron"),
+    ),
+    (
         "lee-1991-box.ron",
         include_str!("../../../presets/lee-1991-box.ron"),
     ),

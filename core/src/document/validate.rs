@@ -395,6 +395,7 @@ impl Design {
         }
         crate::document::budget_section::validate_budget(self, &mut c.0);
         crate::document::rescue_section::validate_rescue(self, &mut c.0);
+        crate::document::landing_section::validate_landing(self, &mut c.0);
         if let Some(v) = k.max_dri
             && !(v.is_finite() && v >= 0.0)
         {

@@ -12,6 +12,7 @@ pub mod gas;
 pub mod impact;
 pub mod orifice;
 pub mod parachute;
+pub mod rigid_body;
 pub mod shape;
 pub mod spine;
 pub mod vent;

@@ -4,6 +4,8 @@
 //!
 //! Uses [`crate::document`], [`crate::solver`] and [`crate::physics`].
 
+pub mod landing;
+pub mod landing_watch;
 pub mod model;
 pub mod results;
 pub mod simulation;

@@ -265,6 +265,8 @@ pub struct Model {
     pub bags: Vec<BagModel>,
     /// Whether each vent (global index) has burst open.
     pub open: Vec<bool>,
+    /// The rigid body of a landing design (module `landing`); `None`: the vertical model.
+    pub body: Option<Box<crate::run::landing::BodyModel>>,
 }
 
 impl Model {
@@ -279,6 +281,7 @@ impl Model {
             v1: 0.0,
             bags: Vec::new(),
             open: Vec::new(),
+            body: None,
         };
         m.assign(d);
         m
@@ -354,6 +357,30 @@ impl Model {
         self.v1 = d.impact_speed();
         self.open.clear();
         self.open.resize(first_vent, false);
+        self.body = d
+            .landing
+            .as_ref()
+            .map(|l| Box::new(crate::run::landing::BodyModel::new(d, l, self.h0)));
+    }
+
+    /// Number of rigid-body states after the gas masses: 0 for the vertical model.
+    #[inline]
+    fn extra(&self) -> usize {
+        if self.body.is_some() {
+            crate::run::landing::EXTRA
+        } else {
+            0
+        }
+    }
+
+    /// Length of the state vector.
+    pub fn dim_total(&self) -> usize {
+        let vertical = 3 + 2 * self.bags.len() + self.open.len();
+        if self.body.is_some() {
+            vertical + crate::run::landing::EXTRA + 2
+        } else {
+            vertical
+        }
     }
 
     /// Number of vents in all bags.
@@ -368,17 +395,17 @@ impl Model {
 
     /// Index of the work integral `W` in the state vector.
     pub fn work_index(&self) -> usize {
-        2 + self.bags.len()
+        2 + self.bags.len() + self.extra()
     }
 
     /// Index of bag `i`'s vented enthalpy in the state vector.
     pub fn enthalpy_index(&self, i: usize) -> usize {
-        3 + self.bags.len() + i
+        3 + self.bags.len() + self.extra() + i
     }
 
     /// Index of vent `j`'s vented mass in the state vector.
     pub fn vent_mass_index(&self, j: usize) -> usize {
-        3 + 2 * self.bags.len() + j
+        3 + 2 * self.bags.len() + self.extra() + j
     }
 
     /// The state at touch-down.
@@ -396,6 +423,16 @@ impl Model {
         y[V] = -self.v1;
         for (i, b) in self.bags.iter().enumerate() {
             y[self.mass_index(i)] = b.m0;
+        }
+        if let Some(body) = &self.body {
+            let e = self.body_index();
+            y[V] = body.v0.z;
+            y[e + 2] = body.v0.x;
+            y[e + 3] = body.v0.y;
+            y[e + 4..e + 8].copy_from_slice(&body.q0);
+            y[e + 8] = body.w0.x;
+            y[e + 9] = body.w0.y;
+            y[e + 10] = body.w0.z;
         }
     }
 
@@ -422,6 +459,20 @@ impl Model {
                 s[self.vent_mass_index(b.first_vent + j)] = b.m0.max(1e-12);
             }
         }
+        if let Some(body) = &self.body {
+            let e = self.body_index();
+            let v = self.v1.max(body.v0.xy().norm()).max(1e-3);
+            s[e] = self.h0;
+            s[e + 1] = self.h0;
+            s[e + 2] = v;
+            s[e + 3] = v;
+            s[e + 4..e + 8].fill(1.0);
+            // Rates: the speed over the height, the scale of a tip-over.
+            s[e + 8..e + 11].fill(v / self.h0.max(1e-3));
+            let n = s.len();
+            s[n - 2] = e0.max(1e-9);
+            s[n - 1] = e0.max(1e-9);
+        }
     }
 
     /// Bag `i`'s state at payload height `h` with gas mass `m`: pressure, volume and `dV/dh`.
@@ -437,9 +488,34 @@ impl Model {
         (p, vol, dvdh, rho)
     }
 
+    /// Bag `i`'s pressure, volume, `dV/dh` and density at state `y`: [`Self::bag_pressure`]
+    /// at the payload height, or under the rigid body.
+    #[inline]
+    pub fn bag_state(&self, i: usize, y: &[f64]) -> (f64, f64, f64, f64) {
+        match &self.body {
+            None => self.bag_pressure(i, y[H], y[self.mass_index(i)]),
+            Some(body) => {
+                let b = &self.bags[i];
+                let pose = self.pose(body, y);
+                let (vol, dvdh) = self.body_bag_volume(body, &pose, i, y[H]);
+                let vol = vol.max(b.v_floor);
+                let rho = y[self.mass_index(i)].max(0.0) / vol;
+                (b.gas.pressure(rho), vol, dvdh, rho)
+            }
+        }
+    }
+
     /// Gauge pressures of every bag into `out` and the payload acceleration in g (up
     /// positive), from the state alone (no vent flows needed).
     pub fn pressures_and_accel(&self, y: &[f64], out: &mut [f64]) -> f64 {
+        if let Some(body) = &self.body {
+            let mut st = vec![(0.0, 0.0); self.bags.len()];
+            let l = self.body_loads(body, y, &mut st);
+            for (o, (g, _)) in out.iter_mut().zip(&st) {
+                *o = *g;
+            }
+            return (l.force.z / self.mass + body.gravity.z) / self.g;
+        }
         let mut force = 0.0;
         for i in 0..self.bags.len() {
             let (p, _, dvdh, _) = self.bag_pressure(i, y[H], y[self.mass_index(i)]);
@@ -451,13 +527,19 @@ impl Model {
 
     /// Gauge pressure of bag `i` (Pa).
     pub fn gauge(&self, i: usize, y: &[f64]) -> f64 {
-        self.bag_pressure(i, y[H], y[self.mass_index(i)]).0 - self.p_atm
+        self.bag_state(i, y).0 - self.p_atm
     }
 
     /// Vent `j` of bag `i` at bag pressure `p` (Pa), given the bag's ideal mass flux per unit
     /// effective area and regime (from [`Orifice::mass_flux_rho`], shared by its vents).
     #[inline]
-    fn vent_point(&self, i: usize, j: usize, p: f64, flux: (f64, FlowRegime)) -> VentPoint {
+    pub(crate) fn vent_point(
+        &self,
+        i: usize,
+        j: usize,
+        p: f64,
+        flux: (f64, FlowRegime),
+    ) -> VentPoint {
         let b = &self.bags[i];
         let vent = &b.vents[j];
         let ratio = self.p_atm / p.max(1e-300);
@@ -499,7 +581,7 @@ impl Model {
         mut each_vent: impl FnMut(usize, VentPoint),
     ) -> BagPoint {
         let m = y[self.mass_index(i)];
-        let (p, vol, dvdh, rho) = self.bag_pressure(i, y[H], m);
+        let (p, vol, dvdh, rho) = self.bag_state(i, y);
         let flux = self.flux(i, p, rho);
         let mut flow = 0.0;
         for j in 0..self.bags[i].vents.len() {
@@ -520,7 +602,7 @@ impl Model {
     /// Ideal mass flux per unit effective area out of bag `i` at `(p, ρ)`, with
     /// `(p_atm/p)^(1/γ)` taken from the isentrope (no transcendental).
     #[inline]
-    fn flux(&self, i: usize, p: f64, rho: f64) -> (f64, FlowRegime) {
+    pub(crate) fn flux(&self, i: usize, p: f64, rho: f64) -> (f64, FlowRegime) {
         let b = &self.bags[i];
         let q = if rho > 0.0 { b.root_coeff / rho } else { 1.0 };
         b.orifice.mass_flux_q(p, rho, self.p_atm, q)
@@ -528,6 +610,11 @@ impl Model {
 
     /// Payload acceleration (m/s², up positive) at state `y`.
     pub fn acceleration(&self, y: &[f64]) -> f64 {
+        if let Some(body) = &self.body {
+            let mut st = vec![(0.0, 0.0); self.bags.len()];
+            let l = self.body_loads(body, y, &mut st);
+            return l.force.z / self.mass + body.gravity.z;
+        }
         let mut force = 0.0;
         for i in 0..self.bags.len() {
             let (p, _, dvdh, _) = self.bag_pressure(i, y[H], y[self.mass_index(i)]);
@@ -539,17 +626,32 @@ impl Model {
 
 impl OdeSystem for Model {
     fn dim(&self) -> usize {
-        3 + 2 * self.bags.len() + self.open.len()
+        self.dim_total()
     }
 
     fn stiff_dim(&self) -> usize {
-        2 + self.bags.len()
+        2 + self.bags.len() + self.extra()
+    }
+
+    /// The vertical model's count: a level rigid-body landing, whose extra states stay at
+    /// rest, takes exactly the vertical model's steps.
+    fn norm_dim(&self) -> usize {
+        3 + 2 * self.bags.len() + self.open.len()
+    }
+
+    fn first_step_skip(&self) -> std::ops::Range<usize> {
+        let e = 2 + self.bags.len();
+        e..e + self.extra()
     }
 
     /// The equations of the module doc, bag by bag. The flux per unit area is computed once per
     /// bag and only when a vent is open and the bag above ambient; a vent's `c_D` and area
     /// only when it is open.
     fn rhs(&self, _t: f64, y: &[f64], dy: &mut [f64]) {
+        if let Some(body) = &self.body {
+            self.rhs_body(body, y, dy);
+            return;
+        }
         let nb = self.bags.len();
         let n = 3 + 2 * nb + self.open.len();
         let (y, dy) = (&y[..n], &mut dy[..n]);

@@ -49,6 +49,11 @@ pub enum EventKind {
     EndOfStroke(EndReason),
     /// The rebound phase ended (apex, lift-off from the bags, bottom-out or time limit).
     EndOfRebound,
+    /// An airframe point of a rigid-body design touched the ground (its index in
+    /// `landing.points`).
+    Strike(usize),
+    /// The landing of a rigid-body design ended (settling time over, or tipped over).
+    EndOfLanding,
 }
 
 /// One event of a run.
@@ -111,6 +116,47 @@ pub struct Trace {
     pub force_n: Vec<f64>,
     /// Per bag.
     pub bags: Vec<BagTrace>,
+    /// The rigid body's motion, for rigid-body designs.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub landing: Option<LandingTrace>,
+}
+
+/// A named time series.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct NamedSeries {
+    /// Name (a seat, an airframe point, a bag).
+    pub name: String,
+    /// Values, one per trace point.
+    pub values: Vec<f64>,
+}
+
+/// The rigid body's time series, on the trace's time points.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct LandingTrace {
+    /// Pitch, nose-up positive (degrees).
+    pub pitch_deg: Vec<f64>,
+    /// Roll, right wing down positive (degrees).
+    pub roll_deg: Vec<f64>,
+    /// Yaw, nose-left positive (degrees).
+    pub yaw_deg: Vec<f64>,
+    /// Pitch rate about the body `y` axis, nose-up positive (degrees/s).
+    pub pitch_rate_dps: Vec<f64>,
+    /// Roll rate about the body `x` axis, right wing down positive (degrees/s).
+    pub roll_rate_dps: Vec<f64>,
+    /// CG forward travel over the ground since touch-down (m).
+    pub x_m: Vec<f64>,
+    /// CG leftward travel (m).
+    pub y_m: Vec<f64>,
+    /// CG height above the ground (m).
+    pub z_m: Vec<f64>,
+    /// Horizontal speed of the CG (m/s).
+    pub ground_speed_mps: Vec<f64>,
+    /// Acceleration at each seat along its spine axis (g, up positive).
+    pub seat_g: Vec<NamedSeries>,
+    /// Height of each airframe point above the ground (m).
+    pub clearance_m: Vec<NamedSeries>,
+    /// Each bag's mean stroke, `h0 − mean of the strips' heights` over its strips (m).
+    pub bag_stroke_m: Vec<NamedSeries>,
 }
 
 impl Trace {
@@ -334,6 +380,83 @@ pub struct Summary {
     pub passes: bool,
     /// Solver statistics.
     pub stats: SolverStats,
+    /// The landing's attitude, slide, strikes, tip-over and seat loads, for rigid-body
+    /// designs (its fields appear at the top level of the summary's JSON).
+    #[serde(default, flatten, skip_serializing_if = "Option::is_none")]
+    pub landing: Option<LandingSummary>,
+}
+
+/// The first airframe point to touch the ground.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Strike {
+    /// The point's name.
+    pub point: String,
+    /// When (s).
+    pub time_s: f64,
+}
+
+/// One seat's loads.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SeatSummary {
+    /// Seat name.
+    pub name: String,
+    /// Peak acceleration along the spine axis (g, up positive).
+    pub peak_g: f64,
+    /// When (s).
+    pub peak_time_s: f64,
+    /// Dynamic Response Index of that acceleration (–), from the trace; `None` without one.
+    pub dri: Option<f64>,
+}
+
+/// Energy bookkeeping of the whole landing (J): with exact integration
+/// `kinetic + potential + gas work + contact work + friction = initial`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct LandingEnergy {
+    /// Kinetic plus potential energy at touch-down (J).
+    pub initial_j: f64,
+    /// Kinetic (translation and rotation) plus potential energy at the end (J).
+    pub final_j: f64,
+    /// Work done by the bags' gas on the body, `−∫Σ F_s·v_s dt` (J).
+    pub gas_work_j: f64,
+    /// Work done by the contacts' normal forces (J).
+    pub contact_work_j: f64,
+    /// Energy dissipated by friction (J, ≥ 0).
+    pub friction_j: f64,
+    /// `initial − (final + gas + contact + friction)`, relative to `initial` (–).
+    pub residual: f64,
+}
+
+/// The landing's results (rigid-body designs).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LandingSummary {
+    /// Largest pitch from level, either way (degrees).
+    pub max_pitch_deg: f64,
+    /// When (s).
+    pub max_pitch_time_s: f64,
+    /// Largest roll from level, either way (degrees).
+    pub max_roll_deg: f64,
+    /// When (s).
+    pub max_roll_time_s: f64,
+    /// True when the CG passed outside the support polygon and the body kept going over (it
+    /// ended beyond it, or tilted past 90°).
+    pub tipped_over: bool,
+    /// Smallest signed distance of the CG's projection (along gravity) inside the support
+    /// polygon of every bag strip and airframe point (m); negative: it went outside.
+    pub tip_margin_m: f64,
+    /// The first airframe point to strike the ground, and when; `None`: no strike.
+    pub strike: Option<Strike>,
+    /// Horizontal CG travel from touch-down to the end of the landing (m).
+    pub slide_m: f64,
+    /// Horizontal speed of the CG at the end of the landing (m/s).
+    pub end_ground_speed_mps: f64,
+    /// Largest peak over the seats (g); the CG's peak when there is no seat.
+    pub seat_peak_g: f64,
+    /// Per seat.
+    pub seats: Vec<SeatSummary>,
+    /// End of the landing (s): the stroke's end plus the settling time, or the tip-over.
+    pub landing_end_time_s: f64,
+    /// Energy bookkeeping.
+    pub landing_energy: LandingEnergy,
 }
 
 impl Summary {
@@ -384,6 +507,28 @@ impl Summary {
                     out.push((format!("{bag}.vents[{j}].burst_time_s"), t));
                 }
                 out.push((format!("{bag}.vents[{j}].vented_mass_kg"), v.vented_mass_kg));
+            }
+        }
+        if let Some(l) = &self.landing {
+            for (k, v) in [
+                ("max_pitch_deg", l.max_pitch_deg),
+                ("max_pitch_time_s", l.max_pitch_time_s),
+                ("max_roll_deg", l.max_roll_deg),
+                ("max_roll_time_s", l.max_roll_time_s),
+                ("tip_margin_m", l.tip_margin_m),
+                ("slide_m", l.slide_m),
+                ("end_ground_speed_mps", l.end_ground_speed_mps),
+                ("seat_peak_g", l.seat_peak_g),
+                ("landing_end_time_s", l.landing_end_time_s),
+            ] {
+                out.push((k.to_owned(), v));
+            }
+            if let Some(s) = &l.strike {
+                out.push(("strike.time_s".into(), s.time_s));
+            }
+            for (i, s) in l.seats.iter().enumerate() {
+                out.push((format!("seats[{i}].peak_g"), s.peak_g));
+                out.push((format!("seats[{i}].peak_time_s"), s.peak_time_s));
             }
         }
         for c in &self.checks {

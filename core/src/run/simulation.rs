@@ -149,23 +149,30 @@ struct Scratch {
 enum Phase {
     Stroke,
     Rebound,
+    /// A rigid-body design after the stroke: followed until `landing_end` (s).
+    Landing,
 }
 
 /// A discontinuity that cuts the step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Cut {
-    Burst { bag: usize, vent: usize },
+    Burst {
+        bag: usize,
+        vent: usize,
+    },
     Stop,
     Bottom,
     Apex,
     LiftOff,
+    /// Airframe point `k` touched the ground for the first time.
+    Strike(usize),
 }
 
 /// A running maximum of one quantity, refined between steps.
 #[derive(Clone, Copy, Debug)]
-struct Peak {
-    best: f64,
-    t_best: f64,
+pub(crate) struct Peak {
+    pub(crate) best: f64,
+    pub(crate) t_best: f64,
     /// The two latest samples `(t, q)`.
     a: (f64, f64),
     b: (f64, f64),
@@ -173,7 +180,7 @@ struct Peak {
 }
 
 impl Peak {
-    fn new(t: f64, q: f64) -> Self {
+    pub(crate) fn new(t: f64, q: f64) -> Self {
         Self {
             best: q,
             t_best: t,
@@ -396,6 +403,8 @@ struct Simulation<'a> {
     early_exit: bool,
     /// The criterion that ended the stroke early, and when (s).
     failed_early: Option<(&'static str, f64)>,
+    /// The rigid body's bookkeeping, for rigid-body designs.
+    landing: Option<Box<crate::run::landing_watch::Watch>>,
 }
 
 impl<'a> Simulation<'a> {
@@ -491,8 +500,26 @@ impl<'a> Simulation<'a> {
             uses_eq10,
             early_exit: false,
             failed_early: None,
+            landing: None,
             model,
         }
+        .with_landing()
+    }
+
+    /// Starts the rigid body's bookkeeping for a rigid-body design.
+    fn with_landing(mut self) -> Self {
+        if let Some(body) = &self.model.body {
+            self.landing = Some(Box::new(crate::run::landing_watch::Watch::new(
+                &self.model,
+                body,
+                &self.seat_start_state(),
+            )));
+        }
+        self
+    }
+
+    fn seat_start_state(&self) -> Vec<f64> {
+        self.seg_start.clone()
     }
 
     /// The first criterion among those that can only get worse during the stroke (`max_g`,
@@ -557,7 +584,8 @@ impl<'a> Simulation<'a> {
                 });
             }
             let t0 = self.integ.t();
-            self.integ.step(&self.model, t_max)?;
+            let t_lim = self.t_limit(t_max);
+            self.integ.step(&self.model, t_lim)?;
             if self.integ.y().iter().any(|v| !v.is_finite()) {
                 return Err(IntegratorError::NonFinite { t: self.integ.t() }.into());
             }
@@ -575,6 +603,20 @@ impl<'a> Simulation<'a> {
                     self.open_vent(bag, vent, t1, &y1);
                     // Other vents whose opening pressure was reached at the same instant.
                     self.open_reached_vents(t1, &y1);
+                }
+                Some(Cut::Stop) if self.landing.is_some() => {
+                    self.end_stroke(t1, &y1, EndReason::Stopped);
+                    self.start_landing_phase(t1, t_max);
+                }
+                Some(Cut::Bottom) if self.landing.is_some() && self.phase == Phase::Stroke => {
+                    self.end_stroke(t1, &y1, EndReason::BottomedOut);
+                    self.start_landing_phase(t1, t_max);
+                }
+                Some(Cut::Strike(k)) => {
+                    if let Some(w) = &mut self.landing {
+                        w.strike(k, t1);
+                    }
+                    self.push_event(t1, EventKind::Strike(k), None, None);
                 }
                 Some(Cut::Stop) => {
                     self.end_stroke(t1, &y1, EndReason::Stopped);
@@ -608,6 +650,13 @@ impl<'a> Simulation<'a> {
                 self.end_stroke(t1, &y1, EndReason::TimeLimit);
                 done = true;
             }
+            if !done && self.phase == Phase::Landing {
+                let over = self.landing.as_ref().is_some_and(|w| w.beyond_recovery());
+                if over || t1 >= t_lim {
+                    self.push_event(t1, EventKind::EndOfLanding, None, None);
+                    done = true;
+                }
+            }
             if !done && t1 >= t_max {
                 if self.phase == Phase::Stroke {
                     self.end_stroke(t1, &y1, EndReason::TimeLimit);
@@ -631,6 +680,22 @@ impl<'a> Simulation<'a> {
                 return Ok(());
             }
             self.y1 = y1;
+        }
+    }
+
+    /// The end of the current step's window: the landing's end in the landing phase.
+    fn t_limit(&self, t_max: f64) -> f64 {
+        match (&self.landing, self.phase) {
+            (Some(w), Phase::Landing) => w.end_time.min(t_max),
+            _ => t_max,
+        }
+    }
+
+    /// Enters the landing phase at the stroke's end `t` (s).
+    fn start_landing_phase(&mut self, t: f64, t_max: f64) {
+        self.phase = Phase::Landing;
+        if let Some(w) = &mut self.landing {
+            w.end_time = (t + w.settle_time).min(t_max);
         }
     }
 
@@ -676,14 +741,26 @@ impl<'a> Simulation<'a> {
                 );
             }
         }
-        consider(
-            &mut best,
-            h_bot - y0[H],
-            h_bot - y1[H],
-            &|y| h_bot - y[H],
-            Cut::Bottom,
-        );
+        if self.phase != Phase::Landing {
+            consider(
+                &mut best,
+                h_bot - y0[H],
+                h_bot - y1[H],
+                &|y| h_bot - y[H],
+                Cut::Bottom,
+            );
+        }
+        if let (Some(w), Some(body)) = (&self.landing, &model.body) {
+            for (k, (_, r)) in body.points.iter().enumerate() {
+                if w.struck(k) {
+                    continue;
+                }
+                let clear = |y: &[f64]| -model.point_height(body, y, r);
+                consider(&mut best, clear(y0), clear(y1), &clear, Cut::Strike(k));
+            }
+        }
         match self.phase {
+            Phase::Landing => {}
             Phase::Stroke => consider(&mut best, y0[V], y1[V], &|y| y[V], Cut::Stop),
             Phase::Rebound => {
                 let h0 = model.h0;
@@ -744,6 +821,14 @@ impl<'a> Simulation<'a> {
                 }
             }
         };
+        if let (Some(w), Some(body)) = (&mut self.landing, &model.body) {
+            for (k, (_, r)) in body.seats.iter().enumerate() {
+                let f = |y: &[f64]| model.point_accel_g(body, y, r);
+                let q = f(y1);
+                refine(&mut w.seat_peaks[k], q, &f);
+            }
+            w.observe(model, body, t1, y1);
+        }
         if stroke {
             refine(&mut self.peak_g, n1, &g_of);
             refine(&mut self.min_g, -n1, &|y| -g_of(y));
@@ -765,7 +850,7 @@ impl<'a> Simulation<'a> {
                     if a1 { t1 - tc } else { tc - t0 }
                 }
             };
-        } else {
+        } else if self.phase == Phase::Rebound {
             refine(&mut self.peak_up, y1[V], &|y| y[V]);
         }
         // Lid crossings of p_A-min. A shut lid counts as open again only once the pressure is
@@ -958,6 +1043,9 @@ impl<'a> Simulation<'a> {
             bt.temperature_k.push(bp.temperature_k);
             bt.mass_flow_kgps.push(bp.mass_flow_kgps);
         }
+        if let Some(body) = &model.body {
+            crate::run::landing_watch::record(model, body, y, tr.landing.get_or_insert_default());
+        }
     }
 
     /// The run's result, once [`Self::run`] has ended it; the trace and events move into it.
@@ -991,7 +1079,11 @@ impl<'a> Simulation<'a> {
             *time_above,
             *eq10_range,
         );
-        let y_last: &[f64] = last_y;
+        // A rigid-body run goes on past the stroke; its bags' vented masses are the stroke's.
+        let y_last: &[f64] = match (&model.body, &*stroke_end) {
+            (Some(_), Some(_)) => end_y,
+            _ => last_y,
+        };
         let (t_end, y_end, reason) = match *stroke_end {
             Some((t, reason)) => (t, &end_y[..], reason),
             None => (integ.t(), y_last, EndReason::TimeLimit),
@@ -1008,7 +1100,7 @@ impl<'a> Simulation<'a> {
         let mut bags = Vec::with_capacity(model.bags.len());
         for (i, b) in model.bags.iter().enumerate() {
             let (p0, vol0, _, _) = model.bag_pressure(i, model.h0, b.m0);
-            let (p1, vol1, _, _) = model.bag_pressure(i, h_end, y_end[model.mass_index(i)]);
+            let (p1, vol1, _, _) = model.bag_state(i, y_end);
             gas_work += b.gas.internal_energy(p1, vol1) - b.gas.internal_energy(p0, vol0)
                 + y_end[model.enthalpy_index(i)]
                 + model.p_atm * (vol1 - vol0);
@@ -1108,7 +1200,11 @@ impl<'a> Simulation<'a> {
                 rhs_evals: integ.evals(),
                 events: events.len(),
             },
+            landing: None,
         };
+        if let (Some(w), Some(body)) = (&self.landing, &model.body) {
+            s.landing = Some(w.summary(model, body, last_y, integ.t(), &trace, peak_g.best));
+        }
         s.checks = checks(design, &s);
         s.passes = s.checks.iter().all(|c| c.passed) && reason != EndReason::TimeLimit;
         Run {

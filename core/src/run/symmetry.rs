@@ -192,6 +192,10 @@ pub struct Reduction {
 
 /// Merges scaled-copy bags. `None` when no two bags merge (nothing to gain).
 pub fn reduce(d: &Design) -> Option<Reduction> {
+    // Bags under a rigid body sit at different places: none stands for another.
+    if d.landing.is_some() {
+        return None;
+    }
     let mut groups: Vec<(usize, Vec<(usize, f64)>)> = Vec::new();
     'bags: for (i, b) in d.bags.iter().enumerate() {
         for (first, members) in groups.iter_mut() {

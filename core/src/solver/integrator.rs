@@ -20,6 +20,19 @@ pub trait OdeSystem {
     fn stiff_dim(&self) -> usize {
         self.dim()
     }
+    /// The count the error norm divides by, `‖e‖ = √(Σ (e_i/sk_i)² / norm_dim)`. Default:
+    /// all the states. A model that appends states which stay at rest in a special case (the
+    /// rigid-body landing's attitude states in a level landing) may return the count without
+    /// them, so that in that case it takes exactly the steps of the model without them.
+    fn norm_dim(&self) -> usize {
+        self.dim()
+    }
+    /// States left out of the first-step estimate (Hairer's `HINIT` weighs the sizes of `y0`
+    /// and `f(y0)`): the rigid-body landing's attitude states, whose size (a unit
+    /// quaternion) says nothing about the step the impact needs. Default: none.
+    fn first_step_skip(&self) -> std::ops::Range<usize> {
+        0..0
+    }
 }
 
 /// Why the integrator could not go on.
@@ -278,12 +291,19 @@ impl Dopri5 {
     /// Hairer's `HINIT`: a first step from the sizes of `y0`, `f(y0)` and `f'` (s).
     fn initial_step(&mut self, sys: &impl OdeSystem) -> f64 {
         let n = self.y.len();
+        let nn = sys.norm_dim();
         let [k1, k2, ..] = &mut self.k;
         sys.rhs(self.t, &self.y, k1);
         self.evals += 1;
         let sk = |i: usize, y: &[f64]| self.atol[i] + self.rtol * y[i].abs();
+        let skip = sys.first_step_skip();
         let norm = |v: &dyn Fn(usize) -> f64, y: &[f64]| {
-            ((0..n).map(|i| (v(i) / sk(i, y)).powi(2)).sum::<f64>() / n as f64).sqrt()
+            ((0..n)
+                .filter(|i| !skip.contains(i))
+                .map(|i| (v(i) / sk(i, y)).powi(2))
+                .sum::<f64>()
+                / nn as f64)
+                .sqrt()
         };
         let d0 = norm(&|i| self.y[i], &self.y);
         let d1 = norm(&|i| k1[i], &self.y);
@@ -402,7 +422,7 @@ impl Dopri5 {
                     err += (e / sk) * (e / sk);
                 }
             }
-            let err = (err / n as f64).sqrt();
+            let err = (err / sys.norm_dim() as f64).sqrt();
             if !err.is_finite() {
                 // A stage left the model's domain: retry much smaller, or give up.
                 self.rejected += 1;

@@ -314,7 +314,7 @@ impl Rodas3 {
                     let sk = self.atol[i] + self.rtol * self.y[i].abs().max(yn.abs());
                     acc += (e / sk) * (e / sk);
                 }
-                err = (acc / n as f64).sqrt();
+                err = (acc / sys.norm_dim() as f64).sqrt();
             }
             if !err.is_finite() {
                 self.rejected += 1;

@@ -1,0 +1,462 @@
+//! The rigid-body landing model: the vertical model's bags and gas under a body that also
+//! drifts, pitches, rolls and yaws (the paper's future work, "the airbag's stability in forward
+//! motion caused by wind").
+//!
+//! **Bags under a tilted body.** Each bag stays one control volume (one pressure, its own
+//! vents, the gas and orifice laws of the vertical model). It is cut into `N` strips along its
+//! axis; strip `s` at body point `r_s` (on the bag's top line, the attachment) has the local
+//! height `h_s = z_cg + (R·r_s)·ẑ` above the ground, measured along the ground's normal, and the
+//! volume `V_s = V(h_s)/N` of the shape's law. The bag's volume is `V = Σ V_s`, its pressure
+//! `p = K·(m/V)^γ`, and strip `s` pushes the body along the normal with
+//! `F_s = (p − p_atm)·V'(h_s)/N` at `r_s`. This is the virtual-work force of the gas
+//! (`Q = (p − p_atm)·∂V/∂q` for every coordinate `q` of the body), so the energy balances
+//! exactly; at zero tilt every `h_s` is the payload height and the model is the vertical one.
+//! Exact for shapes that are extrusions along their axis (box, horizontal cylinder,
+//! semicylinder); for vertical cylinders, pillows and tables the law is shared out along the
+//! axis as if it were one. Tilt across a bag's axis does not change its volume (the
+//! bag's own roll stiffness is left out; the roll stiffness of bags side by side is in).
+//!
+//! **Ground.** A strip touching the ground carries regularised Coulomb friction
+//! ([`crate::physics::rigid_body::friction`]) at the ground point below it, against the
+//! slip of the body point there; a strip pressed below the ground (a flattened bag) and an
+//! airframe point below the ground bear as Hunt–Crossley contacts with friction.
+//!
+//! **Body.** Newton for the CG in the ground frame, Euler's equations in the body frame,
+//! attitude as a quaternion ([`crate::physics::rigid_body`]).
+//!
+//! State vector of a rigid-body design (after the vertical model's `h`, `v`, gas masses): the
+//! horizontal position `x, y` (m), velocity `v_x, v_y` (m/s), attitude quaternion `(w, i, j,
+//! k)`, body rates `ω` (rad/s); the quadratures are the vertical ones followed by the contact
+//! work and the friction dissipation (J). `h` is the CG height less a constant, equal to the
+//! bags' top height in a level landing.
+
+use crate::document::design::Design;
+use crate::document::landing_section::{Landing, bag_length, bag_width};
+use crate::physics::rigid_body::{
+    angular_acceleration, attitude, contact, friction, quaternion_rate, rotation,
+};
+use crate::run::model::{H, Model, V};
+use nalgebra::{Matrix3, Vector2, Vector3};
+
+/// Number of rigid-body states after the vertical model's core: `x, y, v_x, v_y`, the
+/// quaternion and the body rates.
+pub const EXTRA: usize = 11;
+
+/// One strip of a bag, compiled.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Strip {
+    /// Body-frame point on the bag's top line (m).
+    pub r: Vector3<f64>,
+}
+
+/// The rigid body and its ground, compiled from a design's landing section.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BodyModel {
+    /// Inertia tensor about the CG, body frame (kg·m²).
+    pub inertia: Matrix3<f64>,
+    /// Its inverse.
+    pub inverse: Matrix3<f64>,
+    /// Per bag, its strips.
+    pub strips: Vec<Vec<Strip>>,
+    /// Per bag, `1/N`.
+    pub inv_n: Vec<f64>,
+    /// Per bag, half its width across the axis as a body-frame vector (m): the support
+    /// polygon's edges.
+    pub edges: Vec<Vector3<f64>>,
+    /// Seat names and body-frame positions (m).
+    pub seats: Vec<(String, Vector3<f64>)>,
+    /// Airframe point names and body-frame positions (m).
+    pub points: Vec<(String, Vector3<f64>)>,
+    /// Friction coefficient (–).
+    pub mu: f64,
+    /// Friction regularisation speed (m/s).
+    pub v_eps: f64,
+    /// Contact stiffness of a point (N/m).
+    pub k: f64,
+    /// Hunt–Crossley damping `λ = 2·ζ·√(k·m)/δ_s`, `δ_s = m·g/k` (N·s/m²): at the static
+    /// depth of the whole body on one point the contact has the damping ratio `ζ`.
+    pub lambda: f64,
+    /// Gravity in the ground frame (m/s²).
+    pub gravity: Vector3<f64>,
+    /// `z_cg − h` (m): the CG's height above the state's `h`.
+    pub c_ref: f64,
+    /// Attitude at touch-down `(w, i, j, k)`.
+    pub q0: [f64; 4],
+    /// CG velocity at touch-down, ground frame (m/s).
+    pub v0: Vector3<f64>,
+    /// Body rates at touch-down (rad/s).
+    pub w0: Vector3<f64>,
+    /// Time followed after the stroke (s).
+    pub settle_time: f64,
+}
+
+impl BodyModel {
+    /// Compiles the landing section `l` of the (validated) design `d`; `h0` is the design's
+    /// initial height.
+    pub fn new(d: &Design, l: &Landing, h0: f64) -> Self {
+        let b = &l.body;
+        let inertia = Matrix3::new(
+            b.ixx_kg_m2,
+            0.0,
+            -b.ixz_kg_m2,
+            0.0,
+            b.iyy_kg_m2,
+            0.0,
+            -b.ixz_kg_m2,
+            0.0,
+            b.izz_kg_m2,
+        );
+        let inverse = inertia.try_inverse().unwrap_or_else(Matrix3::identity);
+        let n = l.strips.max(1);
+        let t = &l.touchdown;
+        let q = attitude(t.pitch_deg.to_radians(), t.roll_deg.to_radians(), 0.0);
+        let rot = q.to_rotation_matrix().into_inner();
+        let mut strips = Vec::with_capacity(d.bags.len());
+        let mut edges = Vec::with_capacity(d.bags.len());
+        let mut c_ref = f64::NEG_INFINITY;
+        for bag in &d.bags {
+            let m = l.mount(&bag.name).cloned().unwrap_or_default();
+            let a = m.axis_deg.to_radians();
+            let u = Vector3::new(a.cos(), a.sin(), 0.0);
+            edges.push(Vector3::new(-a.sin(), a.cos(), 0.0) * (0.5 * bag_width(&bag.shape)));
+            let len = bag_length(&bag.shape);
+            let step = len / (2 * n) as f64;
+            let h0_i = bag.shape.initial_height();
+            let list: Vec<Strip> = (0..n)
+                .map(|k| {
+                    // Symmetric about the mount to the last bit: (2k + 1 − N) is an integer.
+                    let xi = ((2 * k + 1) as f64 - n as f64) * step;
+                    Strip {
+                        r: Vector3::new(m.x_m, m.y_m, m.z_m) + u * xi,
+                    }
+                })
+                .collect();
+            for s in &list {
+                c_ref = c_ref.max(h0_i - h0 - (rot * s.r).z);
+            }
+            strips.push(list);
+        }
+        let mass = d.payload.mass_kg;
+        let g = d.environment.gravity_mps2;
+        let gr = &l.ground;
+        let (sl, dd) = (gr.slope_deg.to_radians(), gr.downhill_deg.to_radians());
+        let gravity = Vector3::new(
+            g * sl.sin() * dd.cos(),
+            g * sl.sin() * dd.sin(),
+            -g * sl.cos(),
+        );
+        let k = gr.contact_stiffness_n_per_m;
+        let delta_s = mass * g / k;
+        let lambda = 2.0 * gr.contact_damping_ratio * (k * mass).sqrt() / delta_s;
+        let dir = t.drift_direction_deg.to_radians();
+        let v1 = d.impact_speed();
+        let point = |p: &crate::document::landing_section::BodyPoint| {
+            (p.name.clone(), Vector3::new(p.x_m, p.y_m, p.z_m))
+        };
+        Self {
+            inertia,
+            inverse,
+            strips,
+            inv_n: vec![1.0 / n as f64; d.bags.len()],
+            edges,
+            seats: l.seats.iter().map(point).collect(),
+            points: l.points.iter().map(point).collect(),
+            mu: gr.friction,
+            v_eps: gr.friction_speed_mps,
+            k,
+            lambda,
+            gravity,
+            c_ref,
+            q0: [q.w, q.i, q.j, q.k],
+            v0: Vector3::new(
+                t.drift_speed_mps * dir.cos(),
+                t.drift_speed_mps * dir.sin(),
+                -v1,
+            ),
+            w0: Vector3::new(
+                t.roll_rate_dps.to_radians(),
+                -t.pitch_rate_dps.to_radians(),
+                t.yaw_rate_dps.to_radians(),
+            ),
+            settle_time: l.settle_time_s,
+        }
+    }
+}
+
+/// The kinematic state of the body, read from a state vector.
+#[derive(Clone, Copy, Debug)]
+pub struct Pose {
+    /// Rotation body → ground.
+    pub r: Matrix3<f64>,
+    /// CG position, ground frame (m).
+    pub pos: Vector3<f64>,
+    /// CG velocity, ground frame (m/s).
+    pub vel: Vector3<f64>,
+    /// Angular velocity, body frame (rad/s).
+    pub w_body: Vector3<f64>,
+    /// Angular velocity, ground frame (rad/s).
+    pub w: Vector3<f64>,
+}
+
+impl Pose {
+    /// Ground-frame offset from the CG of the body point `r_body` (m).
+    #[inline]
+    pub fn offset(&self, r_body: &Vector3<f64>) -> Vector3<f64> {
+        self.r * r_body
+    }
+
+    /// Velocity of the body point at ground-frame offset `d` from the CG (m/s).
+    #[inline]
+    pub fn velocity_at(&self, d: &Vector3<f64>) -> Vector3<f64> {
+        self.vel + self.w.cross(d)
+    }
+}
+
+/// Forces on the body at one state, and the power of each kind.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Loads {
+    /// Total force without gravity, ground frame (N).
+    pub force: Vector3<f64>,
+    /// Torque about the CG, ground frame (N·m).
+    pub torque: Vector3<f64>,
+    /// Power of the bags' gas forces on the body (W).
+    pub gas_power: f64,
+    /// Power of the contact normal forces (W).
+    pub contact_power: f64,
+    /// Power of friction (W, ≤ 0).
+    pub friction_power: f64,
+}
+
+impl Model {
+    /// Index of the first rigid-body state (`x`).
+    #[inline]
+    pub fn body_index(&self) -> usize {
+        2 + self.bags.len()
+    }
+
+    /// Index of the contact-work quadrature (rigid-body designs).
+    pub fn contact_work_index(&self) -> usize {
+        self.dim_total() - 2
+    }
+
+    /// Index of the friction-dissipation quadrature (rigid-body designs).
+    pub fn friction_work_index(&self) -> usize {
+        self.dim_total() - 1
+    }
+
+    /// The body's pose at state `y` (rigid-body designs).
+    #[inline]
+    pub fn pose(&self, body: &BodyModel, y: &[f64]) -> Pose {
+        let e = self.body_index();
+        let r = rotation(y[e + 4], y[e + 5], y[e + 6], y[e + 7]);
+        let w_body = Vector3::new(y[e + 8], y[e + 9], y[e + 10]);
+        Pose {
+            r,
+            pos: Vector3::new(y[e], y[e + 1], y[H] + body.c_ref),
+            vel: Vector3::new(y[e + 2], y[e + 3], y[V]),
+            w_body,
+            w: r * w_body,
+        }
+    }
+
+    /// Height above the ground of the body point `r_body` (m).
+    pub fn point_height(&self, body: &BodyModel, y: &[f64], r_body: &Vector3<f64>) -> f64 {
+        let p = self.pose(body, y);
+        p.pos.z + p.offset(r_body).z
+    }
+
+    /// Local height of strip `s` of bag `i` (m).
+    #[inline]
+    fn strip_height(body: &BodyModel, pose: &Pose, h: f64, s: &Strip) -> (f64, Vector3<f64>) {
+        let d = pose.offset(&s.r);
+        // h + (c_ref + d.z): exactly h at zero tilt, where d.z = −c_ref.
+        (h + (body.c_ref + d.z), d)
+    }
+
+    /// Bag `i`'s volume (m³) and summed `dV/dh` (m²) under the body at state `y`.
+    #[inline]
+    pub fn body_bag_volume(&self, body: &BodyModel, pose: &Pose, i: usize, h: f64) -> (f64, f64) {
+        let b = &self.bags[i];
+        let (mut vol, mut dv) = (0.0, 0.0);
+        for s in &body.strips[i] {
+            let (hs, _) = Self::strip_height(body, pose, h, s);
+            let (v, d) = b.volume(hs);
+            vol += v;
+            dv += d;
+        }
+        (vol * body.inv_n[i], dv * body.inv_n[i])
+    }
+
+    /// Friction and normal contact at a ground point below the body-frame offset `d`, with
+    /// normal force `n` (N), added to `loads`.
+    #[inline]
+    fn add_friction(&self, body: &BodyModel, pose: &Pose, d: &Vector3<f64>, n: f64, l: &mut Loads) {
+        if body.mu <= 0.0 || n <= 0.0 {
+            return;
+        }
+        let g = Vector3::new(d.x, d.y, -pose.pos.z);
+        let v = pose.velocity_at(&g);
+        let f2 = friction(body.mu, n, Vector2::new(v.x, v.y), body.v_eps);
+        let f = Vector3::new(f2.x, f2.y, 0.0);
+        l.force += f;
+        l.torque += g.cross(&f);
+        l.friction_power += f2.x * v.x + f2.y * v.y;
+    }
+
+    /// A point contact at body offset `d` whose bottom is `depth` (m) below the ground, with
+    /// stiffness scale `scale` (1 for an airframe point, `1/N` for a strip), added to `loads`.
+    #[inline]
+    fn add_contact(
+        &self,
+        body: &BodyModel,
+        pose: &Pose,
+        d: &Vector3<f64>,
+        depth: f64,
+        scale: f64,
+        l: &mut Loads,
+    ) {
+        if depth <= 0.0 {
+            return;
+        }
+        let vz = pose.velocity_at(d).z;
+        let n = scale * contact(body.k, body.lambda, depth, -vz);
+        if n <= 0.0 {
+            return;
+        }
+        let f = Vector3::new(0.0, 0.0, n);
+        l.force += f;
+        l.torque += d.cross(&f);
+        l.contact_power += n * vz;
+        self.add_friction(body, pose, d, n, l);
+    }
+
+    /// Every force on the body at state `y` except gravity, with each bag's gauge pressure
+    /// (Pa) and gas density (kg/m³) into `bags`.
+    pub fn body_loads(&self, body: &BodyModel, y: &[f64], bags: &mut [(f64, f64)]) -> Loads {
+        let pose = self.pose(body, y);
+        let h = y[H];
+        let mut l = Loads::default();
+        for (i, b) in self.bags.iter().enumerate() {
+            let (vol, _) = self.body_bag_volume(body, &pose, i, h);
+            let vol = vol.max(b.v_floor);
+            let rho = y[self.mass_index(i)].max(0.0) / vol;
+            let gauge = b.gas.pressure(rho) - self.p_atm;
+            bags[i] = (gauge, rho);
+            for s in &body.strips[i] {
+                let (hs, d) = Self::strip_height(body, &pose, h, s);
+                let (_, dv) = b.volume(hs);
+                let fz = gauge * dv * body.inv_n[i];
+                if fz != 0.0 {
+                    let f = Vector3::new(0.0, 0.0, fz);
+                    l.force += f;
+                    l.torque += d.cross(&f);
+                    l.gas_power += fz * pose.velocity_at(&d).z;
+                    if hs < b.h0 {
+                        self.add_friction(body, &pose, &d, fz, &mut l);
+                    }
+                }
+                if hs < 0.0 {
+                    self.add_contact(body, &pose, &d, -hs, body.inv_n[i], &mut l);
+                }
+            }
+        }
+        for (_, r) in &body.points {
+            let d = pose.offset(r);
+            let z = pose.pos.z + d.z;
+            self.add_contact(body, &pose, &d, -z, 1.0, &mut l);
+        }
+        l
+    }
+
+    /// The rigid-body right-hand side.
+    pub(crate) fn rhs_body(&self, body: &BodyModel, y: &[f64], dy: &mut [f64]) {
+        let nb = self.bags.len();
+        let mut stack = [(0.0f64, 0.0f64); 16];
+        let mut heap;
+        let st: &mut [(f64, f64)] = if nb <= 16 {
+            &mut stack[..nb]
+        } else {
+            heap = vec![(0.0, 0.0); nb];
+            &mut heap
+        };
+        let l = self.body_loads(body, y, st);
+        let e = self.body_index();
+        let pose = self.pose(body, y);
+        // Gas: the vertical model's flows at each bag's pressure.
+        let wi = self.work_index();
+        for (i, b) in self.bags.iter().enumerate() {
+            let (gauge, rho) = st[i];
+            let p = gauge + self.p_atm;
+            let nv = b.vents.len();
+            let first = b.first_vent;
+            let mut out = 0.0;
+            if self.open[first..first + nv].iter().any(|&o| o) {
+                let flux = self.flux(i, p, rho);
+                for j in 0..nv {
+                    let mdot = self.vent_point(i, j, p, flux).mass_flow_kgps;
+                    dy[self.vent_mass_index(first + j)] = mdot;
+                    out += mdot;
+                }
+            } else {
+                for j in 0..nv {
+                    dy[self.vent_mass_index(first + j)] = 0.0;
+                }
+            }
+            dy[self.mass_index(i)] = -out;
+            dy[self.enthalpy_index(i)] = if rho > 0.0 {
+                b.cp_over_r * (p / rho) * out
+            } else {
+                0.0
+            };
+        }
+        let a = l.force / self.mass + body.gravity;
+        dy[H] = y[V];
+        dy[V] = a.z;
+        dy[e] = y[e + 2];
+        dy[e + 1] = y[e + 3];
+        dy[e + 2] = a.x;
+        dy[e + 3] = a.y;
+        let qd = quaternion_rate([y[e + 4], y[e + 5], y[e + 6], y[e + 7]], &pose.w_body);
+        dy[e + 4..e + 8].copy_from_slice(&qd);
+        let tau = pose.r.transpose() * l.torque;
+        let wd = angular_acceleration(&body.inertia, &body.inverse, &pose.w_body, &tau);
+        dy[e + 8] = wd.x;
+        dy[e + 9] = wd.y;
+        dy[e + 10] = wd.z;
+        dy[wi] = -l.gas_power;
+        dy[self.contact_work_index()] = -l.contact_power;
+        dy[self.friction_work_index()] = -l.friction_power;
+    }
+
+    /// Acceleration of the CG (ground frame, m/s²) and angular acceleration (ground frame,
+    /// rad/s²) at state `y`.
+    pub fn body_accelerations(&self, body: &BodyModel, y: &[f64]) -> (Vector3<f64>, Vector3<f64>) {
+        let mut st = vec![(0.0, 0.0); self.bags.len()];
+        let l = self.body_loads(body, y, &mut st);
+        let pose = self.pose(body, y);
+        let a = l.force / self.mass + body.gravity;
+        let tau = pose.r.transpose() * l.torque;
+        let wd = angular_acceleration(&body.inertia, &body.inverse, &pose.w_body, &tau);
+        (a, pose.r * wd)
+    }
+
+    /// Acceleration (g) of the body point `r_body` along the body's `z` axis (the seat's spine
+    /// axis, up positive like the CG's `accel_g`): `a_p = a + α × d + ω × (ω × d)`,
+    /// `d = R·r_body`.
+    pub fn point_accel_g(&self, body: &BodyModel, y: &[f64], r_body: &Vector3<f64>) -> f64 {
+        let (a, alpha) = self.body_accelerations(body, y);
+        let pose = self.pose(body, y);
+        let d = pose.offset(r_body);
+        let ap = a + alpha.cross(&d) + pose.w.cross(&pose.w.cross(&d));
+        let up = pose.r.column(2);
+        ap.dot(&up) / self.g
+    }
+
+    /// The kinetic plus potential energy of the body at state `y` (J), potential from the
+    /// ground frame's origin: `½·m·|v|² + ½·ωᵀ·I·ω − m·g⃗·r`.
+    pub fn body_energy(&self, body: &BodyModel, y: &[f64]) -> f64 {
+        let p = self.pose(body, y);
+        0.5 * self.mass * p.vel.norm_squared() + 0.5 * p.w_body.dot(&(body.inertia * p.w_body))
+            - self.mass * body.gravity.dot(&p.pos)
+    }
+}

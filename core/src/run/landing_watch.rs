@@ -1,0 +1,236 @@
+//! What a rigid-body run watches besides the stroke: attitude extremes, seat peaks, the first
+//! airframe strike, the support margin and the tip-over verdict, and the landing's trace
+//! columns. The simulation feeds it every accepted step.
+//!
+//! **Tip-over** (after Messuri & Klein 1985 and Papadopoulos & Rey 1996, the force-angle
+//! family of stability measures): the support polygon is the convex hull, on the ground, of
+//! every bag strip's footprint edges and every airframe point, whether touching or not — the
+//! places the body could come to rest on. The margin is the signed distance of the CG's
+//! projection along gravity from that polygon's boundary (positive inside). The body has
+//! tipped over when it ends the landing with the CG outside the polygon (it is still going
+//! over the outermost support) or tilts past 90°.
+
+use crate::physics::rigid_body::{convex_hull, euler, support_margin, tilt};
+use crate::physics::spine::{SpineModel, dri_response};
+use crate::run::landing::BodyModel;
+use crate::run::model::Model;
+use crate::run::results::{
+    LandingEnergy, LandingSummary, LandingTrace, NamedSeries, SeatSummary, Strike, Trace,
+};
+use crate::run::simulation::Peak;
+use nalgebra::Vector2;
+
+/// The rigid body's bookkeeping during a run.
+#[derive(Clone, Debug)]
+pub(crate) struct Watch {
+    /// Per seat, its peak acceleration (g).
+    pub(crate) seat_peaks: Vec<Peak>,
+    /// End of the landing (s); infinite until the stroke ends.
+    pub(crate) end_time: f64,
+    /// Time followed after the stroke (s).
+    pub(crate) settle_time: f64,
+    max_pitch: (f64, f64),
+    max_roll: (f64, f64),
+    min_margin: f64,
+    last_margin: f64,
+    last_tilt: f64,
+    struck: Vec<bool>,
+    strike: Option<(usize, f64)>,
+    initial_energy: f64,
+    pts: Vec<Vector2<f64>>,
+    hull: Vec<Vector2<f64>>,
+}
+
+impl Watch {
+    /// Starts watching from the touch-down state `y0`.
+    pub(crate) fn new(model: &Model, body: &BodyModel, y0: &[f64]) -> Self {
+        let mut w = Self {
+            seat_peaks: body
+                .seats
+                .iter()
+                .map(|(_, r)| Peak::new(0.0, model.point_accel_g(body, y0, r)))
+                .collect(),
+            end_time: f64::INFINITY,
+            settle_time: body.settle_time,
+            max_pitch: (0.0, 0.0),
+            max_roll: (0.0, 0.0),
+            min_margin: f64::INFINITY,
+            last_margin: f64::INFINITY,
+            last_tilt: 0.0,
+            struck: vec![false; body.points.len()],
+            strike: None,
+            initial_energy: model.body_energy(body, y0),
+            pts: Vec::new(),
+            hull: Vec::new(),
+        };
+        w.observe(model, body, 0.0, y0);
+        w
+    }
+
+    /// Whether airframe point `k` has touched the ground.
+    pub(crate) fn struck(&self, k: usize) -> bool {
+        self.struck[k]
+    }
+
+    /// Airframe point `k` touched the ground at `t` (s).
+    pub(crate) fn strike(&mut self, k: usize, t: f64) {
+        self.struck[k] = true;
+        if self.strike.is_none() {
+            self.strike = Some((k, t));
+        }
+    }
+
+    /// True once the body has tilted past 90°: nothing after that is a landing.
+    pub(crate) fn beyond_recovery(&self) -> bool {
+        self.last_tilt > std::f64::consts::FRAC_PI_2
+    }
+
+    /// Takes in the state `y` at time `t` (s).
+    pub(crate) fn observe(&mut self, model: &Model, body: &BodyModel, t: f64, y: &[f64]) {
+        let pose = model.pose(body, y);
+        let (pitch, roll, _) = euler(&pose.r);
+        if pitch.abs() > self.max_pitch.0 {
+            self.max_pitch = (pitch.abs(), t);
+        }
+        if roll.abs() > self.max_roll.0 {
+            self.max_roll = (roll.abs(), t);
+        }
+        self.last_tilt = tilt(&pose.r);
+        self.last_margin = self.margin(model, body, y);
+        self.min_margin = self.min_margin.min(self.last_margin);
+    }
+
+    /// The support margin at state `y` (m), see the module docs.
+    fn margin(&mut self, model: &Model, body: &BodyModel, y: &[f64]) -> f64 {
+        let pose = model.pose(body, y);
+        let c = Vector2::new(pose.pos.x, pose.pos.y);
+        self.pts.clear();
+        for (strips, e) in body.strips.iter().zip(&body.edges) {
+            let e = pose.offset(e);
+            for s in strips {
+                let d = pose.offset(&s.r);
+                self.pts.push(c + Vector2::new(d.x + e.x, d.y + e.y));
+                self.pts.push(c + Vector2::new(d.x - e.x, d.y - e.y));
+            }
+        }
+        for (_, r) in &body.points {
+            let d = pose.offset(r);
+            self.pts.push(c + Vector2::new(d.x, d.y));
+        }
+        convex_hull(&mut self.pts, &mut self.hull);
+        let g = body.gravity;
+        let k = pose.pos.z / g.z;
+        let cg = Vector2::new(pose.pos.x - g.x * k, pose.pos.y - g.y * k);
+        support_margin(&self.hull, cg)
+    }
+
+    /// The landing's summary at the end of the run (state `y_end` at `t_end`).
+    pub(crate) fn summary(
+        &self,
+        model: &Model,
+        body: &BodyModel,
+        y_end: &[f64],
+        t_end: f64,
+        trace: &Trace,
+        cg_peak_g: f64,
+    ) -> LandingSummary {
+        let pose = model.pose(body, y_end);
+        let seats: Vec<SeatSummary> = body
+            .seats
+            .iter()
+            .zip(&self.seat_peaks)
+            .enumerate()
+            .map(|(k, ((name, _), p))| {
+                let dri = trace
+                    .landing
+                    .as_ref()
+                    .and_then(|l| l.seat_g.get(k))
+                    .map(|s| {
+                        let spine = SpineModel::default();
+                        dri_response(&trace.time_s, &s.values, spine, spine.damped_period_s()).dri
+                    });
+                SeatSummary {
+                    name: name.clone(),
+                    peak_g: p.best,
+                    peak_time_s: p.t_best,
+                    dri,
+                }
+            })
+            .collect();
+        let seat_peak_g = seats
+            .iter()
+            .map(|s| s.peak_g)
+            .reduce(f64::max)
+            .unwrap_or(cg_peak_g);
+        let e0 = self.initial_energy;
+        let final_j = model.body_energy(body, y_end);
+        let gas = y_end[model.work_index()];
+        let contact = y_end[model.contact_work_index()];
+        let friction = y_end[model.friction_work_index()];
+        LandingSummary {
+            max_pitch_deg: self.max_pitch.0.to_degrees(),
+            max_pitch_time_s: self.max_pitch.1,
+            max_roll_deg: self.max_roll.0.to_degrees(),
+            max_roll_time_s: self.max_roll.1,
+            tipped_over: self.beyond_recovery() || self.last_margin < 0.0,
+            tip_margin_m: self.min_margin,
+            strike: self.strike.map(|(k, t)| Strike {
+                point: body.points[k].0.clone(),
+                time_s: t,
+            }),
+            slide_m: pose.pos.xy().norm(),
+            end_ground_speed_mps: pose.vel.xy().norm(),
+            seat_peak_g,
+            seats,
+            landing_end_time_s: t_end,
+            landing_energy: LandingEnergy {
+                initial_j: e0,
+                final_j,
+                gas_work_j: gas,
+                contact_work_j: contact,
+                friction_j: friction,
+                residual: (e0 - (final_j + gas + contact + friction)) / e0.abs().max(1e-300),
+            },
+        }
+    }
+}
+
+/// Appends the landing's trace columns at state `y`.
+pub(crate) fn record(model: &Model, body: &BodyModel, y: &[f64], tr: &mut LandingTrace) {
+    let pose = model.pose(body, y);
+    if tr.seat_g.is_empty() && tr.pitch_deg.is_empty() {
+        let named = |n: &String| NamedSeries {
+            name: n.clone(),
+            values: Vec::new(),
+        };
+        tr.seat_g = body.seats.iter().map(|(n, _)| named(n)).collect();
+        tr.clearance_m = body.points.iter().map(|(n, _)| named(n)).collect();
+        tr.bag_stroke_m = model.bags.iter().map(|b| named(&b.name)).collect();
+    }
+    let (pitch, roll, yaw) = euler(&pose.r);
+    tr.pitch_deg.push(pitch.to_degrees());
+    tr.roll_deg.push(roll.to_degrees());
+    tr.yaw_deg.push(yaw.to_degrees());
+    tr.pitch_rate_dps.push(-pose.w_body.y.to_degrees());
+    tr.roll_rate_dps.push(pose.w_body.x.to_degrees());
+    tr.x_m.push(pose.pos.x);
+    tr.y_m.push(pose.pos.y);
+    tr.z_m.push(pose.pos.z);
+    tr.ground_speed_mps.push(pose.vel.xy().norm());
+    for (s, (_, r)) in tr.seat_g.iter_mut().zip(&body.seats) {
+        s.values.push(model.point_accel_g(body, y, r));
+    }
+    for (s, (_, r)) in tr.clearance_m.iter_mut().zip(&body.points) {
+        s.values.push(pose.pos.z + pose.offset(r).z);
+    }
+    for (i, s) in tr.bag_stroke_m.iter_mut().enumerate() {
+        let b = &model.bags[i];
+        let strips = &body.strips[i];
+        let mean: f64 = strips
+            .iter()
+            .map(|st| (y[crate::run::model::H] + (body.c_ref + pose.offset(&st.r).z)).min(b.h0))
+            .sum::<f64>()
+            / strips.len().max(1) as f64;
+        s.values.push(b.h0 - mean);
+    }
+}
