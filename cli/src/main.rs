@@ -243,6 +243,12 @@ fn summary_json(design: &Design, run: &Run) -> String {
     });
     if let Some(o) = v.as_object_mut() {
         o.extend(airbag_core::sizing::crew::simulate_json_fields(design, run));
+        if let Some(l) = &s.landing {
+            // The landing's keys at the top level (rigid-body designs only).
+            if let Ok(serde_json::Value::Object(m)) = serde_json::to_value(l) {
+                o.extend(m);
+            }
+        }
     }
     serde_json::to_string_pretty(&v).unwrap_or_default()
 }
@@ -304,11 +310,68 @@ fn print_table(design: &Design, run: &Run) {
             );
         }
     }
-    for c in &s.checks {
+    if let Some(l) = &s.landing {
         row(
-            &format!("[{}] {}", if c.passed { "pass" } else { "FAIL" }, c.key),
-            format!("{:.4} (limit {} {})", c.value, c.limit, c.unit),
+            "largest pitch",
+            format!("{:.2}° at {:.4} s", l.max_pitch_deg, l.max_pitch_time_s),
         );
+        row(
+            "largest roll",
+            format!("{:.2}° at {:.4} s", l.max_roll_deg, l.max_roll_time_s),
+        );
+        row(
+            "airframe strike",
+            l.strike.as_ref().map_or("none".to_owned(), |st| {
+                format!("{} at {:.4} s", st.point, st.time_s)
+            }),
+        );
+        row(
+            "tip-over",
+            format!(
+                "{} (support margin {:.3} m)",
+                if l.tipped_over { "TIPPED OVER" } else { "no" },
+                l.tip_margin_m
+            ),
+        );
+        row(
+            "slide",
+            format!(
+                "{:.3} m, {:.3} m/s at {:.3} s",
+                l.slide_m, l.end_ground_speed_mps, l.landing_end_time_s
+            ),
+        );
+        let dri = airbag_core::run::landing_watch::seat_dri(&run.trace);
+        for (k, seat) in l.seats.iter().enumerate() {
+            row(
+                &format!("seat {}", seat.name),
+                format!(
+                    "peak {:.2} g at {:.4} s, DRI {}",
+                    seat.peak_g,
+                    seat.peak_time_s,
+                    dri.get(k).map_or("-".to_owned(), |d| format!("{d:.2}"))
+                ),
+            );
+        }
+        let e = &l.landing_energy;
+        row(
+            "landing energy",
+            format!(
+                "{:.0} J = {:.0} left + {:.0} gas + {:.0} contact + {:.0} friction (residual {:.1e})",
+                e.initial_j, e.final_j, e.gas_work_j, e.contact_work_j, e.friction_j, e.residual
+            ),
+        );
+    }
+    for c in &s.checks {
+        let mark = if c.passed { "pass" } else { "FAIL" };
+        if c.unit.is_empty() && c.limit == 0.0 {
+            // A yes/no check: its label says what happened.
+            row(&format!("[{mark}] {}", c.key), c.label.clone());
+        } else {
+            row(
+                &format!("[{mark}] {}", c.key),
+                format!("{:.4} (limit {} {})", c.value, c.limit, c.unit),
+            );
+        }
     }
     for w in &s.warnings {
         row("warning", w.clone());

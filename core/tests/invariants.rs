@@ -10,6 +10,12 @@
 //! - each bag's vented mass is the sum of its vents' and `m0` minus the trace's last gas mass;
 //! - two runs are bit-identical.
 //!
+//! The same invariants hold for random rigid-body designs (issue 11, validation f): a random
+//! design above under a random body (inertia, mounts, touch-down attitude, rates, drift,
+//! friction, slope, strips); there the payload's books are the landing's (kinetic, rotational
+//! and potential energy, gas, contact and friction work against the touch-down energy) and the
+//! gas mass is checked at the end of the stroke (the run goes on past it).
+//!
 //! And monotonicity: with a vent open from the start, a larger vent never raises the peak
 //! pressure of a box bag.
 //!
@@ -295,15 +301,29 @@ fn check_run(d: &Design, r: &Run) -> Result<(), String> {
             _ => None,
         })
         .collect();
+    let rigid = d.landing.is_some();
     if !matches!(
         s.end_reason,
         EndReason::Stopped | EndReason::BottomedOut | EndReason::TimeLimit
-    ) || ended != [s.end_reason]
+    ) && !(rigid && s.end_reason == EndReason::TippedOver)
+        || ended != [s.end_reason]
     {
         return Err(format!("end reason {:?}, events {ended:?}", s.end_reason));
     }
     // Energy: W = ΔKE + ΔPE = ∫(p − p_atm)·(−dV).
-    let e = energy_errors(d, s);
+    let mut e = energy_errors(d, s);
+    if let Some(l) = &s.landing {
+        // The landing's books replace the vertical payload's.
+        let b = &l.landing_energy;
+        e.payload = b.residual.abs();
+        e.payload_of_w = e.payload;
+        if !(b.friction_j >= -1e-9 * b.initial_j.abs()) {
+            return Err(format!("friction created energy: {b:?}"));
+        }
+        if !(l.max_pitch_deg >= 0.0 && l.max_roll_deg >= 0.0 && l.tip_margin_m.is_finite()) {
+            return Err(format!("landing summary: {l:?}"));
+        }
+    }
     if e.payload > ENERGY_RTOL || e.gas > GAS_ENERGY_RTOL {
         return Err(format!(
             "energy books: W {} vs payload {} ({:.2e}) vs gas {} ({:.2e}); relative to W: {:.2e}, {:.2e}",
@@ -319,7 +339,17 @@ fn check_run(d: &Design, r: &Run) -> Result<(), String> {
     // Gas mass: vented = Σ vents = m0 − last traced mass.
     for (i, (bs, bt)) in s.bags.iter().zip(&r.trace.bags).enumerate() {
         let per_vent: f64 = bs.vents.iter().map(|v| v.vented_mass_kg).sum();
-        let last = *bt.gas_mass_kg.last().ok_or("empty trace")?;
+        // The gas mass at the end of the stroke (the last point of a vertical run).
+        let end = if rigid {
+            r.trace
+                .time_s
+                .iter()
+                .rposition(|&t| t <= s.end_time_s)
+                .ok_or("empty trace")?
+        } else {
+            bt.gas_mass_kg.len().checked_sub(1).ok_or("empty trace")?
+        };
+        let last = bt.gas_mass_kg[end];
         let scale = bs.initial_gas_mass_kg;
         let (dv, dt) = (
             (per_vent - bs.vented_mass_kg).abs() / scale,
@@ -416,6 +446,58 @@ proptest! {
             }
         }
     }
+}
+
+proptest! {
+    #![proptest_config(config(16))]
+
+    #[test]
+    fn random_rigid_body_designs_keep_every_invariant(d in rigid_design()) {
+        match run(&d) {
+            Err(e) => prop_assert!(false, "{e}\n{}", show(&d)),
+            Ok(Ran::StepCap) => {}
+            Ok(Ran::Finished(r)) => {
+                if let Err(e) = check_run(&d, &r) {
+                    prop_assert!(false, "{e}\n{}", show(&d));
+                }
+                let again = simulate(&d).map_err(|e| TestCaseError::fail(e.to_string()))?;
+                prop_assert!(format!("{r:?}") == format!("{again:?}"), "not reproducible\n{}", show(&d));
+            }
+        }
+    }
+}
+
+/// A random design of [`design`] under a random rigid body.
+fn rigid_design() -> impl Strategy<Value = Design> {
+    (
+        design(),
+        (log_uniform(0.05, 5.0), log_uniform(0.05, 5.0), 0.2f64..1.0),
+        prop::collection::vec((-2.0f64..2.0, -3.0f64..3.0, -0.6f64..0.0, -90.0f64..90.0), 4),
+        (0.0f64..8.0, -180.0f64..180.0, -15.0f64..15.0, -15.0f64..15.0),
+        (-40.0f64..40.0, -40.0f64..40.0, -40.0f64..40.0),
+        (0.0f64..1.0, prop_oneof![3 => Just(0.0), 1 => 0.0f64..10.0], 1usize..12),
+    )
+        .prop_map(|(mut d, (kx, ky, kz), mounts, drift, rates, ground)| {
+            let mut l = airbag_core::document::landing_section::Landing::for_design(&d);
+            // Inertia as a box of the payload's mass: m·(a² + b²)/12 for random extents.
+            let m = d.payload.mass_kg;
+            l.body.ixx_kg_m2 = m * (ky * ky + kz * kz) / 12.0;
+            l.body.iyy_kg_m2 = m * (kx * kx + kz * kz) / 12.0;
+            l.body.izz_kg_m2 = m * (kx * kx + ky * ky) / 12.0;
+            for (mount, (x, y, z, a)) in l.mounts.iter_mut().zip(mounts) {
+                mount.x_m = x;
+                mount.y_m = y;
+                mount.z_m = z;
+                mount.axis_deg = a;
+            }
+            let t = &mut l.touchdown;
+            (t.drift_speed_mps, t.drift_direction_deg, t.pitch_deg, t.roll_deg) = drift;
+            (t.pitch_rate_dps, t.roll_rate_dps, t.yaw_rate_dps) = rates;
+            (l.ground.friction, l.ground.slope_deg, l.strips) = ground;
+            l.settle_time_s = 0.5;
+            d.landing = Some(l);
+            d
+        })
 }
 
 /// A box bag with one fixed vent open from the start.

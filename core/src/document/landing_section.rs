@@ -39,8 +39,10 @@ pub struct Landing {
     /// Strips each bag is cut into along its axis (–). Default 16: the TL Stream's drift case
     /// moves by under 1e-3 against a 4× finer cut (README, "Landing dynamics").
     pub strips: usize,
-    /// How long the landing is followed after the stroke ends (s): pitch, roll, slide, strikes
-    /// and tip-over are judged over the stroke and this time. Default 1.5.
+    /// How long the landing is followed after the stroke ends, at most (s): pitch, roll,
+    /// slide, strikes and tip-over are judged over the stroke and this time. The landing ends
+    /// earlier once the body has come to rest (CG under 1 cm/s and rotation under 0.6°/s for
+    /// 50 ms) or tipped past 90°. Default 1.5.
     pub settle_time_s: f64,
 }
 
@@ -162,6 +164,16 @@ pub struct Touchdown {
     pub roll_rate_dps: f64,
     /// Yaw rate, nose going left positive (degrees/s). Default 0.
     pub yaw_rate_dps: f64,
+    /// CG height above the ground at the first instant (m), to start from a given state (a
+    /// body already resting on its bags, or on its airframe points). The bags hold the gas of
+    /// their initial gauge pressure at the inflated volume, compressed isentropically to
+    /// where they start. Default `None`: the lowest bag strip just touches.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cg_height_m: Option<f64>,
+    /// Vertical CG speed at the first instant, up positive (m/s). Default `None`: the design's
+    /// impact speed, downward.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub vertical_speed_mps: Option<f64>,
 }
 
 impl Default for Touchdown {
@@ -174,6 +186,8 @@ impl Default for Touchdown {
             pitch_rate_dps: 0.0,
             roll_rate_dps: 0.0,
             yaw_rate_dps: 0.0,
+            cg_height_m: None,
+            vertical_speed_mps: None,
         }
     }
 }
@@ -386,6 +400,12 @@ pub fn validate_landing(d: &Design, out: &mut Vec<Problem>) {
         ("yaw_rate_dps", t.yaw_rate_dps),
     ] {
         c.range(("landing.touchdown", name), v, -1000.0, 1000.0, "°/s");
+    }
+    if let Some(h) = t.cg_height_m {
+        c.range("landing.touchdown.cg_height_m", h, -MAX_SIZE_M, MAX_SIZE_M, "m");
+    }
+    if let Some(v) = t.vertical_speed_mps {
+        c.range("landing.touchdown.vertical_speed_mps", v, -1000.0, 1000.0, "m/s");
     }
     let g = &l.ground;
     c.non_negative_max("landing.ground.friction", g.friction, 5.0, "");

@@ -72,11 +72,23 @@ pub fn angular_acceleration(
 /// horizontal velocity `v` (m/s): `F = −μ·n·v/√(|v|² + v_ε²)`. It tends to Coulomb's `μ·n`
 /// against the slip for `|v| ≫ v_ε` and is smooth through `v = 0` (a viscous law below
 /// `v_ε`), so a body at rest creeps at speeds of order `v_ε·F/(μ·n)` rather than sticking.
+///
+/// Below [`NOISE_SPEED`] the force is taken as zero: a body at rest in exact arithmetic (a
+/// level landing) slips at the rounding level, and the viscous branch's stiffness
+/// `μ·n/v_ε` would otherwise amplify that noise. The force left out is below
+/// `μ·n·NOISE_SPEED/v_ε`.
 #[inline]
 pub fn friction(mu: f64, n: f64, v: Vector2<f64>, v_eps: f64) -> Vector2<f64> {
-    let s = (v.norm_squared() + v_eps * v_eps).sqrt();
+    let v2 = v.norm_squared();
+    if v2 <= NOISE_SPEED * NOISE_SPEED {
+        return Vector2::zeros();
+    }
+    let s = (v2 + v_eps * v_eps).sqrt();
     v * (-mu * n / s)
 }
+
+/// Slip speed below which [`friction`] is zero (m/s): rounding noise, not motion.
+pub const NOISE_SPEED: f64 = 1e-12;
 
 /// Hunt–Crossley contact force (N) of a point pressed `δ ≥ 0` (m) into the ground at the rate
 /// `δ̇` (m/s): `F = max(0, δ·(k + λ·δ̇))` (Hunt & Crossley 1975, exponent 1). It is continuous at

@@ -25,9 +25,9 @@
 //! attitude as a quaternion ([`crate::physics::rigid_body`]).
 //!
 //! State vector of a rigid-body design (after the vertical model's `h`, `v`, gas masses): the
-//! horizontal position `x, y` (m), velocity `v_x, v_y` (m/s), attitude quaternion `(w, i, j,
-//! k)`, body rates `ω` (rad/s); the quadratures are the vertical ones followed by the contact
-//! work and the friction dissipation (J). `h` is the CG height less a constant, equal to the
+//! horizontal velocity `v_x, v_y` (m/s), attitude quaternion `(w, i, j, k)`, body rates `ω`
+//! (rad/s); the quadratures are the vertical ones followed by the horizontal position `x, y`
+//! (m), the contact work and the friction dissipation (J). `h` is the CG height less a constant, equal to the
 //! bags' top height in a level landing.
 
 use crate::document::design::Design;
@@ -38,9 +38,10 @@ use crate::physics::rigid_body::{
 use crate::run::model::{H, Model, V};
 use nalgebra::{Matrix3, Vector2, Vector3};
 
-/// Number of rigid-body states after the vertical model's core: `x, y, v_x, v_y`, the
-/// quaternion and the body rates.
-pub const EXTRA: usize = 11;
+/// Number of rigid-body states after the vertical model's core: `v_x, v_y`, the quaternion
+/// and the body rates. The position `x, y` is a quadrature (nothing depends on it on a plane)
+/// and sits with the others at the end, out of the stiff solver's Jacobian.
+pub const EXTRA: usize = 9;
 
 /// One strip of a bag, compiled.
 #[derive(Clone, Debug, PartialEq)]
@@ -58,6 +59,12 @@ pub struct BodyModel {
     pub inverse: Matrix3<f64>,
     /// Per bag, its strips.
     pub strips: Vec<Vec<Strip>>,
+    /// Per bag, its mount point (body frame, m): strip `s` is at `mount + ξ_s·axis`.
+    pub mounts: Vec<Vector3<f64>>,
+    /// Per bag, its axis (body frame, unit).
+    pub axes: Vec<Vector3<f64>>,
+    /// Per bag, the strips' positions `ξ_s` along the axis from the mount (m).
+    pub xi: Vec<Vec<f64>>,
     /// Per bag, `1/N`.
     pub inv_n: Vec<f64>,
     /// Per bag, half its width across the axis as a body-frame vector (m): the support
@@ -84,10 +91,18 @@ pub struct BodyModel {
     pub q0: [f64; 4],
     /// CG velocity at touch-down, ground frame (m/s).
     pub v0: Vector3<f64>,
+    /// The state's `h` at touch-down (m): the design's initial height, or the CG height asked
+    /// for less `c_ref`.
+    pub h_init: f64,
     /// Body rates at touch-down (rad/s).
     pub w0: Vector3<f64>,
     /// Time followed after the stroke (s).
     pub settle_time: f64,
+    /// Strip height below which a bag counts as flat (m): `BOTTOM_MARGIN·h0`, where the
+    /// vertical model ends its stroke. Below it the strip's gas volume stays at `V(h_flat)`
+    /// and pushes no more (the law is singular at zero volume); the flat fabric bears as a
+    /// contact instead.
+    pub h_flat: f64,
 }
 
 impl BodyModel {
@@ -113,6 +128,9 @@ impl BodyModel {
         let rot = q.to_rotation_matrix().into_inner();
         let mut strips = Vec::with_capacity(d.bags.len());
         let mut edges = Vec::with_capacity(d.bags.len());
+        let mut mounts = Vec::with_capacity(d.bags.len());
+        let mut axes = Vec::with_capacity(d.bags.len());
+        let mut xis = Vec::with_capacity(d.bags.len());
         let mut c_ref = f64::NEG_INFINITY;
         for bag in &d.bags {
             let m = l.mount(&bag.name).cloned().unwrap_or_default();
@@ -122,15 +140,15 @@ impl BodyModel {
             let len = bag_length(&bag.shape);
             let step = len / (2 * n) as f64;
             let h0_i = bag.shape.initial_height();
-            let list: Vec<Strip> = (0..n)
-                .map(|k| {
-                    // Symmetric about the mount to the last bit: (2k + 1 − N) is an integer.
-                    let xi = ((2 * k + 1) as f64 - n as f64) * step;
-                    Strip {
-                        r: Vector3::new(m.x_m, m.y_m, m.z_m) + u * xi,
-                    }
-                })
+            // Symmetric about the mount to the last bit: (2k + 1 − N) is an integer.
+            let xi: Vec<f64> = (0..n)
+                .map(|k| ((2 * k + 1) as f64 - n as f64) * step)
                 .collect();
+            let mount = Vector3::new(m.x_m, m.y_m, m.z_m);
+            let list: Vec<Strip> = xi.iter().map(|&x| Strip { r: mount + u * x }).collect();
+            mounts.push(mount);
+            axes.push(u);
+            xis.push(xi);
             for s in &list {
                 c_ref = c_ref.max(h0_i - h0 - (rot * s.r).z);
             }
@@ -159,6 +177,9 @@ impl BodyModel {
             strips,
             inv_n: vec![1.0 / n as f64; d.bags.len()],
             edges,
+            mounts,
+            axes,
+            xi: xis,
             seats: l.seats.iter().map(point).collect(),
             points: l.points.iter().map(point).collect(),
             mu: gr.friction,
@@ -171,14 +192,16 @@ impl BodyModel {
             v0: Vector3::new(
                 t.drift_speed_mps * dir.cos(),
                 t.drift_speed_mps * dir.sin(),
-                -v1,
+                t.vertical_speed_mps.unwrap_or(-v1),
             ),
+            h_init: t.cg_height_m.map_or(h0, |z| z - c_ref),
             w0: Vector3::new(
                 t.roll_rate_dps.to_radians(),
                 -t.pitch_rate_dps.to_radians(),
                 t.yaw_rate_dps.to_radians(),
             ),
             settle_time: l.settle_time_s,
+            h_flat: crate::run::simulation::BOTTOM_MARGIN * h0,
         }
     }
 }
@@ -228,7 +251,7 @@ pub struct Loads {
 }
 
 impl Model {
-    /// Index of the first rigid-body state (`x`).
+    /// Index of the first rigid-body state (`v_x`).
     #[inline]
     pub fn body_index(&self) -> usize {
         2 + self.bags.len()
@@ -248,12 +271,13 @@ impl Model {
     #[inline]
     pub fn pose(&self, body: &BodyModel, y: &[f64]) -> Pose {
         let e = self.body_index();
-        let r = rotation(y[e + 4], y[e + 5], y[e + 6], y[e + 7]);
-        let w_body = Vector3::new(y[e + 8], y[e + 9], y[e + 10]);
+        let r = rotation(y[e + 2], y[e + 3], y[e + 4], y[e + 5]);
+        let w_body = Vector3::new(y[e + 6], y[e + 7], y[e + 8]);
+        let n = y.len();
         Pose {
             r,
-            pos: Vector3::new(y[e], y[e + 1], y[H] + body.c_ref),
-            vel: Vector3::new(y[e + 2], y[e + 3], y[V]),
+            pos: Vector3::new(y[n - 4], y[n - 3], y[H] + body.c_ref),
+            vel: Vector3::new(y[e], y[e + 1], y[V]),
             w_body,
             w: r * w_body,
         }
@@ -265,26 +289,46 @@ impl Model {
         p.pos.z + p.offset(r_body).z
     }
 
-    /// Local height of strip `s` of bag `i` (m).
+    /// A strip's volume law at local height `hs` (m): `(V, dV/dh)` of bag `i`'s shape, held
+    /// at `h_flat` below it (the module docs).
     #[inline]
-    fn strip_height(body: &BodyModel, pose: &Pose, h: f64, s: &Strip) -> (f64, Vector3<f64>) {
-        let d = pose.offset(&s.r);
-        // h + (c_ref + d.z): exactly h at zero tilt, where d.z = −c_ref.
-        (h + (body.c_ref + d.z), d)
+    fn strip_volume(&self, body: &BodyModel, i: usize, hs: f64) -> (f64, f64) {
+        let (v, d) = self.bags[i].volume(hs.max(body.h_flat));
+        (v, if hs < body.h_flat { 0.0 } else { d })
     }
 
     /// Bag `i`'s volume (m³) and summed `dV/dh` (m²) under the body at state `y`.
     #[inline]
     pub fn body_bag_volume(&self, body: &BodyModel, pose: &Pose, i: usize, h: f64) -> (f64, f64) {
-        let b = &self.bags[i];
+        let (az, uz) = ((pose.r * body.mounts[i]).z, (pose.r * body.axes[i]).z);
         let (mut vol, mut dv) = (0.0, 0.0);
-        for s in &body.strips[i] {
-            let (hs, _) = Self::strip_height(body, pose, h, s);
-            let (v, d) = b.volume(hs);
+        for &xi in &body.xi[i] {
+            // h + (c_ref + d.z), d.z = a.z + ξ·u.z: exactly h at zero tilt.
+            let hs = h + (body.c_ref + (az + xi * uz));
+            let (v, d) = self.strip_volume(body, i, hs);
             vol += v;
             dv += d;
         }
         (vol * body.inv_n[i], dv * body.inv_n[i])
+    }
+
+    /// Local height of strip `k` of bag `i` at state `y` (m).
+    pub fn strip_height_at(&self, body: &BodyModel, y: &[f64], i: usize, k: usize) -> f64 {
+        let pose = self.pose(body, y);
+        let (az, uz) = ((pose.r * body.mounts[i]).z, (pose.r * body.axes[i]).z);
+        y[H] + (body.c_ref + (az + body.xi[i][k] * uz))
+    }
+
+    /// Local heights of bag `i`'s strips at state `y` into `out` (m).
+    pub fn strip_heights(&self, body: &BodyModel, y: &[f64], i: usize, out: &mut Vec<f64>) {
+        let pose = self.pose(body, y);
+        let (az, uz) = ((pose.r * body.mounts[i]).z, (pose.r * body.axes[i]).z);
+        out.clear();
+        out.extend(
+            body.xi[i]
+                .iter()
+                .map(|&xi| y[H] + (body.c_ref + (az + xi * uz))),
+        );
     }
 
     /// Friction and normal contact at a ground point below the body-frame offset `d`, with
@@ -332,32 +376,96 @@ impl Model {
 
     /// Every force on the body at state `y` except gravity, with each bag's gauge pressure
     /// (Pa) and gas density (kg/m³) into `bags`.
+    ///
+    /// Strip `s` of a bag sits at `d = a + ξ_s·u` from the CG (`a` the mount, `u` the axis,
+    /// both rotated into the ground frame), so forces that are the same along the bag (the
+    /// gas's, a flat bag's contact) reduce to the sums `Σ F_s` and `Σ ξ_s·F_s`: the torque is
+    /// `a × Σ F + u × Σ ξ·F`, the power linear in them too. Only friction, whose direction
+    /// follows each strip's slip, is summed strip by strip.
     pub fn body_loads(&self, body: &BodyModel, y: &[f64], bags: &mut [(f64, f64)]) -> Loads {
         let pose = self.pose(body, y);
         let h = y[H];
+        let (v, w) = (pose.vel, pose.w);
+        let zc = pose.pos.z;
         let mut l = Loads::default();
+        let friction_on = body.mu > 0.0;
         for (i, b) in self.bags.iter().enumerate() {
-            let (vol, _) = self.body_bag_volume(body, &pose, i, h);
-            let vol = vol.max(b.v_floor);
+            let a = pose.r * body.mounts[i];
+            let u = pose.r * body.axes[i];
+            // First pass: each strip's height and volume law (kept for the second when the
+            // bag has at most CACHE strips), the bag's volume and so its pressure.
+            const CACHE: usize = 64;
+            let xis = &body.xi[i];
+            let cached = xis.len() <= CACHE;
+            let mut hs_buf = [0.0f64; CACHE];
+            let mut dv_buf = [0.0f64; CACHE];
+            let mut vol = 0.0;
+            for (k, &xi) in xis.iter().enumerate() {
+                let hs = h + (body.c_ref + (a.z + xi * u.z));
+                let (vs, dv) = self.strip_volume(body, i, hs);
+                vol += vs;
+                if cached {
+                    hs_buf[k] = hs;
+                    dv_buf[k] = dv;
+                }
+            }
+            let inv_n = body.inv_n[i];
+            let vol = (vol * inv_n).max(b.v_floor);
             let rho = y[self.mass_index(i)].max(0.0) / vol;
             let gauge = b.gas.pressure(rho) - self.p_atm;
             bags[i] = (gauge, rho);
-            for s in &body.strips[i] {
-                let (hs, d) = Self::strip_height(body, &pose, h, s);
-                let (_, dv) = b.volume(hs);
-                let fz = gauge * dv * body.inv_n[i];
+            // Vertical velocity of the strip at ξ: va + ξ·vu.
+            let va = v.z + w.cross(&a).z;
+            let vu = w.cross(&u).z;
+            // Slip at the ground point below the strip at ξ: s0 + ξ·s1.
+            let g0 = Vector3::new(a.x, a.y, -zc);
+            let g1 = Vector3::new(u.x, u.y, 0.0);
+            let s0 = v + w.cross(&g0);
+            let s1 = w.cross(&g1);
+            let (mut sf, mut sfx, mut sn, mut snx) = (0.0, 0.0, 0.0, 0.0);
+            let (mut f0, mut f1) = (Vector2::zeros(), Vector2::zeros());
+            for (k, &xi) in xis.iter().enumerate() {
+                let (hs, dv) = if cached {
+                    (hs_buf[k], dv_buf[k])
+                } else {
+                    let hs = h + (body.c_ref + (a.z + xi * u.z));
+                    (hs, self.strip_volume(body, i, hs).1)
+                };
+                let fz = gauge * dv * inv_n;
+                let mut normal = 0.0;
                 if fz != 0.0 {
-                    let f = Vector3::new(0.0, 0.0, fz);
-                    l.force += f;
-                    l.torque += d.cross(&f);
-                    l.gas_power += fz * pose.velocity_at(&d).z;
+                    sf += fz;
+                    sfx += fz * xi;
                     if hs < b.h0 {
-                        self.add_friction(body, &pose, &d, fz, &mut l);
+                        normal = fz;
                     }
                 }
-                if hs < 0.0 {
-                    self.add_contact(body, &pose, &d, -hs, body.inv_n[i], &mut l);
+                if hs < body.h_flat {
+                    let vz = va + xi * vu;
+                    let n = inv_n * contact(body.k, body.lambda, body.h_flat - hs, -vz);
+                    if n > 0.0 {
+                        sn += n;
+                        snx += n * xi;
+                        l.contact_power += n * vz;
+                        normal += n;
+                    }
                 }
+                if friction_on && normal > 0.0 {
+                    let slip = Vector2::new(s0.x + xi * s1.x, s0.y + xi * s1.y);
+                    let f = friction(body.mu, normal, slip, body.v_eps);
+                    f0 += f;
+                    f1 += f * xi;
+                    l.friction_power += f.dot(&slip);
+                }
+            }
+            let (fz, fzx) = (sf + sn, sfx + snx);
+            l.force.z += fz;
+            l.torque += a.cross(&Vector3::new(0.0, 0.0, fz)) + u.cross(&Vector3::new(0.0, 0.0, fzx));
+            l.gas_power += sf * va + sfx * vu;
+            if friction_on {
+                let (f0, f1) = (Vector3::new(f0.x, f0.y, 0.0), Vector3::new(f1.x, f1.y, 0.0));
+                l.force += f0;
+                l.torque += g0.cross(&f0) + g1.cross(&f1);
             }
         }
         for (_, r) in &body.points {
@@ -412,27 +520,38 @@ impl Model {
         let a = l.force / self.mass + body.gravity;
         dy[H] = y[V];
         dy[V] = a.z;
-        dy[e] = y[e + 2];
-        dy[e + 1] = y[e + 3];
-        dy[e + 2] = a.x;
-        dy[e + 3] = a.y;
-        let qd = quaternion_rate([y[e + 4], y[e + 5], y[e + 6], y[e + 7]], &pose.w_body);
-        dy[e + 4..e + 8].copy_from_slice(&qd);
+        let n = self.dim_total();
+        dy[n - 4] = y[e];
+        dy[n - 3] = y[e + 1];
+        dy[e] = a.x;
+        dy[e + 1] = a.y;
+        let qd = quaternion_rate([y[e + 2], y[e + 3], y[e + 4], y[e + 5]], &pose.w_body);
+        dy[e + 2..e + 6].copy_from_slice(&qd);
         let tau = pose.r.transpose() * l.torque;
         let wd = angular_acceleration(&body.inertia, &body.inverse, &pose.w_body, &tau);
-        dy[e + 8] = wd.x;
-        dy[e + 9] = wd.y;
-        dy[e + 10] = wd.z;
+        dy[e + 6] = wd.x;
+        dy[e + 7] = wd.y;
+        dy[e + 8] = wd.z;
         dy[wi] = -l.gas_power;
         dy[self.contact_work_index()] = -l.contact_power;
         dy[self.friction_work_index()] = -l.friction_power;
     }
 
+    /// [`Self::body_loads`] with the bag states kept on the stack (up to 16 bags).
+    pub fn body_loads_only(&self, body: &BodyModel, y: &[f64]) -> Loads {
+        let nb = self.bags.len();
+        if nb <= 16 {
+            let mut st = [(0.0f64, 0.0f64); 16];
+            self.body_loads(body, y, &mut st[..nb])
+        } else {
+            self.body_loads(body, y, &mut vec![(0.0, 0.0); nb])
+        }
+    }
+
     /// Acceleration of the CG (ground frame, m/s²) and angular acceleration (ground frame,
     /// rad/s²) at state `y`.
     pub fn body_accelerations(&self, body: &BodyModel, y: &[f64]) -> (Vector3<f64>, Vector3<f64>) {
-        let mut st = vec![(0.0, 0.0); self.bags.len()];
-        let l = self.body_loads(body, y, &mut st);
+        let l = self.body_loads_only(body, y);
         let pose = self.pose(body, y);
         let a = l.force / self.mass + body.gravity;
         let tau = pose.r.transpose() * l.torque;

@@ -39,7 +39,17 @@ pub(crate) struct Watch {
     initial_energy: f64,
     pts: Vec<Vector2<f64>>,
     hull: Vec<Vector2<f64>>,
+    /// Since when the body has been at rest (s), if it is.
+    rest_since: Option<f64>,
+    last_t: f64,
 }
+
+/// The body counts as at rest below this CG speed (m/s)...
+pub(crate) const REST_SPEED: f64 = 0.01;
+/// ...and this rotation rate (rad/s, 0.57°/s)...
+pub(crate) const REST_RATE: f64 = 0.01;
+/// ...held for this long (s): the landing then ends, settled.
+pub(crate) const REST_TIME: f64 = 0.05;
 
 impl Watch {
     /// Starts watching from the touch-down state `y0`.
@@ -62,6 +72,8 @@ impl Watch {
             initial_energy: model.body_energy(body, y0),
             pts: Vec::new(),
             hull: Vec::new(),
+            rest_since: None,
+            last_t: 0.0,
         };
         w.observe(model, body, 0.0, y0);
         w
@@ -85,9 +97,22 @@ impl Watch {
         self.last_tilt > std::f64::consts::FRAC_PI_2
     }
 
+    /// True once the body has been at rest ([`REST_SPEED`], [`REST_RATE`]) for [`REST_TIME`].
+    pub(crate) fn settled(&self) -> bool {
+        self.rest_since
+            .is_some_and(|t0| self.last_t - t0 >= REST_TIME)
+    }
+
     /// Takes in the state `y` at time `t` (s).
     pub(crate) fn observe(&mut self, model: &Model, body: &BodyModel, t: f64, y: &[f64]) {
         let pose = model.pose(body, y);
+        let resting = pose.vel.norm() < REST_SPEED && pose.w.norm() < REST_RATE;
+        self.rest_since = if resting {
+            self.rest_since.or(Some(t))
+        } else {
+            None
+        };
+        self.last_t = t;
         let (pitch, roll, _) = euler(&pose.r);
         if pitch.abs() > self.max_pitch.0 {
             self.max_pitch = (pitch.abs(), t);
@@ -107,7 +132,9 @@ impl Watch {
         self.pts.clear();
         for (strips, e) in body.strips.iter().zip(&body.edges) {
             let e = pose.offset(e);
-            for s in strips {
+            // The strips lie on a line: its two ends span the bag's hull.
+            let ends = [strips.first(), strips.last()];
+            for s in ends.into_iter().flatten() {
                 let d = pose.offset(&s.r);
                 self.pts.push(c + Vector2::new(d.x + e.x, d.y + e.y));
                 self.pts.push(c + Vector2::new(d.x - e.x, d.y - e.y));
@@ -131,7 +158,6 @@ impl Watch {
         body: &BodyModel,
         y_end: &[f64],
         t_end: f64,
-        trace: &Trace,
         cg_peak_g: f64,
     ) -> LandingSummary {
         let pose = model.pose(body, y_end);
@@ -139,22 +165,10 @@ impl Watch {
             .seats
             .iter()
             .zip(&self.seat_peaks)
-            .enumerate()
-            .map(|(k, ((name, _), p))| {
-                let dri = trace
-                    .landing
-                    .as_ref()
-                    .and_then(|l| l.seat_g.get(k))
-                    .map(|s| {
-                        let spine = SpineModel::default();
-                        dri_response(&trace.time_s, &s.values, spine, spine.damped_period_s()).dri
-                    });
-                SeatSummary {
-                    name: name.clone(),
-                    peak_g: p.best,
-                    peak_time_s: p.t_best,
-                    dri,
-                }
+            .map(|((name, _), p)| SeatSummary {
+                name: name.clone(),
+                peak_g: p.best,
+                peak_time_s: p.t_best,
             })
             .collect();
         let seat_peak_g = seats
@@ -193,6 +207,18 @@ impl Watch {
             },
         }
     }
+}
+
+/// The Dynamic Response Index (–) at each seat of a rigid-body run, from its trace's seat
+/// accelerations and the spine model of `physics::spine`; empty without a trace.
+pub fn seat_dri(trace: &Trace) -> Vec<f64> {
+    let spine = SpineModel::default();
+    trace.landing.as_ref().map_or_else(Vec::new, |l| {
+        l.seat_g
+            .iter()
+            .map(|s| dri_response(&trace.time_s, &s.values, spine, spine.damped_period_s()).dri)
+            .collect()
+    })
 }
 
 /// Appends the landing's trace columns at state `y`.

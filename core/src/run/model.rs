@@ -377,7 +377,7 @@ impl Model {
     pub fn dim_total(&self) -> usize {
         let vertical = 3 + 2 * self.bags.len() + self.open.len();
         if self.body.is_some() {
-            vertical + crate::run::landing::EXTRA + 2
+            vertical + crate::run::landing::EXTRA + 4
         } else {
             vertical
         }
@@ -426,13 +426,14 @@ impl Model {
         }
         if let Some(body) = &self.body {
             let e = self.body_index();
+            y[H] = body.h_init;
             y[V] = body.v0.z;
-            y[e + 2] = body.v0.x;
-            y[e + 3] = body.v0.y;
-            y[e + 4..e + 8].copy_from_slice(&body.q0);
-            y[e + 8] = body.w0.x;
-            y[e + 9] = body.w0.y;
-            y[e + 10] = body.w0.z;
+            y[e] = body.v0.x;
+            y[e + 1] = body.v0.y;
+            y[e + 2..e + 6].copy_from_slice(&body.q0);
+            y[e + 6] = body.w0.x;
+            y[e + 7] = body.w0.y;
+            y[e + 8] = body.w0.z;
         }
     }
 
@@ -462,14 +463,14 @@ impl Model {
         if let Some(body) = &self.body {
             let e = self.body_index();
             let v = self.v1.max(body.v0.xy().norm()).max(1e-3);
-            s[e] = self.h0;
-            s[e + 1] = self.h0;
-            s[e + 2] = v;
-            s[e + 3] = v;
-            s[e + 4..e + 8].fill(1.0);
+            s[e] = v;
+            s[e + 1] = v;
+            s[e + 2..e + 6].fill(1.0);
             // Rates: the speed over the height, the scale of a tip-over.
-            s[e + 8..e + 11].fill(v / self.h0.max(1e-3));
+            s[e + 6..e + 9].fill(v / self.h0.max(1e-3));
             let n = s.len();
+            s[n - 4] = self.h0;
+            s[n - 3] = self.h0;
             s[n - 2] = e0.max(1e-9);
             s[n - 1] = e0.max(1e-9);
         }
@@ -509,9 +510,17 @@ impl Model {
     /// positive), from the state alone (no vent flows needed).
     pub fn pressures_and_accel(&self, y: &[f64], out: &mut [f64]) -> f64 {
         if let Some(body) = &self.body {
-            let mut st = vec![(0.0, 0.0); self.bags.len()];
-            let l = self.body_loads(body, y, &mut st);
-            for (o, (g, _)) in out.iter_mut().zip(&st) {
+            let nb = self.bags.len();
+            let mut stack = [(0.0f64, 0.0f64); 16];
+            let mut heap;
+            let st: &mut [(f64, f64)] = if nb <= 16 {
+                &mut stack[..nb]
+            } else {
+                heap = vec![(0.0, 0.0); nb];
+                &mut heap
+            };
+            let l = self.body_loads(body, y, st);
+            for (o, (g, _)) in out.iter_mut().zip(st.iter()) {
                 *o = *g;
             }
             return (l.force.z / self.mass + body.gravity.z) / self.g;
@@ -611,8 +620,7 @@ impl Model {
     /// Payload acceleration (m/s², up positive) at state `y`.
     pub fn acceleration(&self, y: &[f64]) -> f64 {
         if let Some(body) = &self.body {
-            let mut st = vec![(0.0, 0.0); self.bags.len()];
-            let l = self.body_loads(body, y, &mut st);
+            let l = self.body_loads_only(body, y);
             return l.force.z / self.mass + body.gravity.z;
         }
         let mut force = 0.0;

@@ -14,6 +14,8 @@ pub enum EndReason {
     BottomedOut,
     /// The simulated-time limit `solver.max_time_s` was reached first.
     TimeLimit,
+    /// A rigid-body design tilted past 90° before the stroke ended.
+    TippedOver,
 }
 
 impl EndReason {
@@ -23,6 +25,7 @@ impl EndReason {
             EndReason::Stopped => "stopped",
             EndReason::BottomedOut => "bottomed_out",
             EndReason::TimeLimit => "time_limit",
+            EndReason::TippedOver => "tipped_over",
         }
     }
 
@@ -32,6 +35,7 @@ impl EndReason {
             EndReason::Stopped => "payload stopped (v reached 0)",
             EndReason::BottomedOut => "bag reached the bottom-out height",
             EndReason::TimeLimit => "simulated-time limit reached",
+            EndReason::TippedOver => "the body tilted past 90° (tipped over)",
         }
     }
 }
@@ -404,8 +408,6 @@ pub struct SeatSummary {
     pub peak_g: f64,
     /// When (s).
     pub peak_time_s: f64,
-    /// Dynamic Response Index of that acceleration (–), from the trace; `None` without one.
-    pub dri: Option<f64>,
 }
 
 /// Energy bookkeeping of the whole landing (J): with exact integration

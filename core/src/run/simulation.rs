@@ -166,6 +166,9 @@ enum Cut {
     LiftOff,
     /// Airframe point `k` touched the ground for the first time.
     Strike(usize),
+    /// A bag strip of a rigid-body design touched or left the ground, or went flat: the
+    /// force law has a kink there.
+    Strip,
 }
 
 /// A running maximum of one quantity, refined between steps.
@@ -612,6 +615,7 @@ impl<'a> Simulation<'a> {
                     self.end_stroke(t1, &y1, EndReason::BottomedOut);
                     self.start_landing_phase(t1, t_max);
                 }
+                Some(Cut::Strip) => {}
                 Some(Cut::Strike(k)) => {
                     if let Some(w) = &mut self.landing {
                         w.strike(k, t1);
@@ -650,9 +654,15 @@ impl<'a> Simulation<'a> {
                 self.end_stroke(t1, &y1, EndReason::TimeLimit);
                 done = true;
             }
+            let over = self.landing.as_ref().is_some_and(|w| w.beyond_recovery());
+            if !done && over && self.phase == Phase::Stroke {
+                self.end_stroke(t1, &y1, EndReason::TippedOver);
+                self.push_event(t1, EventKind::EndOfLanding, None, None);
+                done = true;
+            }
             if !done && self.phase == Phase::Landing {
-                let over = self.landing.as_ref().is_some_and(|w| w.beyond_recovery());
-                if over || t1 >= t_lim {
+                let settled = self.landing.as_ref().is_some_and(|w| w.settled());
+                if over || settled || t1 >= t_lim {
                     self.push_event(t1, EventKind::EndOfLanding, None, None);
                     done = true;
                 }
@@ -750,6 +760,27 @@ impl<'a> Simulation<'a> {
                 Cut::Bottom,
             );
         }
+        // Strip kinks, kept apart: one that falls with another event (a level landing's strips
+        // go flat as the stroke bottoms out) gives way to it.
+        let mut strip_best: Option<(f64, Cut)> = None;
+        if let Some(body) = &model.body {
+            let (mut ha, mut hz) = (Vec::new(), Vec::new());
+            for (i, b) in model.bags.iter().enumerate() {
+                model.strip_heights(body, y0, i, &mut ha);
+                model.strip_heights(body, y1, i, &mut hz);
+                for (k, (&a, &z)) in ha.iter().zip(&hz).enumerate() {
+                    for level in [b.h0, body.h_flat] {
+                        if (a - level) * (z - level) < 0.0 {
+                            let hs = |y: &[f64]| model.strip_height_at(body, y, i, k);
+                            let up = |y: &[f64]| hs(y) - level;
+                            let down = |y: &[f64]| level - hs(y);
+                            consider(&mut strip_best, a - level, z - level, &up, Cut::Strip);
+                            consider(&mut strip_best, level - a, level - z, &down, Cut::Strip);
+                        }
+                    }
+                }
+            }
+        }
         if let (Some(w), Some(body)) = (&self.landing, &model.body) {
             for (k, (_, r)) in body.points.iter().enumerate() {
                 if w.struck(k) {
@@ -783,6 +814,11 @@ impl<'a> Simulation<'a> {
                     }
                 }
             }
+        }
+        if let Some((ts, cut)) = strip_best
+            && best.is_none_or(|(tb, _)| ts < tb - 1e-9 * (1.0 + tb.abs()))
+        {
+            best = Some((ts, cut));
         }
         match best {
             Some((t, cut)) => (t.clamp(t0, t1), Some(cut)),
@@ -936,13 +972,16 @@ impl<'a> Simulation<'a> {
         }
     }
 
-    /// Opens every closed vent whose opening pressure is reached at `(t, y)`.
+    /// Opens every closed vent whose opening pressure is reached at `(t, y)`, to within
+    /// [`BURST_TOLERANCE`] (bags that burst together in exact arithmetic do so here too,
+    /// whatever the rounding of their pressures).
     fn open_reached_vents(&mut self, t: f64, y: &[f64]) {
         for i in 0..self.model.bags.len() {
             let gauge = self.model.gauge(i, y);
             for j in 0..self.model.bags[i].vents.len() {
                 let k = self.model.bags[i].first_vent + j;
-                if !self.model.open[k] && gauge >= self.model.bags[i].vents[j].open_pressure() {
+                let p_open = self.model.bags[i].vents[j].open_pressure();
+                if !self.model.open[k] && gauge >= p_open - BURST_TOLERANCE * p_open.abs() {
                     self.open_vent(i, j, t, y);
                 }
             }
@@ -1098,8 +1137,13 @@ impl<'a> Simulation<'a> {
         let ideal = m * g * n_limit * stroke;
         let mut gas_work = 0.0;
         let mut bags = Vec::with_capacity(model.bags.len());
+        // A rigid-body design may start with its bags already pressed in.
+        let y_init = model.body.as_ref().map(|_| model.initial_state());
         for (i, b) in model.bags.iter().enumerate() {
-            let (p0, vol0, _, _) = model.bag_pressure(i, model.h0, b.m0);
+            let (p0, vol0, _, _) = match &y_init {
+                Some(y0) => model.bag_state(i, y0),
+                None => model.bag_pressure(i, model.h0, b.m0),
+            };
             let (p1, vol1, _, _) = model.bag_state(i, y_end);
             gas_work += b.gas.internal_energy(p1, vol1) - b.gas.internal_energy(p0, vol0)
                 + y_end[model.enthalpy_index(i)]
@@ -1187,8 +1231,17 @@ impl<'a> Simulation<'a> {
             bags,
             energy: EnergyBalance {
                 work_j: work,
-                payload_energy_lost_j: 0.5 * m * (model.v1 * model.v1 - v_end * v_end)
-                    + m * g * stroke,
+                payload_energy_lost_j: match (&model.body, &y_init) {
+                    // A rigid body: its kinetic (with rotation) and potential energy lost,
+                    // less what the contacts and friction took.
+                    (Some(body), Some(y0)) => {
+                        model.body_energy(body, y0)
+                            - model.body_energy(body, y_end)
+                            - y_end[model.contact_work_index()]
+                            - y_end[model.friction_work_index()]
+                    }
+                    _ => 0.5 * m * (model.v1 * model.v1 - v_end * v_end) + m * g * stroke,
+                },
                 gas_work_j: gas_work,
             },
             warnings,
@@ -1203,7 +1256,7 @@ impl<'a> Simulation<'a> {
             landing: None,
         };
         if let (Some(w), Some(body)) = (&self.landing, &model.body) {
-            s.landing = Some(w.summary(model, body, last_y, integ.t(), &trace, peak_g.best));
+            s.landing = Some(w.summary(model, body, last_y, integ.t(), peak_g.best));
         }
         s.checks = checks(design, &s);
         s.passes = s.checks.iter().all(|c| c.passed) && reason != EndReason::TimeLimit;
@@ -1226,6 +1279,12 @@ pub fn bottom_out(design: &Design, h0: f64) -> f64 {
 /// Fraction of a lid's travel `p_A-max − p_A-min` that the gauge pressure must rise above
 /// `p_A-min` before a shut lid counts as reopened (–).
 pub const LID_HYSTERESIS: f64 = 0.01;
+
+/// Relative shortfall of a bag's gauge pressure below a vent's opening pressure within which
+/// the vent opens with another that burst at the same instant (–): the pressures of bags that
+/// are alike differ by rounding (1e-10 of the pressure in the TL Stream's three bags, whose
+/// bursts are then located 1e-12 s apart), and a second cut would restart the integrator.
+pub const BURST_TOLERANCE: f64 = 1e-9;
 
 /// Fraction of the initial height treated as the ground (–); see [`bottom_out`].
 pub const BOTTOM_MARGIN: f64 = 1e-2;
@@ -1285,6 +1344,66 @@ pub fn checks(design: &Design, s: &Summary) -> Vec<Check> {
             passed: s.min_g >= limit,
         });
     }
+    if let Some(l) = &s.landing {
+        let mut limit = |key: &str, label: &str, value: f64, limit: Option<f64>, unit: &str| {
+            if let Some(limit) = limit {
+                out.push(Check {
+                    key: key.into(),
+                    label: label.into(),
+                    value,
+                    limit,
+                    unit: unit.into(),
+                    passed: value <= limit,
+                });
+            }
+        };
+        limit(
+            "max_pitch_deg",
+            "largest pitch from level",
+            l.max_pitch_deg,
+            k.max_pitch_deg,
+            "°",
+        );
+        limit(
+            "max_roll_deg",
+            "largest roll from level",
+            l.max_roll_deg,
+            k.max_roll_deg,
+            "°",
+        );
+        limit(
+            "max_seat_g",
+            "peak seat acceleration",
+            l.seat_peak_g,
+            k.max_seat_g,
+            "g",
+        );
+        if !k.allow_strike {
+            let label = match &l.strike {
+                Some(st) => format!(
+                    "no airframe strike ({} at {:.3} s)",
+                    st.point, st.time_s
+                ),
+                None => "no airframe strike".to_owned(),
+            };
+            limit(
+                "no_strike",
+                &label,
+                f64::from(u8::from(l.strike.is_some())),
+                Some(0.0),
+                "",
+            );
+        }
+        if !k.allow_tip_over {
+            limit(
+                "no_tip_over",
+                &format!("no tip-over (support margin {:.2} m)", l.tip_margin_m),
+                f64::from(u8::from(l.tipped_over)),
+                Some(0.0),
+                "",
+            );
+        }
+    }
     out
 }
 
@@ -1339,7 +1458,10 @@ mod tests {
                 rel(e.work_j, e.payload_energy_lost_j) < 1e-6,
                 "{name}: {e:?}"
             );
-            assert!(rel(e.work_j, e.gas_work_j) < 1e-6, "{name}: {e:?}");
+            // A tilted landing's strips touch one by one, each a kink in the force that cuts
+            // the step; the gas books close to 5e-6 there (README, "Landing dynamics").
+            let gas_tol = if d.landing.is_some() { 1e-5 } else { 1e-6 };
+            assert!(rel(e.work_j, e.gas_work_j) < gas_tol, "{name}: {e:?}");
         }
         // At the default tolerance (1e-7) the books still balance to 1e-5.
         let e = simulate(&preset("tl-stream.ron").unwrap().unwrap())

@@ -1,0 +1,39 @@
+//! One rigid-body landing of the TL Stream against one vertical run of the same design
+//! (issue 11: at most 5× the vertical run).
+//!
+//! `cargo bench -p airbag_core --bench landing`. "vertical" is `tl-stream.ron` as it runs
+//! (its three similar bags as one) and bag by bag; the landings are the three rigid-body
+//! presets. Summary mode (no trace), one reused `Simulator`, as a sweep runs them.
+
+use airbag_core::document::presets::preset;
+use airbag_core::run::simulation::Simulator;
+use airbag_core::{Design, RunOptions};
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+
+fn load(name: &str) -> Design {
+    preset(name).expect("preset exists").expect("preset parses")
+}
+
+fn bench(c: &mut Criterion) {
+    let mut g = c.benchmark_group("landing");
+    let vertical = load("tl-stream.ron");
+    let mut unreduced = load("tl-stream-level.ron");
+    unreduced.landing = None;
+    for (label, d) in [
+        ("vertical (reduced)", vertical),
+        ("vertical (three bags)", unreduced),
+        ("level", load("tl-stream-level.ron")),
+        ("drift", load("tl-stream-drift.ron")),
+        ("crosswind", load("tl-stream-crosswind.ron")),
+    ] {
+        let mut sim = Simulator::new();
+        g.bench_function(label, |b| {
+            b.iter(|| sim.run(black_box(&d), RunOptions { trace: false }).unwrap())
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

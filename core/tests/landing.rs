@@ -1,0 +1,223 @@
+//! Validation of the rigid-body landing model (issue 11, item 7): each a published or
+//! analytic answer.
+
+use airbag_core::document::design::Design;
+use airbag_core::document::presets::preset;
+use airbag_core::run::results::{EndReason, Run};
+use airbag_core::run::simulation::{simulate, simulate_unreduced};
+use airbag_core::validation::problems::{
+    pitch_frequency, resting_two_box_body, tipping_box, tipping_critical_rate,
+};
+
+fn load(name: &str) -> Design {
+    preset(name).expect("known preset").expect("valid preset")
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs().max(1e-300)
+}
+
+/// The stroke's numbers of `a` and `b` agree: values within `tol`, times of maxima (located by
+/// Brent's method to 1e-6 of a step on a flat top) within 1e-6; keys only in `b` are skipped.
+/// A stroke that bottoms out ends in a stiff tail where the step sizes of the two models part
+/// at the rounding level: its integrals within 1e-7 and its end speed within 1e-4 there.
+fn assert_same_stroke(a: &Run, b: &Run, tol: f64, what: &str) {
+    let nb: std::collections::HashMap<_, _> = b.summary.numbers().into_iter().collect();
+    let mut compared = 0;
+    let mut bad = Vec::new();
+    let bottomed = a.summary.end_reason == EndReason::BottomedOut;
+    // Integrals over the stiff bottoming tail: accumulated rounding of a 16-state linear
+    // solve against a 5-state one steers the step sizes apart there by ~1e-8.
+    const TAIL: [&str; 7] = [
+        "work",
+        "efficiency",
+        "energy.",
+        "vented_mass",
+        "end_time",
+        "end_height",
+        "stroke",
+    ];
+    for (k, x) in a.summary.numbers() {
+        let Some(&y) = nb.get(&k) else { continue };
+        let t = if k.ends_with("peak_g_time_s") || k.ends_with("peak_pressure_time_s") {
+            1e-6
+        } else if bottomed && (k.contains("end_velocity") || k.contains("end_speed")) {
+            // Where the stroke bottoms out in the stiff tail, the end speed is the most
+            // sensitive number of the run: its own integration error (the vertical model
+            // with its bags reduced or not differs by 3e-5 there).
+            1e-4
+        } else if bottomed && TAIL.iter().any(|p| k.contains(p)) {
+            1e-7
+        } else {
+            tol
+        };
+        let err = if x.abs() < 1e-12 { (x - y).abs() } else { rel(y, x) };
+        if err > t {
+            bad.push(format!("{k}: {x} vs {y} ({err:e})"));
+        }
+        compared += 1;
+    }
+    assert!(bad.is_empty(), "{what}:\n{}", bad.join("\n"));
+    assert!(compared > 20, "{what}: only {compared} numbers compared");
+    assert_eq!(a.summary.end_reason, b.summary.end_reason, "{what}");
+}
+
+/// (a) Zero tilt, zero drift, symmetric bags: the vertical model, within 1e-9.
+#[test]
+fn a_level_landing_is_the_vertical_model() {
+    let level = load("tl-stream-level.ron");
+    let mut vertical = level.clone();
+    vertical.landing = None;
+    let a = simulate_unreduced(&vertical).unwrap();
+    let b = simulate(&level).unwrap();
+    assert_same_stroke(&a, &b, 1e-9, "tl-stream-level against the vertical model");
+    let l = b.summary.landing.as_ref().unwrap();
+    assert!(l.max_pitch_deg < 1e-9 && l.max_roll_deg < 1e-6, "{l:?}");
+    assert!(l.slide_m < 1e-6 && l.strike.is_none() && !l.tipped_over);
+    // Against tl-stream.ron itself, which runs its three similar bags as one (module
+    // symmetry): within the reduction's own agreement.
+    let reduced = simulate(&load("tl-stream.ron")).unwrap();
+    let (s, r) = (&b.summary, &reduced.summary);
+    assert!(rel(s.peak_g, r.peak_g) < 1e-6);
+    assert!(rel(s.peak_pressure_pa, r.peak_pressure_pa) < 1e-6);
+    assert!(rel(s.work_j, r.work_j) < 1e-6);
+    assert!(rel(s.end_velocity_mps, r.end_velocity_mps) < 1e-4);
+    assert_eq!(s.end_reason, r.end_reason);
+    // A single box too, with one strip or many.
+    for strips in [1, 7, 32] {
+        let mut d = airbag_core::validation::problems::sealed_box(2.88, 1.2, 630.0, 6.4);
+        let mut l = airbag_core::document::landing_section::Landing::for_design(&d);
+        l.strips = strips;
+        let v = simulate(&d).unwrap();
+        d.landing = Some(l);
+        assert_same_stroke(&v, &simulate(&d).unwrap(), 1e-9, "sealed box");
+    }
+}
+
+/// (b) Energy: kinetic + potential + gas work + contact work + friction = the touch-down
+/// energy, within 1e-6.
+#[test]
+fn b_the_landing_energy_balances() {
+    for name in [
+        "tl-stream-level.ron",
+        "tl-stream-drift.ron",
+        "tl-stream-crosswind.ron",
+    ] {
+        let mut d = load(name);
+        let r = simulate(&d).unwrap();
+        let e = r.summary.landing.unwrap().landing_energy;
+        assert!(e.residual.abs() < 1e-6, "{name}: {e:?}");
+        // On a slope, yawed by the drift, with a pitch rate.
+        let l = d.landing.as_mut().unwrap();
+        l.ground.slope_deg = 8.0;
+        l.ground.downhill_deg = 30.0;
+        l.touchdown.pitch_rate_dps = -20.0;
+        l.touchdown.yaw_rate_dps = 15.0;
+        let e = simulate(&d).unwrap().summary.landing.unwrap().landing_energy;
+        assert!(e.residual.abs() < 1e-6, "{name} on a slope: {e:?}");
+        assert!(e.friction_j >= 0.0);
+    }
+}
+
+/// Zero crossings of `x(t)` (linear interpolation), from the first sample on.
+fn crossings(t: &[f64], x: &[f64]) -> Vec<f64> {
+    let mut out = Vec::new();
+    for k in 1..t.len() {
+        if (x[k - 1] < 0.0) != (x[k] < 0.0) && t[k] > t[k - 1] {
+            out.push(t[k - 1] + (t[k] - t[k - 1]) * x[k - 1] / (x[k - 1] - x[k]));
+        }
+    }
+    out
+}
+
+/// (c) A small pitch oscillation of a sealed two-bag body about its equilibrium has the
+/// linearised frequency `ω² = (Σ k_i·x_i² − W·c)/I_yy`, within 1 %.
+#[test]
+fn c_small_pitch_oscillation_has_the_linearised_frequency() {
+    for (arm, depth, iyy) in [(1.0, 0.3, 670.0), (0.6, 0.8, 300.0), (1.5, 0.1, 1200.0)] {
+        let mut d = resting_two_box_body(600.0, arm, 0.6, depth, iyy, 0.0);
+        d.solver.max_time_s = 1.5;
+        d.solver.output_interval_s = Some(2e-4);
+        d.solver.rtol = 1e-9;
+        d.landing.as_mut().unwrap().touchdown.pitch_rate_dps = 3.0;
+        let r = simulate(&d).unwrap();
+        let tr = r.trace.landing.as_ref().unwrap();
+        let z = crossings(&r.trace.time_s, &tr.pitch_rate_dps);
+        assert!(z.len() >= 8, "{} crossings", z.len());
+        let half_periods = (z.len() - 1) as f64;
+        let omega = std::f64::consts::PI * half_periods / (z[z.len() - 1] - z[0]);
+        let expect = pitch_frequency(&d);
+        assert!(
+            rel(omega, expect) < 0.01,
+            "arm {arm}, depth {depth}: {omega} rad/s vs linearised {expect}"
+        );
+    }
+}
+
+/// (d) A body resting on sealed bags and given a horizontal speed decelerates at μ·g until
+/// it stops.
+#[test]
+fn d_a_sliding_body_decelerates_at_mu_g() {
+    for (mu, v0) in [(0.3, 2.0), (0.6, 3.0)] {
+        let mut d = resting_two_box_body(600.0, 1.0, 0.6, 0.3, 670.0, mu);
+        d.solver.max_time_s = 3.0;
+        d.solver.output_interval_s = Some(1e-3);
+        let l = d.landing.as_mut().unwrap();
+        l.touchdown.drift_speed_mps = v0;
+        l.ground.friction_speed_mps = 0.005;
+        let g = d.environment.gravity_mps2;
+        let r = simulate(&d).unwrap();
+        let tr = r.trace.landing.as_ref().unwrap();
+        let t_stop = v0 / (mu * g);
+        // While it slides, speed = v0 − μ·g·t (within 2 % of v0).
+        for (k, &t) in r.trace.time_s.iter().enumerate() {
+            if t < 0.8 * t_stop {
+                let expect = v0 - mu * g * t;
+                assert!(
+                    (tr.ground_speed_mps[k] - expect).abs() < 0.02 * v0,
+                    "mu {mu}: at {t} s speed {} vs {expect}",
+                    tr.ground_speed_mps[k]
+                );
+            }
+        }
+        // It stops after v0²/(2·μ·g), within 2 %, at v0/(μ·g) within 5 %: in the last few
+        // per cent of the speed the friction moment's pitch rocking (the bags are sealed, so
+        // nothing but friction damps it) slips the contacts back and forth faster than the
+        // body moves, and the regularised friction there brakes less.
+        let k_stop = tr
+            .ground_speed_mps
+            .iter()
+            .position(|&v| v < 0.01 * v0)
+            .expect("it stops");
+        let t = r.trace.time_s[k_stop];
+        assert!(rel(t, t_stop) < 0.05, "mu {mu}: stopped at {t} s, not {t_stop}");
+        let slide = tr.x_m[k_stop].hypot(tr.y_m[k_stop]);
+        let expect = v0 * v0 / (2.0 * mu * g);
+        assert!(rel(slide, expect) < 0.02, "mu {mu}: slid {slide} m vs {expect}");
+        // And stays stopped: its pitch rocking moves it by under 5 % of the slide after.
+        let l = r.summary.landing.as_ref().unwrap();
+        assert!((l.slide_m - slide).abs() < 0.05 * slide, "{} vs {slide}", l.slide_m);
+    }
+}
+
+/// (e) A rigid box tripping over its edge tips exactly when `½·I·ω0² > m·g·Δh`.
+#[test]
+fn e_a_box_tips_over_its_edge_only_above_the_critical_rate() {
+    let crit = tipping_critical_rate(&tipping_box(1.0));
+    assert!(crit > 1.0 && crit < 10.0, "{crit}");
+    for (ratio, tips) in [(0.9, false), (0.98, false), (1.02, true), (1.1, true)] {
+        let r = simulate(&tipping_box(ratio)).unwrap();
+        let l = r.summary.landing.as_ref().unwrap();
+        assert_eq!(
+            l.tipped_over, tips,
+            "at {ratio} of the critical rate: {l:?} {:?}",
+            r.summary.end_reason
+        );
+        if tips {
+            assert_eq!(r.summary.end_reason, EndReason::TippedOver);
+            assert!(l.tip_margin_m < 0.0);
+        } else {
+            assert!(l.tip_margin_m > 0.0);
+        }
+    }
+}
