@@ -302,12 +302,11 @@ fn check_run(d: &Design, r: &Run) -> Result<(), String> {
         })
         .collect();
     let rigid = d.landing.is_some();
-    if !matches!(
-        s.end_reason,
-        EndReason::Stopped | EndReason::BottomedOut | EndReason::TimeLimit
-    ) && !(rigid && s.end_reason == EndReason::TippedOver)
-        || ended != [s.end_reason]
-    {
+    let defined = match s.end_reason {
+        EndReason::Stopped | EndReason::BottomedOut | EndReason::TimeLimit => true,
+        EndReason::TippedOver => rigid,
+    };
+    if !defined || ended != [s.end_reason] {
         return Err(format!("end reason {:?}, events {ended:?}", s.end_reason));
     }
     // Energy: W = ΔKE + ΔPE = ∫(p − p_atm)·(−dV).
@@ -317,7 +316,7 @@ fn check_run(d: &Design, r: &Run) -> Result<(), String> {
         let b = &l.landing_energy;
         e.payload = b.residual.abs();
         e.payload_of_w = e.payload;
-        if !(b.friction_j >= -1e-9 * b.initial_j.abs()) {
+        if b.friction_j.is_nan() || b.friction_j < -1e-9 * b.initial_j.abs() {
             return Err(format!("friction created energy: {b:?}"));
         }
         if !(l.max_pitch_deg >= 0.0 && l.max_roll_deg >= 0.0 && l.tip_margin_m.is_finite()) {
@@ -472,10 +471,22 @@ fn rigid_design() -> impl Strategy<Value = Design> {
     (
         design(),
         (log_uniform(0.05, 5.0), log_uniform(0.05, 5.0), 0.2f64..1.0),
-        prop::collection::vec((-2.0f64..2.0, -3.0f64..3.0, -0.6f64..0.0, -90.0f64..90.0), 4),
-        (0.0f64..8.0, -180.0f64..180.0, -15.0f64..15.0, -15.0f64..15.0),
+        prop::collection::vec(
+            (-2.0f64..2.0, -3.0f64..3.0, -0.6f64..0.0, -90.0f64..90.0),
+            4,
+        ),
+        (
+            0.0f64..8.0,
+            -180.0f64..180.0,
+            -15.0f64..15.0,
+            -15.0f64..15.0,
+        ),
         (-40.0f64..40.0, -40.0f64..40.0, -40.0f64..40.0),
-        (0.0f64..1.0, prop_oneof![3 => Just(0.0), 1 => 0.0f64..10.0], 1usize..12),
+        (
+            0.0f64..1.0,
+            prop_oneof![3 => Just(0.0), 1 => 0.0f64..10.0],
+            1usize..12,
+        ),
     )
         .prop_map(|(mut d, (kx, ky, kz), mounts, drift, rates, ground)| {
             let mut l = airbag_core::document::landing_section::Landing::for_design(&d);
@@ -491,7 +502,12 @@ fn rigid_design() -> impl Strategy<Value = Design> {
                 mount.axis_deg = a;
             }
             let t = &mut l.touchdown;
-            (t.drift_speed_mps, t.drift_direction_deg, t.pitch_deg, t.roll_deg) = drift;
+            (
+                t.drift_speed_mps,
+                t.drift_direction_deg,
+                t.pitch_deg,
+                t.roll_deg,
+            ) = drift;
             (t.pitch_rate_dps, t.roll_rate_dps, t.yaw_rate_dps) = rates;
             (l.ground.friction, l.ground.slope_deg, l.strips) = ground;
             l.settle_time_s = 0.5;

@@ -51,7 +51,11 @@ fn assert_same_stroke(a: &Run, b: &Run, tol: f64, what: &str) {
         } else {
             tol
         };
-        let err = if x.abs() < 1e-12 { (x - y).abs() } else { rel(y, x) };
+        let err = if x.abs() < 1e-12 {
+            (x - y).abs()
+        } else {
+            rel(y, x)
+        };
         if err > t {
             bad.push(format!("{k}: {x} vs {y} ({err:e})"));
         }
@@ -113,7 +117,12 @@ fn b_the_landing_energy_balances() {
         l.ground.downhill_deg = 30.0;
         l.touchdown.pitch_rate_dps = -20.0;
         l.touchdown.yaw_rate_dps = 15.0;
-        let e = simulate(&d).unwrap().summary.landing.unwrap().landing_energy;
+        let e = simulate(&d)
+            .unwrap()
+            .summary
+            .landing
+            .unwrap()
+            .landing_energy;
         assert!(e.residual.abs() < 1e-6, "{name} on a slope: {e:?}");
         assert!(e.friction_j >= 0.0);
     }
@@ -190,13 +199,23 @@ fn d_a_sliding_body_decelerates_at_mu_g() {
             .position(|&v| v < 0.01 * v0)
             .expect("it stops");
         let t = r.trace.time_s[k_stop];
-        assert!(rel(t, t_stop) < 0.05, "mu {mu}: stopped at {t} s, not {t_stop}");
+        assert!(
+            rel(t, t_stop) < 0.05,
+            "mu {mu}: stopped at {t} s, not {t_stop}"
+        );
         let slide = tr.x_m[k_stop].hypot(tr.y_m[k_stop]);
         let expect = v0 * v0 / (2.0 * mu * g);
-        assert!(rel(slide, expect) < 0.02, "mu {mu}: slid {slide} m vs {expect}");
+        assert!(
+            rel(slide, expect) < 0.02,
+            "mu {mu}: slid {slide} m vs {expect}"
+        );
         // And stays stopped: its pitch rocking moves it by under 5 % of the slide after.
         let l = r.summary.landing.as_ref().unwrap();
-        assert!((l.slide_m - slide).abs() < 0.05 * slide, "{} vs {slide}", l.slide_m);
+        assert!(
+            (l.slide_m - slide).abs() < 0.05 * slide,
+            "{} vs {slide}",
+            l.slide_m
+        );
     }
 }
 

@@ -402,10 +402,22 @@ pub fn validate_landing(d: &Design, out: &mut Vec<Problem>) {
         c.range(("landing.touchdown", name), v, -1000.0, 1000.0, "°/s");
     }
     if let Some(h) = t.cg_height_m {
-        c.range("landing.touchdown.cg_height_m", h, -MAX_SIZE_M, MAX_SIZE_M, "m");
+        c.range(
+            "landing.touchdown.cg_height_m",
+            h,
+            -MAX_SIZE_M,
+            MAX_SIZE_M,
+            "m",
+        );
     }
     if let Some(v) = t.vertical_speed_mps {
-        c.range("landing.touchdown.vertical_speed_mps", v, -1000.0, 1000.0, "m/s");
+        c.range(
+            "landing.touchdown.vertical_speed_mps",
+            v,
+            -1000.0,
+            1000.0,
+            "m/s",
+        );
     }
     let g = &l.ground;
     c.non_negative_max("landing.ground.friction", g.friction, 5.0, "");

@@ -460,7 +460,8 @@ impl Model {
             }
             let (fz, fzx) = (sf + sn, sfx + snx);
             l.force.z += fz;
-            l.torque += a.cross(&Vector3::new(0.0, 0.0, fz)) + u.cross(&Vector3::new(0.0, 0.0, fzx));
+            l.torque +=
+                a.cross(&Vector3::new(0.0, 0.0, fz)) + u.cross(&Vector3::new(0.0, 0.0, fzx));
             l.gas_power += sf * va + sfx * vu;
             if friction_on {
                 let (f0, f1) = (Vector3::new(f0.x, f0.y, 0.0), Vector3::new(f1.x, f1.y, 0.0));

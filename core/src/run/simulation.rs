@@ -1380,10 +1380,7 @@ pub fn checks(design: &Design, s: &Summary) -> Vec<Check> {
         );
         if !k.allow_strike {
             let label = match &l.strike {
-                Some(st) => format!(
-                    "no airframe strike ({} at {:.3} s)",
-                    st.point, st.time_s
-                ),
+                Some(st) => format!("no airframe strike ({} at {:.3} s)", st.point, st.time_s),
                 None => "no airframe strike".to_owned(),
             };
             limit(

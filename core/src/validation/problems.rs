@@ -184,7 +184,6 @@ pub fn tipping_box(ratio: f64) -> Design {
     l.ground.contact_damping_ratio = 0.05;
     d.landing = Some(l.clone());
     let w0 = ratio * tipping_critical_rate(&d);
-    let mut l = l;
     // Rotation about the +y bottom edge: ω = (−ω0, 0, 0), v = ω × (r_cg − r_edge).
     l.touchdown.roll_rate_dps = -w0.to_degrees();
     l.touchdown.drift_speed_mps = w0 * c;
