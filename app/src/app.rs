@@ -2,10 +2,13 @@
 //! carries out [`Command`]s at the end of each frame.
 
 use crate::dialogs::{Answer, Dialogs};
+use crate::lessons::LessonsView;
 use crate::menu::{self, MenuInput};
 use crate::state::baselines::{Baseline, PALETTE, SavedBaseline};
 use crate::state::document::Document;
 use crate::state::files::{DialogOutcome, FileDialogs, Purpose, remember};
+use crate::state::lessons::LESSONS;
+use crate::state::platform;
 use crate::state::recovery::Recovery;
 use crate::state::runner::{RunRecord, Runner, run_now};
 use crate::state::session::Session;
@@ -20,11 +23,13 @@ use crate::widgets::editor::Editor;
 use crate::widgets::plots::{PlotInput, Plots};
 use crate::widgets::results::{self, ResultsInput};
 use airbag_core::document::presets::{self, PRESETS};
+use airbag_core::document::share;
 use airbag_core::{Design, Problems, Run};
 use egui::{ColorImage, Context, Key, KeyboardShortcut, Modifiers, Rect, Ui, ViewportCommand};
 use std::path::{Path, PathBuf};
+use std::sync::mpsc::{Receiver, Sender, channel};
 use std::sync::{Arc, Mutex};
-use std::time::{Duration, Instant};
+use web_time::{Duration, Instant};
 
 /// How long a status message stays.
 const MESSAGE_TIME: Duration = Duration::from_secs(6);
@@ -68,7 +73,28 @@ pub struct WorkbenchApp {
     tools: Tools,
     /// Autosave of unsaved edits for crash recovery.
     recovery: Recovery,
+    /// The lessons window.
+    lessons: LessonsView,
+    /// The presentation mode last applied (to change the zoom only on a toggle).
+    presented: Option<bool>,
+    /// The design last written to storage on a change (browser: every settled edit).
+    persisted: Option<Design>,
+    /// What the page's test hooks were last told.
+    hooked: Hooked,
+    /// Commands that asynchronous work (a file dropped in the browser) sends back.
+    inbox: (Sender<Command>, Receiver<Command>),
 }
+
+/// What the page's test hooks were last told (see `platform::hook`).
+#[derive(Default)]
+struct Hooked {
+    ready: bool,
+    name: Option<String>,
+    error: Option<String>,
+}
+
+/// The zoom of presentation mode (text and controls 1.6× for a projector).
+pub const PRESENTATION_ZOOM: f32 = 1.6;
 
 impl Default for WorkbenchApp {
     fn default() -> Self {
@@ -86,7 +112,12 @@ impl WorkbenchApp {
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
         let session = cc.storage.and_then(Session::load).unwrap_or_default();
         let mut app = Self::from_session(session, Some(cc.egui_ctx.clone()));
-        app.recovery = Recovery::new(Some(Recovery::default_dir()));
+        if platform::WEB {
+            // The session in local storage is written on every edit: nothing to recover.
+            platform::watch_links(&cc.egui_ctx);
+        } else {
+            app.recovery = Recovery::new(Some(Recovery::default_dir()));
+        }
         app
     }
 
@@ -169,6 +200,11 @@ impl WorkbenchApp {
             sweep: session.sweep.map(SweepView::restored).unwrap_or_default(),
             tools: Tools::default(),
             recovery: Recovery::new(None),
+            lessons: LessonsView::default(),
+            presented: None,
+            persisted: None,
+            hooked: Hooked::default(),
+            inbox: channel(),
         }
     }
 
@@ -268,17 +304,76 @@ impl WorkbenchApp {
         }
     }
 
+    /// Opens a design from its text, as the file `name` (a file picked or dropped in the
+    /// browser): it replaces the current design, with no file to save back to.
+    pub fn open_text(&mut self, name: &str, text: &str) -> Result<(), String> {
+        let format = airbag_core::document::io::Format::from_path(Path::new(name));
+        match airbag_core::document::io::parse_design(text, format, Some(name)) {
+            Ok(design) => {
+                self.replace(Document::new(design, None, Some(name.to_owned())));
+                self.say(format!("Opened {name}"));
+                Ok(())
+            }
+            Err(e) => {
+                let text = e.to_string();
+                self.dialogs.error = Some((format!("Cannot open {name}"), text.clone()));
+                Err(text)
+            }
+        }
+    }
+
+    /// Loads the design in a share link as an undoable edit (the document keeps no file, so
+    /// Save asks where). A link that does not decode is an error message; the design stays.
+    pub fn open_link(&mut self, link: &str) -> Result<(), String> {
+        match share::decode(link) {
+            Ok(design) => {
+                let name = design.name.clone();
+                self.doc.design = design;
+                self.doc.path = None;
+                self.doc.origin = Some("shared link".into());
+                self.cursor_s = 0.0;
+                self.animation.playing = false;
+                self.plots.reset_zoom();
+                self.say(format!("Opened “{name}” from a link (Ctrl+Z goes back)"));
+                Ok(())
+            }
+            Err(e) => {
+                let text = e.to_string();
+                self.dialogs.error = Some(("Cannot open the link".into(), text.clone()));
+                Err(text)
+            }
+        }
+    }
+
+    /// A link to the current design under [`platform::share_base`].
+    pub fn share_link(&self) -> String {
+        share::link(&platform::share_base(), &self.doc.design)
+    }
+
+    /// The lessons window's state.
+    pub fn lessons_view(&mut self) -> &mut LessonsView {
+        &mut self.lessons
+    }
+
     /// Saves the design to `path` atomically and makes it the document's file.
     pub fn save_to(&mut self, path: &Path) -> Result<(), String> {
-        match airbag_core::document::io::save_design(path, &self.doc.design) {
+        let saved = if platform::WEB {
+            let text = airbag_core::document::io::to_string(
+                &self.doc.design,
+                airbag_core::document::io::Format::from_path(path),
+            );
+            platform::save_bytes(path, text.into_bytes())
+        } else {
+            airbag_core::document::io::save_design(path, &self.doc.design).map_err(|e| e.to_string())
+        };
+        match saved {
             Ok(()) => {
                 self.doc.mark_saved(path);
                 remember(&mut self.recent, path);
                 self.say(format!("Saved {}", path.display()));
                 Ok(())
             }
-            Err(e) => {
-                let text = e.to_string();
+            Err(text) => {
                 self.dialogs.error = Some(("Cannot save".into(), text.clone()));
                 Err(text)
             }
@@ -477,6 +572,38 @@ impl WorkbenchApp {
                 }
             }
             Command::DiscardRecovery => self.recovery.clear(),
+            Command::CopyShareLink => {
+                let link = self.share_link();
+                let n = link.chars().count();
+                ctx.copy_text(link);
+                self.say(format!("Copied a link to “{}” ({n} characters)", self.doc.design.name));
+            }
+            Command::ShowOpenLink => self.dialogs.link = Some(String::new()),
+            Command::OpenLink(link) => {
+                let _ = self.open_link(&link);
+            }
+            Command::OpenText(name, text) => {
+                let _ = self.open_text(&name, &text);
+            }
+            Command::ShowLessons => self.lessons.open = true,
+            Command::StartLesson(i) => {
+                if let Some(lesson) = LESSONS.get(i) {
+                    self.doc.design = lesson.design();
+                    self.cursor_s = 0.0;
+                    self.plots.reset_zoom();
+                    if let Some(tool) = lesson.tool {
+                        self.tools.show(tool);
+                    }
+                    self.say(format!("Lesson: {}", lesson.title));
+                }
+            }
+            Command::LessonStep(i, k) => {
+                if let Some(lesson) = LESSONS.get(i) {
+                    self.doc.design = lesson.apply(k, &self.doc.design);
+                    self.cursor_s = 0.0;
+                    self.plots.reset_zoom();
+                }
+            }
         }
     }
 
@@ -532,13 +659,38 @@ impl WorkbenchApp {
                 }
             }
         });
-        let dropped: Vec<PathBuf> = ctx.input(|i| {
-            i.raw
-                .dropped_files
-                .iter()
-                .map(|f| f.path().to_owned())
-                .collect()
-        });
+        // In the browser a dropped file's path is only its name: it is read asynchronously
+        // and comes back as its text.
+        #[cfg(target_arch = "wasm32")]
+        {
+            let files: Vec<egui::DroppedFileHandle> =
+                ctx.input(|i| i.raw.dropped_files.iter().take(1).cloned().collect());
+            for file in files {
+                let (tx, ctx) = (self.inbox.0.clone(), ctx.clone());
+                platform::spawn(async move {
+                    let name = file.path().display().to_string();
+                    let command = match file.bytes_async().await {
+                        Ok(bytes) => {
+                            Command::OpenText(name, String::from_utf8_lossy(&bytes).into_owned())
+                        }
+                        Err(e) => Command::OpenText(name, format!("<{e}>")),
+                    };
+                    let _ = tx.send(command);
+                    ctx.request_repaint();
+                });
+            }
+        }
+        let dropped: Vec<PathBuf> = if platform::WEB {
+            Vec::new()
+        } else {
+            ctx.input(|i| {
+                i.raw
+                    .dropped_files
+                    .iter()
+                    .map(|f| f.path().to_owned())
+                    .collect()
+            })
+        };
         if let Some(path) = dropped.into_iter().next() {
             let ext = path
                 .extension()
@@ -567,6 +719,7 @@ impl WorkbenchApp {
     /// Takes in worker results, dialog answers and screenshots.
     fn background(&mut self, ctx: &Context, commands: &mut Vec<Command>) {
         self.runner.poll();
+        commands.extend(self.inbox.1.try_iter());
         match self.files.poll() {
             DialogOutcome::None => {}
             DialogOutcome::Chosen(c) => commands.push(c),
@@ -613,6 +766,17 @@ impl WorkbenchApp {
                 egui::Theme::Light
             });
         }
+        if self.presented != Some(self.view.presentation) {
+            self.presented = Some(self.view.presentation);
+            ctx.set_zoom_factor(if self.view.presentation {
+                PRESENTATION_ZOOM
+            } else {
+                1.0
+            });
+        }
+        if let Some(link) = platform::take_link() {
+            commands.push(Command::OpenLink(link));
+        }
         self.background(&ctx, &mut commands);
         self.input(&ctx, &mut commands);
         if let Some((_, run)) = self.current() {
@@ -640,6 +804,7 @@ impl WorkbenchApp {
             .and_then(|r| r.run().map(|run| (&r.design, run.as_ref())));
         commands.extend(self.tools.ui(&ctx, &self.doc.design, good));
         commands.extend(self.recovery.ui(&ctx));
+        commands.extend(self.lessons.ui(&ctx, &self.doc.design, &mut self.view));
         if let Some((choice, pending)) = answer {
             self.answer(&ctx, choice, pending);
         }
@@ -670,7 +835,34 @@ impl WorkbenchApp {
             ctx.send_viewport_cmd(ViewportCommand::Title(title.clone()));
             self.title = title;
         }
+        self.tell_page();
         self.frame_time = start.elapsed();
+    }
+
+    /// The page's test hooks (browser only): the design's name and the error on screen
+    /// when they change, and `ready` after the first frame.
+    fn tell_page(&mut self) {
+        if !platform::WEB {
+            return;
+        }
+        let name = &self.doc.design.name;
+        if self.hooked.name.as_ref() != Some(name) {
+            platform::hook("design", name);
+            self.hooked.name = Some(name.clone());
+        }
+        let error = self
+            .dialogs
+            .error
+            .as_ref()
+            .map(|(title, text)| format!("{title}: {text}"));
+        if error.is_some() && error != self.hooked.error {
+            platform::hook("error", error.as_deref().unwrap_or_default());
+        }
+        self.hooked.error = error;
+        if !self.hooked.ready {
+            self.hooked.ready = true;
+            platform::hook("ready", "");
+        }
     }
 
     fn layout(&mut self, ui: &mut Ui, commands: &mut Vec<Command>) {
@@ -845,8 +1037,19 @@ fn file_label(path: &Path) -> String {
 }
 
 impl eframe::App for WorkbenchApp {
-    fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut Ui, frame: &mut eframe::Frame) {
         WorkbenchApp::ui(self, ui);
+        // In the browser the session is written to local storage after every settled edit,
+        // not only on eframe's timer: a closed tab loses nothing.
+        if platform::WEB
+            && self.persisted.as_ref() != Some(&self.doc.design)
+            && !ui.ctx().egui_is_using_pointer()
+            && let Some(storage) = frame.storage_mut()
+        {
+            self.session().store(storage);
+            storage.flush();
+            self.persisted = Some(self.doc.design.clone());
+        }
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {

@@ -1,5 +1,5 @@
 //! Modal dialogs: confirm discarding unsaved edits, show an error, type a path when no native
-//! file dialog is available; and the Help windows.
+//! file dialog is available, paste a share link; and the Help windows.
 
 use crate::help;
 use crate::state::Command;
@@ -31,6 +31,8 @@ pub struct Dialogs {
     pub notes: bool,
     /// The About window is open.
     pub about: bool,
+    /// The Open link dialog, with the text pasted so far.
+    pub link: Option<String>,
 }
 
 impl Dialogs {
@@ -46,6 +48,7 @@ impl Dialogs {
             prompt,
             notes,
             about,
+            link,
         } = self;
         let mut commands = Vec::new();
         let mut answer = None;
@@ -130,6 +133,40 @@ impl Dialogs {
                     *prompt = None;
                 }
                 Some(false) => *prompt = None,
+                None => {}
+            }
+        }
+        if let Some(text) = link {
+            let mut done = None;
+            Modal::new(Id::unique("open_link")).show(ctx, |ui| {
+                ui.set_min_width(520.0);
+                ui.heading("Open a design link");
+                ui.label("Paste a link made with File ▸ Copy share link or `airbag share` (the design is in the part after #d=):");
+                let r = ui
+                    .add(
+                        egui::TextEdit::multiline(text)
+                            .desired_rows(3)
+                            .desired_width(f32::INFINITY),
+                    )
+                    .accessible_name("Share link");
+                r.request_focus();
+                ui.horizontal(|ui| {
+                    if ui.button("Open").clicked() && !text.trim().is_empty() {
+                        done = Some(true);
+                    }
+                    if ui.button("Cancel").clicked()
+                        || ui.input(|i| i.key_pressed(egui::Key::Escape))
+                    {
+                        done = Some(false);
+                    }
+                });
+            });
+            match done {
+                Some(true) => {
+                    commands.push(Command::OpenLink(text.trim().to_owned()));
+                    *link = None;
+                }
+                Some(false) => *link = None,
                 None => {}
             }
         }

@@ -1,4 +1,5 @@
-//! The Airbag Workbench: an egui desktop application over [`airbag_core`].
+//! The Airbag Workbench: an egui application over [`airbag_core`], on the desktop and (the
+//! same crate built for `wasm32`, see `app/web/`) in a browser.
 //!
 //! The app is a design session around one [`airbag_core::Design`]: a left editor, stacked plots
 //! of the live run, a side-view animation, a results panel and a status bar. Every edit reruns
@@ -13,6 +14,7 @@
 mod app;
 mod dialogs;
 mod help;
+mod lessons;
 mod menu;
 mod status;
 
@@ -21,7 +23,10 @@ mod state;
 pub mod tools;
 mod widgets;
 
-pub use app::WorkbenchApp;
+pub use app::{PRESENTATION_ZOOM, WorkbenchApp};
+pub use lessons::LessonsView;
+pub use state::lessons::{LESSONS, Lesson, Step};
+pub use state::platform::hook as web_hook;
 pub use state::command::{Command, Tool};
 pub use state::document::Document;
 pub use state::runner::{RunRecord, Runner};

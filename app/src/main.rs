@@ -1,7 +1,9 @@
-//! The Airbag Workbench desktop application.
+//! The Airbag Workbench: a desktop window, or (built for `wasm32` by `app/web/build.sh`) the
+//! same app on the canvas of `app/web/index.html`.
 
 use airbag_workbench::WorkbenchApp;
 
+#[cfg(not(target_arch = "wasm32"))]
 fn main() -> eframe::Result {
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
@@ -16,4 +18,40 @@ fn main() -> eframe::Result {
         options,
         Box::new(|cc| Ok(Box::new(WorkbenchApp::new(cc)))),
     )
+}
+
+/// In the browser: starts eframe's web runner on the page's `airbag_canvas`. A panic is shown
+/// on the page by `index.html` (its `airbagHook("panic", …)`), over the canvas.
+#[cfg(target_arch = "wasm32")]
+fn main() {
+    use wasm_bindgen::JsCast as _;
+
+    let runner = eframe::WebRunner::new();
+    // eframe's own hook logs the panic to the console; this one also tells the page.
+    let previous = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        previous(info);
+        airbag_workbench::web_hook("panic", &info.to_string());
+    }));
+    wasm_bindgen_futures::spawn_local(async move {
+        let canvas = web_sys::window()
+            .and_then(|w| w.document())
+            .and_then(|d| d.get_element_by_id("airbag_canvas"))
+            .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok());
+        let Some(canvas) = canvas else {
+            airbag_workbench::web_hook("panic", "the page has no canvas #airbag_canvas");
+            return;
+        };
+        let started = runner
+            .start(
+                canvas,
+                eframe::WebOptions::default(),
+                Box::new(|cc| Ok(Box::new(WorkbenchApp::new(cc)))),
+            )
+            .await;
+        match started {
+            Ok(()) => airbag_workbench::web_hook("started", ""),
+            Err(e) => airbag_workbench::web_hook("panic", &format!("cannot start: {e:?}")),
+        }
+    });
 }

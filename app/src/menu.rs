@@ -43,6 +43,26 @@ pub fn ui(ui: &mut Ui, input: &MenuInput<'_>, view: &mut ViewSettings) -> Vec<Co
                     }
                 }
             });
+            item(
+                ui,
+                "Open link…",
+                "",
+                true,
+                Command::ShowOpenLink,
+                &mut commands,
+            );
+            item(
+                ui,
+                "Copy share link",
+                "",
+                true,
+                Command::CopyShareLink,
+                &mut commands,
+            );
+            // The browser build opens no files by path: it has no recent files.
+            #[cfg(target_arch = "wasm32")]
+            let _ = input.recent;
+            #[cfg(not(target_arch = "wasm32"))]
             ui.menu_button("Open recent", |ui| {
                 if input.recent.is_empty() {
                     ui.label("No recent files");
@@ -92,8 +112,12 @@ pub fn ui(ui: &mut Ui, input: &MenuInput<'_>, view: &mut ViewSettings) -> Vec<Co
                 Command::ExportPng,
                 &mut commands,
             );
-            ui.separator();
-            item(ui, "Quit", "Ctrl+Q", true, Command::Quit, &mut commands);
+            // A browser tab is closed by the browser.
+            #[cfg(not(target_arch = "wasm32"))]
+            {
+                ui.separator();
+                item(ui, "Quit", "Ctrl+Q", true, Command::Quit, &mut commands);
+            }
         });
         ui.menu_button("Edit", |ui| {
             item(
@@ -141,6 +165,7 @@ pub fn ui(ui: &mut Ui, input: &MenuInput<'_>, view: &mut ViewSettings) -> Vec<Co
             ui.checkbox(&mut view.legend, "Legends");
             ui.separator();
             ui.checkbox(&mut view.dark, "Dark theme");
+            ui.checkbox(&mut view.presentation, "Presentation mode (large)");
             if ui.button("Reset view").clicked() {
                 *view = ViewSettings::default();
             }
@@ -156,6 +181,9 @@ pub fn ui(ui: &mut Ui, input: &MenuInput<'_>, view: &mut ViewSettings) -> Vec<Co
             }
         });
         ui.menu_button("Help", |ui| {
+            if ui.button("Lessons…").clicked() {
+                commands.push(Command::ShowLessons);
+            }
             if ui.button("Model notes").clicked() {
                 commands.push(Command::ShowNotes);
             }

@@ -22,6 +22,7 @@ mod report_cmd;
 mod sweep_cmd;
 
 use failure::Failure;
+use airbag_core::document::share::DEFAULT_BASE;
 use input::read_design;
 
 /// Simulate vented impact-attenuation airbags (Hájek, Grim & Popela 2023) from the shell.
@@ -92,6 +93,18 @@ enum Command {
         /// Print it as Markdown, with tooltips and sources (what `docs/parameters.md` holds).
         #[arg(long)]
         markdown: bool,
+    },
+    /// Print a link that opens a design in the web workbench (the design is in the link's
+    /// `#d=` fragment: deflated RON in URL-safe base64), or with `--decode` the design in a link.
+    Share {
+        /// Design file: `.ron`, `.json`, or `-` for RON on stdin (with `--decode`: the link).
+        file: String,
+        /// The web workbench's address the link starts with.
+        #[arg(long, value_name = "URL", default_value = DEFAULT_BASE)]
+        base: String,
+        /// Read FILE as a link and print its design as RON.
+        #[arg(long)]
+        decode: bool,
     },
     /// List the built-in presets, or print one as RON.
     Presets {
@@ -181,6 +194,17 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Compare(args) => compare_cmd::run(*args),
         Command::ValidateReport(args) => report_cmd::run(args),
         Command::Params { markdown } => params_cmd::run(markdown),
+        Command::Share { file, base, decode } => {
+            use airbag_core::document::share;
+            if decode {
+                let design = share::decode(&file).map_err(|e| Failure::usage(e.to_string()))?;
+                print!("{}", io::to_string(&design, io::Format::Ron));
+            } else {
+                let design = read_design(&file)?;
+                println!("{}", share::link(&base, &design));
+            }
+            Ok(())
+        }
         Command::Presets { name } => {
             match name {
                 None => {

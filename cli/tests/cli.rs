@@ -626,3 +626,39 @@ fn docs_parameters_md_is_what_the_table_generates() {
         "docs/parameters.md is out of date: run `cargo run --bin airbag -- params --markdown > docs/parameters.md`"
     );
 }
+
+#[test]
+fn share_prints_a_link_that_decodes_to_the_design() {
+    let o = airbag(&[
+        "share",
+        "presets/lee-1991-box.ron",
+        "--base",
+        "https://example.org/wb/",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let link = stdout(&o).trim().to_owned();
+    assert!(link.starts_with("https://example.org/wb/#d=1"), "{link}");
+    let fragment = link.split_once('#').unwrap().1;
+    assert!(
+        fragment[2..]
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_'),
+        "not URL-safe: {fragment}"
+    );
+    let back = airbag(&["share", "--decode", &link]);
+    assert!(back.status.success(), "{}", stderr(&back));
+    let original = airbag_core_design("presets/lee-1991-box.ron");
+    let decoded: airbag_core::Design = ron::from_str(&stdout(&back)).unwrap();
+    assert_eq!(decoded, original);
+    // A damaged link: exit 2 with one line on stderr.
+    let bad = airbag(&["share", "--decode", &link[..link.len() - 30]]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(stderr(&bad).contains("damaged"), "{}", stderr(&bad));
+}
+
+fn airbag_core_design(path: &str) -> airbag_core::Design {
+    let full = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join(path);
+    airbag_core::document::io::load_design(&full).unwrap()
+}

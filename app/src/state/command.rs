@@ -65,6 +65,21 @@ pub enum Command {
     RestoreRecovery,
     /// Delete the crash-recovery file without restoring it.
     DiscardRecovery,
+    /// Put a link to the current design (its RON in the URL fragment) on the clipboard.
+    CopyShareLink,
+    /// Show the dialog to paste a share link.
+    ShowOpenLink,
+    /// Load the design in a share link (an undoable edit; a bad link is an error message).
+    OpenLink(String),
+    /// Open a design from its text (a file picked or dropped in the browser): `(file name,
+    /// text)`, after confirming unsaved edits.
+    OpenText(String, String),
+    /// Show the lessons window.
+    ShowLessons,
+    /// Load a lesson's design (an undoable edit): its index in `state::lessons::LESSONS`.
+    StartLesson(usize),
+    /// Apply a step of a lesson to the current design (an undoable edit): `(lesson, step)`.
+    LessonStep(usize, usize),
 }
 
 impl Command {
@@ -72,7 +87,11 @@ impl Command {
     pub fn discards_design(&self) -> bool {
         matches!(
             self,
-            Command::New | Command::OpenPath(_) | Command::OpenPreset(_) | Command::Quit
+            Command::New
+                | Command::OpenPath(_)
+                | Command::OpenPreset(_)
+                | Command::OpenText(..)
+                | Command::Quit
         )
     }
 }

@@ -1,16 +1,21 @@
 //! A landing dispersion on a worker thread: `airbag_core::study::dispersion::run_range`
 //! (itself parallel on the rayon pool) runs every sample, then the statistics are computed
 //! there too, while the window keeps painting.
+//!
+//! In the browser there are no threads: the samples run in slices at each poll (a few
+//! milliseconds per frame) and the slices' parts are joined with `dispersion::merge`, as a
+//! cluster's shards are, with the same progress and cancel.
 
 use airbag_core::Design;
 use airbag_core::study::dispersion::{
-    DispersionError, DispersionPart, DispersionReport, DispersionSpec, Study, analyse, run_range,
+    DispersionError, DispersionPart, DispersionReport, DispersionSpec, Study, analyse, merge,
+    run_range,
 };
 use airbag_core::study::sweep::SweepControl;
 use std::sync::Arc;
 use std::sync::atomic::Ordering;
 use std::sync::mpsc::{Receiver, channel};
-use std::time::{Duration, Instant};
+use web_time::{Duration, Instant};
 
 /// A finished study: the checked study (to redraw inputs and rebuild samples as designs), the
 /// raw per-sample results and their statistics.
@@ -23,10 +28,29 @@ pub struct DispersionResult {
     pub report: DispersionReport,
 }
 
+/// Samples per slice in the browser (a slice is repeated until the poll's time is spent).
+const SLICE_SAMPLES: u64 = 8;
+
+/// Where a study runs.
+enum Engine {
+    /// On its own thread, sending the result.
+    Thread(Receiver<Result<DispersionResult, DispersionError>>),
+    /// In slices at each poll, on the caller's thread.
+    Slices(Box<Slices>),
+}
+
+/// A study run in slices: the samples done so far.
+struct Slices {
+    study: Study,
+    part: Option<DispersionPart>,
+    next: u64,
+    ctx: Option<egui::Context>,
+}
+
 /// A study under way.
 pub struct DispersionJob {
     control: Arc<SweepControl>,
-    result: Receiver<Result<DispersionResult, DispersionError>>,
+    engine: Engine,
     /// Samples in the study.
     pub total: u64,
     started: Instant,
@@ -40,6 +64,9 @@ impl DispersionJob {
         spec: &DispersionSpec,
         ctx: Option<egui::Context>,
     ) -> Result<Self, String> {
+        if cfg!(target_arch = "wasm32") {
+            return Self::start_sliced(base, spec, ctx);
+        }
         let study = Study::new(base, spec).map_err(|e| e.to_string())?;
         let total = study.len();
         let control = Arc::new(SweepControl::default());
@@ -70,8 +97,30 @@ impl DispersionJob {
             .map_err(|e| format!("cannot start the dispersion thread: {e}"))?;
         Ok(Self {
             control,
-            result,
+            engine: Engine::Thread(result),
             total,
+            started: Instant::now(),
+        })
+    }
+
+    /// Checks `spec` against `base` and starts it to run in slices at each
+    /// [`DispersionJob::poll`] on the caller's thread (the browser's way; the same result as
+    /// [`DispersionJob::start`]).
+    pub fn start_sliced(
+        base: &Design,
+        spec: &DispersionSpec,
+        ctx: Option<egui::Context>,
+    ) -> Result<Self, String> {
+        let study = Study::new(base, spec).map_err(|e| e.to_string())?;
+        Ok(Self {
+            control: Arc::new(SweepControl::default()),
+            total: study.len(),
+            engine: Engine::Slices(Box::new(Slices {
+                study,
+                part: None,
+                next: 0,
+                ctx,
+            })),
             started: Instant::now(),
         })
     }
@@ -103,15 +152,68 @@ impl DispersionJob {
         ))
     }
 
-    /// The result, once the study has ended.
-    pub fn poll(&self) -> Option<Result<DispersionResult, String>> {
-        match self.result.try_recv() {
+    /// The result, once the study has ended (in slices: runs the next slices first).
+    pub fn poll(&mut self) -> Option<Result<DispersionResult, String>> {
+        let result = match &mut self.engine {
+            Engine::Thread(result) => result,
+            Engine::Slices(slices) => {
+                return slices
+                    .run(&self.control)
+                    .map(|r| r.map_err(|e| e.to_string()));
+            }
+        };
+        match result.try_recv() {
             Ok(r) => Some(r.map_err(|e| e.to_string())),
             Err(std::sync::mpsc::TryRecvError::Empty) => None,
             Err(std::sync::mpsc::TryRecvError::Disconnected) => {
                 Some(Err("the dispersion thread stopped".into()))
             }
         }
+    }
+}
+
+impl Slices {
+    /// Runs slices for the sweep's slice time (at least one), or ends the study.
+    fn run(
+        &mut self,
+        control: &SweepControl,
+    ) -> Option<Result<DispersionResult, DispersionError>> {
+        let started = Instant::now();
+        let total = self.study.len();
+        loop {
+            let cancel = control.cancel.load(Ordering::Relaxed);
+            if cancel || self.next >= total {
+                let mut part = match self.part.take() {
+                    Some(p) => p,
+                    None => run_range(&self.study, 0..0, &SweepControl::default(), |_| {}),
+                };
+                part.cancelled |= self.next < total;
+                let study = self.study.clone();
+                return Some(analyse(&part).map(|report| DispersionResult {
+                    study,
+                    part,
+                    report,
+                }));
+            }
+            let end = (self.next + SLICE_SAMPLES).min(total);
+            let slice = run_range(&self.study, self.next..end, &SweepControl::default(), |_| {});
+            self.part = Some(match self.part.take() {
+                Some(p) => match merge(vec![p, slice]) {
+                    Ok(p) => p,
+                    Err(e) => return Some(Err(e)),
+                },
+                None => slice,
+            });
+            self.next = end;
+            control.done.store(end as usize, Ordering::Relaxed);
+            if started.elapsed() >= crate::state::sweep_worker::SLICE_TIME {
+                break;
+            }
+        }
+        if let Some(ctx) = &self.ctx {
+            ctx.request_repaint();
+        }
+        None
     }
 }
 

@@ -4,10 +4,10 @@ use airbag_core::Run;
 use egui::{ColorImage, Rect};
 use std::path::Path;
 
-/// Writes the run's trace as CSV (names and units in the header), atomically.
+/// Writes the run's trace as CSV (names and units in the header), atomically (a download in
+/// the browser).
 pub fn write_csv(path: &Path, run: &Run) -> Result<(), String> {
-    airbag_core::document::io::write_atomic(path, run.trace.to_csv().as_bytes())
-        .map_err(|e| e.to_string())
+    crate::state::platform::save_bytes(path, run.trace.to_csv().into_bytes())
 }
 
 /// Crops `image` (a whole-window screenshot) to `rect` (in points) and writes it as PNG.
@@ -35,7 +35,7 @@ pub fn write_png(
             .write_image(&bytes, w as u32, h as u32, image::ExtendedColorType::Rgba8)
             .map_err(|e| format!("cannot encode PNG: {e}"))?;
     }
-    airbag_core::document::io::write_atomic(path, &png).map_err(|e| e.to_string())
+    crate::state::platform::save_bytes(path, png)
 }
 
 #[cfg(test)]

@@ -1,10 +1,11 @@
 //! Native file dialogs on a helper thread (the window keeps painting while one is open), and
-//! the recent-files list.
+//! the recent-files list. In the browser, Open is `rfd`'s async dialog (the picked file is
+//! read and opened from its text) and the other purposes go straight to a download.
 
 use crate::state::Command;
 use std::path::{Path, PathBuf};
 use std::sync::mpsc::{Receiver, channel};
-use std::time::{Duration, Instant};
+use web_time::{Duration, Instant};
 
 /// Most recent files remembered.
 const MAX_RECENT: usize = 10;
@@ -50,7 +51,7 @@ impl Purpose {
 /// The file dialog under way, if any.
 #[derive(Default)]
 pub struct FileDialogs {
-    pending: Option<(Purpose, Instant, Receiver<Option<PathBuf>>)>,
+    pending: Option<(Purpose, Instant, Receiver<Option<Command>>)>,
 }
 
 /// What polling the dialog produced.
@@ -70,6 +71,7 @@ impl FileDialogs {
     }
 
     /// Opens a native dialog for `purpose` on a helper thread.
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn start(&mut self, purpose: Purpose, suggested: Option<&Path>, ctx: &egui::Context) {
         if self.pending.is_some() {
             return;
@@ -116,12 +118,64 @@ impl FileDialogs {
                     Purpose::Open => dialog.pick_file(),
                     _ => dialog.save_file(),
                 };
-                let _ = tx.send(path);
+                let _ = tx.send(path.map(|p| purpose.command(p)));
                 ctx.request_repaint();
             });
         if spawned.is_ok() {
             self.pending = Some((purpose, Instant::now(), rx));
         }
+    }
+
+    /// In the browser: Open shows `rfd`'s file picker and opens the picked file's text; the
+    /// others save (download) under the suggested file name at once.
+    #[cfg(target_arch = "wasm32")]
+    pub fn start(&mut self, purpose: Purpose, suggested: Option<&Path>, ctx: &egui::Context) {
+        if self.pending.is_some() {
+            return;
+        }
+        let (tx, rx) = channel();
+        let name = suggested
+            .and_then(Path::file_name)
+            .map(|n| n.to_string_lossy().into_owned());
+        match purpose {
+            Purpose::Open => {
+                let ctx = ctx.clone();
+                crate::state::platform::spawn(async move {
+                    let picked = rfd::AsyncFileDialog::new()
+                        .add_filter("Airbag design (RON or JSON)", &["ron", "json"])
+                        .set_title("Open design")
+                        .pick_file()
+                        .await;
+                    let command = match picked {
+                        Some(file) => {
+                            let bytes = file.read().await;
+                            Some(Command::OpenText(
+                                file.file_name(),
+                                String::from_utf8_lossy(&bytes).into_owned(),
+                            ))
+                        }
+                        None => None,
+                    };
+                    let _ = tx.send(command);
+                    ctx.request_repaint();
+                });
+            }
+            _ => {
+                let fallback = match purpose {
+                    Purpose::ExportCsv => "trace.csv",
+                    Purpose::ExportPng => "plots.png",
+                    _ => "design.ron",
+                };
+                let ext = Path::new(fallback)
+                    .extension()
+                    .and_then(|e| e.to_str())
+                    .unwrap_or("ron");
+                let name = name.map_or(fallback.to_owned(), |n| with_ext(&n, ext));
+                let _ = tx.send(Some(purpose.command(PathBuf::from(name))));
+                ctx.request_repaint();
+            }
+        }
+        self.pending = Some((purpose, Instant::now(), rx));
     }
 
     /// Checks the dialog under way.
@@ -131,13 +185,14 @@ impl FileDialogs {
         };
         let (purpose, started) = (*purpose, *started);
         match rx.try_recv() {
-            Ok(Some(path)) => {
+            Ok(Some(command)) => {
                 self.pending = None;
-                DialogOutcome::Chosen(purpose.command(path))
+                DialogOutcome::Chosen(command)
             }
             Ok(None) => {
                 self.pending = None;
-                if started.elapsed() < TOO_FAST {
+                // In the browser a quick cancel is only a cancel: there is no portal to miss.
+                if started.elapsed() < TOO_FAST && !crate::state::platform::WEB {
                     DialogOutcome::Unavailable(purpose)
                 } else {
                     DialogOutcome::None
@@ -162,6 +217,10 @@ fn with_ext(name: &str, ext: &str) -> String {
 
 /// Puts `path` first in `recent`, without duplicates, keeping at most [`MAX_RECENT`].
 pub fn remember(recent: &mut Vec<PathBuf>, path: &Path) {
+    if crate::state::platform::WEB {
+        // A download is not a file the browser build can open again.
+        return;
+    }
     let path = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_owned());
     recent.retain(|p| *p != path);
     recent.insert(0, path);

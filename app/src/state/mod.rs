@@ -1,7 +1,8 @@
 //! The app's state machinery, with no drawing of its own beyond small dialogs: the commands UI
 //! code returns, the open document with its undo history, the session saved between starts,
-//! crash recovery, the simulation runner and the sweep worker (off the UI thread), file
-//! dialogs, baselines, view settings and exports.
+//! crash recovery, the simulation runner and the sweep and dispersion workers (off the UI thread,
+//! or in slices across frames in the browser), file dialogs, baselines, view settings, exports,
+//! the lessons' data and what differs in the browser (`platform`).
 //!
 //! The bottom layer of the app: uses `airbag_core` only.
 
@@ -11,6 +12,8 @@ pub mod dispersion_worker;
 pub mod document;
 pub mod export;
 pub mod files;
+pub mod lessons;
+pub mod platform;
 pub mod recovery;
 pub mod runner;
 pub mod session;

@@ -10,7 +10,7 @@ use airbag_core::document::io::{self, Format};
 use egui::{Context, Id, Modal};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
-use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
+use web_time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
 /// How often unsaved edits are written at most.
 pub const AUTOSAVE_INTERVAL: Duration = Duration::from_secs(3);
@@ -63,8 +63,13 @@ impl Recovery {
 
     /// The default data folder: eframe's storage folder, or one under the temp folder.
     pub fn default_dir() -> PathBuf {
-        eframe::storage_dir("airbag-workbench")
-            .unwrap_or_else(|| std::env::temp_dir().join("airbag-workbench"))
+        #[cfg(not(target_arch = "wasm32"))]
+        let dir = eframe::storage_dir("airbag-workbench");
+        // The browser has no folders: the session in local storage is saved on every edit.
+        // (and `temp_dir` would panic there).
+        #[cfg(target_arch = "wasm32")]
+        let dir = Some(PathBuf::from("airbag-workbench"));
+        dir.unwrap_or_else(|| std::env::temp_dir().join("airbag-workbench"))
     }
 
     /// Sets the autosave interval (tests use zero).

@@ -4,7 +4,7 @@
 use airbag_core::{Design, Run, SimError, simulate};
 use std::sync::mpsc::{Receiver, Sender, channel};
 use std::sync::{Arc, Condvar, Mutex};
-use std::time::{Duration, Instant};
+use web_time::{Duration, Instant};
 
 /// Trace spacing used for plotting (s): smooth curves at any zoom a stroke needs.
 pub const PLOT_INTERVAL_S: f64 = 0.5e-3;

@@ -97,7 +97,7 @@ mod tests {
     use airbag_core::document::param::Split;
     use airbag_core::study::sweep::{SweepParameter, Values};
     use std::collections::HashMap;
-    use std::time::{Duration, Instant};
+    use web_time::{Duration, Instant};
 
     /// eframe's storage in memory.
     #[derive(Default)]

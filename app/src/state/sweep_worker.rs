@@ -1,14 +1,20 @@
 //! A design-space sweep on a worker thread: `airbag_core::study::sweep::run_sweep` (itself parallel on
 //! the rayon pool) streams its rows back over a channel while the window keeps painting.
+//!
+//! In the browser there are no threads: the sweep runs in slices of the grid at each poll (a
+//! few milliseconds per frame), the slices' reports merged as the shards of a cluster sweep are
+//! (`sweep_shard::merge_sweep_reports`, which gives exactly the whole sweep's report), with the
+//! same progress, rows and cancel.
 
 use airbag_core::Design;
 use airbag_core::study::sweep::{
-    SweepControl, SweepError, SweepReport, SweepRow, SweepSpec, run_sweep,
+    SweepControl, SweepError, SweepReport, SweepRow, SweepSpec, run_sweep, run_sweep_range,
 };
+use airbag_core::study::sweep_shard::merge_sweep_reports;
 use std::sync::Arc;
 use std::sync::atomic::Ordering;
 use std::sync::mpsc::{Receiver, channel};
-use std::time::{Duration, Instant};
+use web_time::{Duration, Instant};
 
 /// Most rows kept for the table; a bigger grid keeps only the report's best rows.
 pub const MAX_ROWS: usize = 100_000;
@@ -19,10 +25,33 @@ enum Message {
     Done(Result<SweepReport, SweepError>),
 }
 
+/// Grid points per slice in the browser (a slice is repeated until [`SLICE_TIME`] is spent).
+const SLICE_POINTS: usize = 8;
+
+/// Time spent on slices per poll in the browser, so that the window keeps painting.
+pub const SLICE_TIME: Duration = Duration::from_millis(25);
+
+/// Where a sweep runs.
+enum Engine {
+    /// On its own thread, sending messages.
+    Thread(Receiver<Message>),
+    /// In slices at each poll, on the caller's thread.
+    Slices(Box<Slices>),
+}
+
+/// A sweep run in slices: what is left and the report so far.
+struct Slices {
+    base: Design,
+    spec: SweepSpec,
+    next: usize,
+    report: Option<SweepReport>,
+    ctx: Option<egui::Context>,
+}
+
 /// A sweep under way.
 pub struct SweepJob {
     control: Arc<SweepControl>,
-    results: Receiver<Message>,
+    engine: Engine,
     /// Grid points in the sweep.
     pub total: usize,
     started: Instant,
@@ -40,13 +69,17 @@ pub struct Polled {
 }
 
 impl SweepJob {
-    /// Starts `spec` over `base` on a new thread; `ctx` is asked to repaint as rows arrive.
+    /// Starts `spec` over `base` on a new thread (in the browser: in slices at each
+    /// [`SweepJob::poll`]); `ctx` is asked to repaint as rows arrive.
     pub fn start(
         base: &Design,
         spec: &SweepSpec,
         total: usize,
         ctx: Option<egui::Context>,
     ) -> Result<Self, String> {
+        if cfg!(target_arch = "wasm32") {
+            return Ok(Self::start_sliced(base, spec, total, ctx));
+        }
         let control = Arc::new(SweepControl::default());
         let (tx, results) = channel();
         let keep_rows = total <= MAX_ROWS;
@@ -74,11 +107,34 @@ impl SweepJob {
             .map_err(|e| format!("cannot start the sweep thread: {e}"))?;
         Ok(Self {
             control,
-            results,
+            engine: Engine::Thread(results),
             total,
             started: Instant::now(),
             keep_rows,
         })
+    }
+
+    /// Starts `spec` over `base` to run in slices of the grid at each [`SweepJob::poll`] on
+    /// the caller's thread (the browser's way; the same rows and report as [`SweepJob::start`]).
+    pub fn start_sliced(
+        base: &Design,
+        spec: &SweepSpec,
+        total: usize,
+        ctx: Option<egui::Context>,
+    ) -> Self {
+        Self {
+            control: Arc::new(SweepControl::default()),
+            engine: Engine::Slices(Box::new(Slices {
+                base: base.clone(),
+                spec: spec.clone(),
+                next: 0,
+                report: None,
+                ctx,
+            })),
+            total,
+            started: Instant::now(),
+            keep_rows: total <= MAX_ROWS,
+        }
     }
 
     /// Grid points evaluated so far.
@@ -86,7 +142,7 @@ impl SweepJob {
         self.control.done.load(Ordering::Relaxed)
     }
 
-    /// Asks the sweep to stop after its current chunk.
+    /// Asks the sweep to stop after its current chunk (slice).
     pub fn cancel(&self) {
         self.control.cancel.store(true, Ordering::Relaxed);
     }
@@ -113,11 +169,18 @@ impl SweepJob {
         ))
     }
 
-    /// Takes in what the worker sent.
-    pub fn poll(&self) -> Polled {
+    /// Takes in what the worker sent (in slices: runs the next slices first).
+    pub fn poll(&mut self) -> Polled {
         let mut out = Polled::default();
+        let results = match &mut self.engine {
+            Engine::Thread(results) => results,
+            Engine::Slices(slices) => {
+                slices.run(&self.control, self.keep_rows, &mut out);
+                return out;
+            }
+        };
         loop {
-            match self.results.try_recv() {
+            match results.try_recv() {
                 Ok(Message::Rows(rows)) => out.rows.extend(rows),
                 Ok(Message::Done(report)) => {
                     out.done = Some(report);
@@ -131,6 +194,61 @@ impl SweepJob {
             }
         }
         out
+    }
+}
+
+impl Slices {
+    /// Runs slices for [`SLICE_TIME`] (at least one), or ends the sweep.
+    fn run(&mut self, control: &SweepControl, keep_rows: bool, out: &mut Polled) {
+        let started = Instant::now();
+        let keep_best = self.spec.keep_best;
+        loop {
+            let report = match self.report.take() {
+                Some(r) => r,
+                // The empty range checks the grid and gives the report's frame.
+                None => match run_sweep_range(&self.base, &self.spec, 0..0, control, |_| {}) {
+                    Ok(r) => r,
+                    Err(e) => {
+                        out.done = Some(Err(e));
+                        return;
+                    }
+                },
+            };
+            if control.cancel.load(Ordering::Relaxed) || self.next >= report.total {
+                let mut report = report;
+                report.cancelled |= self.next < report.total;
+                out.done = Some(Ok(report));
+                return;
+            }
+            let end = (self.next + SLICE_POINTS).min(report.total);
+            let part = run_sweep_range(
+                &self.base,
+                &self.spec,
+                self.next..end,
+                &SweepControl::default(),
+                |rows| {
+                    if keep_rows {
+                        out.rows.extend_from_slice(rows);
+                    }
+                },
+            );
+            let part = match part {
+                Ok(p) => p,
+                Err(e) => {
+                    out.done = Some(Err(e));
+                    return;
+                }
+            };
+            self.report = merge_sweep_reports(&[report, part], keep_best);
+            self.next = end;
+            control.done.store(end, Ordering::Relaxed);
+            if started.elapsed() >= SLICE_TIME {
+                break;
+            }
+        }
+        if let Some(ctx) = &self.ctx {
+            ctx.request_repaint();
+        }
     }
 }
 

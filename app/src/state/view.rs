@@ -105,6 +105,8 @@ pub struct ViewSettings {
     pub legend: bool,
     /// Dark theme.
     pub dark: bool,
+    /// Presentation mode: everything zoomed for a projector.
+    pub presentation: bool,
 }
 
 impl Default for ViewSettings {
@@ -122,6 +124,7 @@ impl Default for ViewSettings {
             baselines: true,
             legend: true,
             dark: true,
+            presentation: false,
         }
     }
 }

@@ -250,7 +250,7 @@ impl DispersionView {
             self.spec.parameters = defaults_for(design);
             self.initialised = true;
         }
-        if let Some(r) = self.job.as_ref().and_then(DispersionJob::poll) {
+        if let Some(r) = self.job.as_mut().and_then(DispersionJob::poll) {
             self.job = None;
             match r {
                 Ok(r) => self.result = Some(r),

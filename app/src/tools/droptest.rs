@@ -16,7 +16,6 @@ use airbag_core::validation::metrics::{CompareOptions, Comparison, Overlay, comp
 use airbag_core::{Design, Run};
 use egui::{ComboBox, DragValue, Grid, RichText, TextEdit, Ui};
 use egui_plot::{Legend, Line, Plot, PlotPoints};
-use std::path::PathBuf;
 use std::sync::mpsc::{Receiver, channel};
 
 /// What the drop-test view asks the host application to do.
@@ -102,7 +101,9 @@ struct Key {
 /// The drop-test import and comparison view.
 pub struct DropTestView {
     path: String,
-    picker: Option<Receiver<Option<PathBuf>>>,
+    /// The file picker under way: it sends the picked file's path, or in the browser its name
+    /// and text.
+    picker: Option<Receiver<Option<(String, Option<String>)>>>,
     loaded: Option<Loaded>,
     load_error: Option<String>,
     align: AlignKind,
@@ -161,6 +162,17 @@ impl DropTestView {
                 return;
             }
         };
+        self.load_text(path, text);
+    }
+
+    /// Prepares the mapping step from a drop test's CSV `text` (named `path` in messages; a
+    /// file picked in the browser comes this way).
+    pub fn load_text(&mut self, path: &str, text: String) {
+        self.path = path.to_owned();
+        self.loaded = None;
+        self.key = None;
+        self.result = None;
+        self.load_error = None;
         match preview_csv(&text, path, &ImportOptions::default(), 5) {
             Ok(preview) => {
                 let columns = preview
@@ -280,13 +292,18 @@ impl DropTestView {
     /// (without a run, the design is simulated for the comparison).
     pub fn ui(&mut self, ui: &mut Ui, design: &Design, run: Option<&Run>) -> DropTestCommand {
         let mut command = DropTestCommand::None;
-        if let Some(rx) = &self.picker
-            && let Ok(picked) = rx.try_recv()
-        {
-            self.picker = None;
-            if let Some(p) = picked {
-                self.load(&p.display().to_string());
+        let picked = self.picker.as_ref().map(Receiver::try_recv);
+        match picked {
+            Some(Ok(picked)) => {
+                self.picker = None;
+                match picked {
+                    Some((path, None)) => self.load(&path),
+                    Some((name, Some(text))) => self.load_text(&name, text),
+                    None => {}
+                }
             }
+            Some(Err(std::sync::mpsc::TryRecvError::Disconnected)) => self.picker = None,
+            _ => {}
         }
         if self.picker.is_some() {
             ui.ctx()
@@ -306,15 +323,7 @@ impl DropTestView {
                 .add_enabled(self.picker.is_none(), egui::Button::new("Browse…"))
                 .clicked()
             {
-                let (tx, rx) = channel();
-                std::thread::spawn(move || {
-                    let picked = rfd::FileDialog::new()
-                        .add_filter("CSV", &["csv", "txt", "tsv"])
-                        .set_title("Import a drop test")
-                        .pick_file();
-                    let _ = tx.send(picked);
-                });
-                self.picker = Some(rx);
+                self.picker = Some(pick_csv(ui.ctx()));
             }
             if self.loaded.is_some() && ui.button("Close").clicked() {
                 self.loaded = None;
@@ -654,4 +663,47 @@ fn channel_plot(ui: &mut Ui, c: &Comparison, channel: &mut Quantity) {
             plot.line(Line::new("measured", points(&o.measured)).width(1.5));
             plot.line(Line::new("simulated", points(&o.simulated)).width(2.0));
         });
+}
+
+/// Starts the drop test's file picker: a native dialog on a helper thread, or in the browser
+/// `rfd`'s async picker, which reads the file.
+fn pick_csv(ctx: &egui::Context) -> Receiver<Option<(String, Option<String>)>> {
+    let (tx, rx) = channel();
+    let ctx = ctx.clone();
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        let spawned = std::thread::Builder::new()
+            .name("droptest-file-dialog".into())
+            .spawn(move || {
+                let picked = rfd::FileDialog::new()
+                    .add_filter("CSV", &["csv", "txt", "tsv"])
+                    .set_title("Import a drop test")
+                    .pick_file();
+                let _ = tx.send(picked.map(|p| (p.display().to_string(), None)));
+                ctx.request_repaint();
+            });
+        // Without a thread the channel closes and the picker is dropped at the next poll.
+        let _ = spawned;
+    }
+    #[cfg(target_arch = "wasm32")]
+    crate::state::platform::spawn(async move {
+        let picked = rfd::AsyncFileDialog::new()
+            .add_filter("CSV", &["csv", "txt", "tsv"])
+            .set_title("Import a drop test")
+            .pick_file()
+            .await;
+        let picked = match picked {
+            Some(file) => {
+                let bytes = file.read().await;
+                Some((
+                    file.file_name(),
+                    Some(String::from_utf8_lossy(&bytes).into_owned()),
+                ))
+            }
+            None => None,
+        };
+        let _ = tx.send(picked);
+        ctx.request_repaint();
+    });
+    rx
 }

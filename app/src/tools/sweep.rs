@@ -4,6 +4,7 @@
 
 use crate::state::Command;
 use crate::state::session::{SavedResults, SavedSweep};
+use crate::state::platform;
 use crate::state::sweep_worker::{MAX_ROWS, SweepJob};
 use crate::widgets::param::{ERROR_COLOR, entry_row};
 use crate::widgets::pick::clicked_point;
@@ -19,7 +20,7 @@ use egui::{Color32, RichText, Ui};
 use egui_plot::{Plot, PlotPoint, PlotPoints, Points};
 use std::path::{Path, PathBuf};
 use std::sync::mpsc::{Receiver, channel};
-use std::time::{Duration, Instant};
+use web_time::{Duration, Instant};
 
 /// The paper's Table 1 search, built in.
 const TL_STREAM_SPEC: &str = include_str!("../../../presets/tl-stream-sweep.ron");
@@ -315,7 +316,9 @@ pub struct SweepView {
     selected: Option<usize>,
     scatter_x: usize,
     scatter_y: Column,
-    dialog: Option<(FileJob, Instant, Receiver<Option<PathBuf>>)>,
+    /// The file dialog under way: it sends the chosen path, and in the browser the picked
+    /// spec's text.
+    dialog: Option<(FileJob, Instant, Receiver<Option<(PathBuf, Option<String>)>>)>,
     prompt: Option<(FileJob, String)>,
 }
 
@@ -454,6 +457,13 @@ impl SweepView {
     /// Loads a spec file; its `design` path is read relative to the file.
     pub fn load_spec_path(&mut self, path: &Path) -> Result<(), String> {
         let text = io::read_text(path).map_err(|e| e.to_string())?;
+        self.load_spec_text(path, &text)
+    }
+
+    /// Loads a spec from its `text` as the file `path` (its base design is looked up beside
+    /// it, then among the presets; in the browser only among the presets).
+    pub fn load_spec_text(&mut self, path: &Path, text: &str) -> Result<(), String> {
+        let text = text.to_owned();
         let spec: SweepSpec = io::parse(
             &text,
             Format::from_path(path),
@@ -480,7 +490,7 @@ impl SweepView {
     /// Saves the spec as RON (or JSON by extension), atomically.
     pub fn save_spec_path(&mut self, path: &Path) -> Result<(), String> {
         let text = io::to_string(&self.spec, Format::from_path(path));
-        io::write_atomic(path, text.as_bytes()).map_err(|e| e.to_string())?;
+        platform::save_bytes(path, text.into_bytes())?;
         self.message = Some(format!("Saved {}", path.display()));
         Ok(())
     }
@@ -488,7 +498,7 @@ impl SweepView {
     /// Writes every row (or, for a grid too large to keep, the best rows) as CSV.
     pub fn export_csv_path(&mut self, path: &Path) -> Result<(), String> {
         let text = self.csv();
-        io::write_atomic(path, text.as_bytes()).map_err(|e| e.to_string())?;
+        platform::save_bytes(path, text.into_bytes())?;
         self.message = Some(format!("Exported {}", path.display()));
         Ok(())
     }
@@ -635,7 +645,7 @@ impl SweepView {
 
     /// Takes in the worker's rows; call once a frame.
     pub fn poll(&mut self) {
-        let Some(job) = &self.job else { return };
+        let Some(job) = &mut self.job else { return };
         let polled = job.poll();
         if !polled.rows.is_empty() {
             self.rows.extend(polled.rows);
@@ -715,6 +725,7 @@ impl SweepView {
         self.grid.as_ref().map(|g| g.design(&row.values))
     }
 
+    #[cfg(not(target_arch = "wasm32"))]
     fn start_dialog(&mut self, job: FileJob, ctx: &egui::Context) {
         if self.dialog.is_some() {
             return;
@@ -737,12 +748,53 @@ impl SweepView {
                     FileJob::LoadSpec => dialog.pick_file(),
                     _ => dialog.save_file(),
                 };
-                let _ = tx.send(path);
+                let _ = tx.send(path.map(|p| (p, None)));
                 ctx.request_repaint();
             });
         if spawned.is_ok() {
             self.dialog = Some((job, Instant::now(), rx));
         }
+    }
+
+    /// In the browser: Load spec shows `rfd`'s picker and reads the file; saving and
+    /// exporting download at once.
+    #[cfg(target_arch = "wasm32")]
+    fn start_dialog(&mut self, job: FileJob, ctx: &egui::Context) {
+        if self.dialog.is_some() {
+            return;
+        }
+        let (tx, rx) = channel();
+        match job {
+            FileJob::LoadSpec => {
+                let ctx = ctx.clone();
+                platform::spawn(async move {
+                    let picked = rfd::AsyncFileDialog::new()
+                        .add_filter("Sweep spec (RON)", &["ron"])
+                        .set_title(job.verb())
+                        .pick_file()
+                        .await;
+                    let picked = match picked {
+                        Some(file) => {
+                            let bytes = file.read().await;
+                            Some((
+                                PathBuf::from(file.file_name()),
+                                Some(String::from_utf8_lossy(&bytes).into_owned()),
+                            ))
+                        }
+                        None => None,
+                    };
+                    let _ = tx.send(picked);
+                    ctx.request_repaint();
+                });
+            }
+            FileJob::SaveSpec => {
+                let _ = tx.send(Some((PathBuf::from("sweep.ron"), None)));
+            }
+            FileJob::ExportCsv => {
+                let _ = tx.send(Some((PathBuf::from("sweep.csv"), None)));
+            }
+        }
+        self.dialog = Some((job, Instant::now(), rx));
     }
 
     fn poll_dialog(&mut self) {
@@ -757,8 +809,13 @@ impl SweepView {
         };
         self.dialog = None;
         match got {
-            Some(path) => self.use_path(job, &path),
-            None if started.elapsed() < Duration::from_millis(250) => {
+            Some((path, Some(text))) => {
+                if let Err(e) = self.load_spec_text(&path, &text) {
+                    self.error = Some(e);
+                }
+            }
+            Some((path, None)) => self.use_path(job, &path),
+            None if started.elapsed() < Duration::from_millis(250) && !platform::WEB => {
                 // No portal answered: ask for a typed path.
                 self.prompt = Some((job, String::new()));
             }

@@ -83,6 +83,14 @@ impl ValidationView {
 
     /// Starts (or restarts) the cases on a worker thread.
     pub fn start(&mut self) {
+        if crate::state::platform::WEB {
+            // No threads in the browser: the cases (well under a second) run in this frame.
+            let cases = builtin_cases();
+            let report = run_cases(&cases);
+            let sources = cases.iter().map(source_of).collect();
+            self.state = State::Done((report, sources));
+            return;
+        }
         let (tx, rx) = channel();
         let spawned = std::thread::Builder::new()
             .name("validation".into())

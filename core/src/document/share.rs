@@ -25,6 +25,10 @@ pub const MAX_INFLATED: usize = 1 << 20;
 /// Most characters of link text read at all (a link longer than this is refused unread).
 pub const MAX_LINK: usize = 4 * MAX_INFLATED;
 
+/// The address a link starts with when no other is given: where the README serves the web
+/// build (`python3 -m http.server -d target/web 8080 --bind 127.0.0.1`).
+pub const DEFAULT_BASE: &str = "http://127.0.0.1:8080/";
+
 /// The DEFLATE level used (miniz's best).
 const LEVEL: u8 = 10;
 

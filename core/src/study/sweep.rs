@@ -328,8 +328,13 @@ pub struct Grid {
     spec: SweepSpec,
 }
 
-/// Most grid points a sweep accepts.
-pub const MAX_POINTS: usize = 1 << 40;
+/// Most grid points a sweep accepts: 2^40 (on a 32-bit target such as the browser's wasm32,
+/// as many as an index can count).
+pub const MAX_POINTS: usize = if usize::BITS >= 64 {
+    (1u64 << 40) as usize
+} else {
+    usize::MAX
+};
 
 /// Most values one parameter may take (each is held in memory).
 pub const MAX_VALUES: usize = 1_000_000;
