@@ -335,6 +335,8 @@ impl WorkbenchApp {
                 self.animation.playing = false;
                 self.plots.reset_zoom();
                 self.say(format!("Opened “{name}” from a link (Ctrl+Z goes back)"));
+                // The page hears the name again even when it is the design already open.
+                self.hooked.name = None;
                 Ok(())
             }
             Err(e) => {

@@ -223,3 +223,54 @@ impl Drop for DispersionJob {
         self.cancel();
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use airbag_core::document::io::{Format, parse};
+    use airbag_core::document::presets::default_design;
+
+    fn spec() -> DispersionSpec {
+        let text = include_str!("../../../presets/tl-stream-dispersion.ron");
+        let mut spec: DispersionSpec = parse(text, Format::Ron, None).unwrap();
+        spec.samples = 30;
+        spec.rtol = Some(1e-4);
+        spec
+    }
+
+    fn finish(job: &mut DispersionJob) -> DispersionResult {
+        let started = Instant::now();
+        loop {
+            assert!(started.elapsed() < Duration::from_secs(120), "the study hangs");
+            if let Some(r) = job.poll() {
+                return r.unwrap();
+            }
+            std::thread::sleep(Duration::from_millis(2));
+        }
+    }
+
+    #[test]
+    fn slices_give_the_result_of_the_thread() {
+        let base = default_design();
+        let a = finish(&mut DispersionJob::start(&base, &spec(), None).unwrap());
+        let mut sliced = DispersionJob::start_sliced(&base, &spec(), None).unwrap();
+        let b = finish(&mut sliced);
+        assert_eq!(a.part, b.part);
+        assert_eq!(a.report, b.report);
+        assert_eq!(b.part.evaluated, 30);
+        assert_eq!(sliced.done(), 30);
+    }
+
+    #[test]
+    fn a_sliced_study_cancels_with_the_samples_done() {
+        let base = default_design();
+        let mut job = DispersionJob::start_sliced(&base, &spec(), None).unwrap();
+        if job.poll().is_none() {
+            job.cancel();
+            let r = finish(&mut job);
+            assert!(r.part.cancelled);
+            assert_eq!(r.part.evaluated, job.done());
+            assert!(r.part.evaluated < 30);
+        }
+    }
+}

@@ -258,3 +258,81 @@ impl Drop for SweepJob {
         self.cancel();
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use airbag_core::document::param::Split;
+    use airbag_core::document::presets::default_design;
+    use airbag_core::study::sweep::{SweepParameter, Values};
+
+    fn finish(job: &mut SweepJob) -> (Vec<SweepRow>, SweepReport) {
+        let started = Instant::now();
+        let mut rows = Vec::new();
+        loop {
+            assert!(started.elapsed() < Duration::from_secs(120), "the sweep hangs");
+            let polled = job.poll();
+            rows.extend(polled.rows);
+            if let Some(done) = polled.done {
+                return (rows, done.unwrap());
+            }
+            std::thread::sleep(Duration::from_millis(2));
+        }
+    }
+
+    fn spec() -> SweepSpec {
+        SweepSpec {
+            parameters: vec![
+                SweepParameter {
+                    path: "payload.mass_kg".into(),
+                    values: Values::List(vec![500.0, 600.0, 700.0]),
+                    split: Split::Each,
+                },
+                SweepParameter {
+                    path: "impact.speed_mps".into(),
+                    values: Values::Range {
+                        lower: 10.0,
+                        upper: 14.0,
+                        points: 7,
+                    },
+                    split: Split::Each,
+                },
+            ],
+            rtol: Some(1e-4),
+            keep_best: 5,
+            ..SweepSpec::default()
+        }
+    }
+
+    #[test]
+    fn slices_give_the_rows_and_report_of_the_thread() {
+        let base = default_design();
+        let mut thread = SweepJob::start(&base, &spec(), 21, None).unwrap();
+        let mut sliced = SweepJob::start_sliced(&base, &spec(), 21, None);
+        let (a_rows, a) = finish(&mut thread);
+        let (b_rows, b) = finish(&mut sliced);
+        assert_eq!(a_rows, b_rows);
+        assert_eq!(a, b);
+        assert_eq!(b.evaluated, 21);
+        assert!(!b.cancelled);
+        assert_eq!(sliced.done(), 21);
+    }
+
+    #[test]
+    fn a_sliced_sweep_cancels_and_reports_a_bad_spec() {
+        let base = default_design();
+        let mut job = SweepJob::start_sliced(&base, &spec(), 21, None);
+        // One slice (8 points) per poll at most when each poll's time is spent at once.
+        if job.poll().done.is_none() {
+            job.cancel();
+            assert!(job.cancelling());
+            let (_, report) = finish(&mut job);
+            assert!(report.cancelled);
+            assert!(report.evaluated < 21 && report.evaluated == job.done());
+        }
+        let mut bad = spec();
+        bad.parameters[0].path = "payload.nothing".into();
+        let mut job = SweepJob::start_sliced(&base, &bad, 3, None);
+        assert!(job.poll().done.is_some_and(|d| d.is_err()));
+    }
+}
