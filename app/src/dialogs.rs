@@ -141,7 +141,7 @@ impl Dialogs {
             Modal::new(Id::unique("open_link")).show(ctx, |ui| {
                 ui.set_min_width(520.0);
                 ui.heading("Open a design link");
-                ui.label("Paste a link made with File ▸ Copy share link or `airbag share` (the design is in the part after #d=):");
+                ui.label("Paste a link made with File > Copy share link or `airbag share` (the design is in the part after #d=):");
                 let r = ui
                     .add(
                         egui::TextEdit::multiline(text)

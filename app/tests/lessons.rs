@@ -21,8 +21,10 @@ fn open_lessons(h: &mut Harness<'_, WorkbenchApp>) {
     h.run();
 }
 
+/// Clicks a button through AccessKit (it may be scrolled out of the lessons window's view).
 fn click(h: &mut Harness<'_, WorkbenchApp>, label: &str) {
-    h.get_by_role_and_label(Role::Button, label).click();
+    h.get_by_role_and_label(Role::Button, label)
+        .click_accesskit();
     h.run();
 }
 
@@ -59,7 +61,7 @@ fn a_lesson_steps_one_parameter_and_the_results_follow() {
     assert_reran(h.state());
     let vented = rebound(h.state()).expect("a smaller bounce");
     assert!(vented < sealed - 0.5, "{vented} vs {sealed}");
-    assert_eq!(h.state().lessons_view().position(), Some((1, 2)));
+    assert_eq!(h.state_mut().lessons_view().position(), Some((1, 2)));
 
     // Every step is an ordinary edit: Ctrl+Z goes back to the pin-hole, and reruns.
     h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
@@ -114,10 +116,11 @@ fn presentation_mode_zooms_everything() {
     let mut h = harness();
     assert_eq!(h.ctx.zoom_factor(), 1.0);
     open_lessons(&mut h);
+    // A zoom change relayouts for a few frames.
     h.get_by_label("Presentation mode (large)").click();
-    h.run();
+    h.run_steps(8);
     assert_eq!(h.ctx.zoom_factor(), PRESENTATION_ZOOM);
     h.get_by_label("Presentation mode (large)").click();
-    h.run();
+    h.run_steps(8);
     assert_eq!(h.ctx.zoom_factor(), 1.0);
 }

@@ -15,6 +15,12 @@ fn harness(app: WorkbenchApp) -> Harness<'static, WorkbenchApp> {
     h
 }
 
+/// Clicks the menu item whose label starts with `label` (its shortcut text follows it).
+fn menu_item(h: &mut Harness<'_, WorkbenchApp>, label: &str) {
+    h.get_by(|n| n.role() == Role::Button && n.label().is_some_and(|l| l.starts_with(label)))
+        .click();
+}
+
 fn lee() -> airbag_core::Design {
     presets::preset("lee-1991-box.ron").unwrap().unwrap()
 }
@@ -26,7 +32,7 @@ fn a_pasted_link_opens_its_design_as_an_undoable_edit() {
     let link = airbag_core::document::share::link("http://127.0.0.1:8080/", &lee());
     h.get_by_label("File").click();
     h.run();
-    h.get_by_label("Open link…").click();
+    menu_item(&mut h, "Open link…");
     h.run();
     let field = h.get_by_label("Share link");
     field.focus();
@@ -77,7 +83,7 @@ fn copy_share_link_makes_a_link_of_the_design() {
     );
     h.get_by_label("File").click();
     h.run();
-    h.get_by_label("Copy share link").click();
+    menu_item(&mut h, "Copy share link");
     h.step();
     let copied = h.output().platform_output.commands.iter().any(|c| {
         matches!(c, egui::OutputCommand::CopyText(t) if *t == link)

@@ -158,7 +158,7 @@ pub const LESSONS: &[Lesson] = &[
     },
     Lesson {
         title: "Why the paper searched 2592 vent sets",
-        text: "The TL Stream's bags have two vents each: a burst vent and a spring lid, six numbers in all. The criteria pull against each other: vent early and wide and the stroke runs out (s_end), vent late and the g peak goes up (n_max), shut the lid too soon and the payload bounces (|v_end|). The paper tried every combination on a grid of 2592 sets. Here one of them, the lid's opening pressure p_A-open, is moved while the other five stay at set 2524: watch the checks in the results flip. Tools ▸ Sweep runs the whole grid (File ▸ Built-in presets has the TL Stream; the sweep spec is presets/tl-stream-sweep.ron).",
+        text: "The TL Stream's bags have two vents each: a burst vent and a spring lid, six numbers in all. The criteria pull against each other: vent early and wide and the stroke runs out (s_end), vent late and the g peak goes up (n_max), shut the lid too soon and the payload bounces (|v_end|). The paper tried every combination on a grid of 2592 sets. Here one of them, the lid's opening pressure p_A-open, is moved while the other five stay at set 2524: watch the checks in the results flip. Tools > Sweep… runs the whole grid (its built-in spec “TL Stream Table 1 (2592)”, or presets/tl-stream-sweep.ron).",
         preset: "tl-stream.ron",
         name: "Lesson: the vent search",
         setup: &[],
