@@ -366,7 +366,8 @@ impl WorkbenchApp {
             );
             platform::save_bytes(path, text.into_bytes())
         } else {
-            airbag_core::document::io::save_design(path, &self.doc.design).map_err(|e| e.to_string())
+            airbag_core::document::io::save_design(path, &self.doc.design)
+                .map_err(|e| e.to_string())
         };
         match saved {
             Ok(()) => {
@@ -578,7 +579,10 @@ impl WorkbenchApp {
                 let link = self.share_link();
                 let n = link.chars().count();
                 ctx.copy_text(link);
-                self.say(format!("Copied a link to “{}” ({n} characters)", self.doc.design.name));
+                self.say(format!(
+                    "Copied a link to “{}” ({n} characters)",
+                    self.doc.design.name
+                ));
             }
             Command::ShowOpenLink => self.dialogs.link = Some(String::new()),
             Command::OpenLink(link) => {

@@ -25,12 +25,7 @@ impl LessonsView {
     }
 
     /// Shows the window (when open); `view` carries the presentation-mode switch.
-    pub fn ui(
-        &mut self,
-        ctx: &Context,
-        design: &Design,
-        view: &mut ViewSettings,
-    ) -> Vec<Command> {
+    pub fn ui(&mut self, ctx: &Context, design: &Design, view: &mut ViewSettings) -> Vec<Command> {
         let mut commands = Vec::new();
         if !self.open {
             return commands;

@@ -25,10 +25,10 @@ mod widgets;
 
 pub use app::{PRESENTATION_ZOOM, WorkbenchApp};
 pub use lessons::LessonsView;
-pub use state::lessons::{LESSONS, Lesson, Step};
-pub use state::platform::hook as web_hook;
 pub use state::command::{Command, Tool};
 pub use state::document::Document;
+pub use state::lessons::{LESSONS, Lesson, Step};
+pub use state::platform::hook as web_hook;
 pub use state::runner::{RunRecord, Runner};
 pub use state::undo::History;
 pub use state::view::{Curve, ViewSettings};

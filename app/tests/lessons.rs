@@ -9,7 +9,10 @@ use egui_kittest::kittest::{NodeT as _, Queryable as _};
 fn harness() -> Harness<'static, WorkbenchApp> {
     let mut h = Harness::builder()
         .with_size([1600.0, 2400.0])
-        .build_ui_state(|ui, app: &mut WorkbenchApp| app.ui(ui), WorkbenchApp::default());
+        .build_ui_state(
+            |ui, app: &mut WorkbenchApp| app.ui(ui),
+            WorkbenchApp::default(),
+        );
     h.run();
     h
 }
@@ -49,7 +52,10 @@ fn a_lesson_steps_one_parameter_and_the_results_follow() {
     assert_eq!(vent_area(h.state()), 0.005);
     assert!(h.state().design().solver.run_past_stop);
     assert_reran(h.state());
-    assert!(h.get_all_by_label(title).next().is_some(), "the lesson's heading");
+    assert!(
+        h.get_all_by_label(title).next().is_some(),
+        "the lesson's heading"
+    );
     let rebound = |app: &WorkbenchApp| app.current().unwrap().1.summary.rebound_speed_mps;
     let sealed = rebound(h.state()).expect("a bounce");
     assert!(sealed > 5.0, "{sealed}");

@@ -5,7 +5,7 @@ use airbag_core::document::presets;
 use airbag_workbench::WorkbenchApp;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
-use egui_kittest::kittest::{NodeT as _, Queryable as _};
+use egui_kittest::kittest::Queryable as _;
 
 fn harness(app: WorkbenchApp) -> Harness<'static, WorkbenchApp> {
     let mut h = Harness::builder()
@@ -85,9 +85,12 @@ fn copy_share_link_makes_a_link_of_the_design() {
     h.run();
     menu_item(&mut h, "Copy share link");
     h.step();
-    let copied = h.output().platform_output.commands.iter().any(|c| {
-        matches!(c, egui::OutputCommand::CopyText(t) if *t == link)
-    });
+    let copied = h
+        .output()
+        .platform_output
+        .commands
+        .iter()
+        .any(|c| matches!(c, egui::OutputCommand::CopyText(t) if *t == link));
     h.run();
     assert!(
         copied || h.query_by_label_contains("Copied a link").is_some(),

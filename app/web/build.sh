@@ -51,27 +51,32 @@ dir=$profile
 [ "$profile" = dev ] && dir=debug
 wasm="$target_dir/wasm32-unknown-unknown/$dir/airbag-workbench.wasm"
 
-# 5. The JS glue.
+# 5. wasm-opt (size) on rustc's output, with the features rustc's wasm32 target emits by
+# default. Before wasm-bindgen, not after: Debian's binaryen 108 breaks the glue's externref
+# table when it runs on wasm-bindgen's output ("WebAssembly.Table.set(): Argument 1 is
+# invalid for table" at start-up).
 rm -rf "$out"
 mkdir -p "$out"
-wasm-bindgen --target web --no-typescript --out-dir "$out" --out-name airbag-workbench "$wasm"
-cp app/web/index.html "$out/index.html"
-before=$(stat -c %s "$out/airbag-workbench_bg.wasm")
-
-# 6. wasm-opt (size): the features rustc's wasm32 target emits by default.
+before=$(stat -c %s "$wasm")
+input=$wasm
 if command -v wasm-opt >/dev/null 2>&1; then
     say "wasm-opt -O2 ($(wasm-opt --version))"
     if wasm-opt -O2 --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
         --enable-mutable-globals --enable-reference-types --enable-multivalue \
-        "$out/airbag-workbench_bg.wasm" -o "$out/airbag-workbench_bg.opt.wasm"; then
-        mv "$out/airbag-workbench_bg.opt.wasm" "$out/airbag-workbench_bg.wasm"
+        "$wasm" -o "$out/opt.wasm"; then
+        input="$out/opt.wasm"
     else
-        rm -f "$out/airbag-workbench_bg.opt.wasm"
         say "wasm-opt failed: the site keeps the unoptimised .wasm"
     fi
 else
     say "no wasm-opt: the site keeps the unoptimised .wasm"
 fi
+optimised=$(stat -c %s "$input")
+
+# 6. The JS glue.
+wasm-bindgen --target web --no-typescript --out-dir "$out" --out-name airbag-workbench "$input"
+rm -f "$out/opt.wasm"
+cp app/web/index.html "$out/index.html"
 after=$(stat -c %s "$out/airbag-workbench_bg.wasm")
-say "done in $(( $(date +%s) - started )) s: $out (wasm $before bytes after wasm-bindgen, $after bytes served)"
+say "done in $(( $(date +%s) - started )) s: $out (wasm: $before bytes from rustc, $optimised after wasm-opt, $after served after wasm-bindgen)"
 ls -l "$out"

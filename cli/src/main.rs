@@ -21,8 +21,8 @@ mod params_cmd;
 mod report_cmd;
 mod sweep_cmd;
 
-use failure::Failure;
 use airbag_core::document::share::DEFAULT_BASE;
+use failure::Failure;
 use input::read_design;
 
 /// Simulate vented impact-attenuation airbags (Hájek, Grim & Popela 2023) from the shell.

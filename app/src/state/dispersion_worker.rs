@@ -174,10 +174,7 @@ impl DispersionJob {
 
 impl Slices {
     /// Runs slices for the sweep's slice time (at least one), or ends the study.
-    fn run(
-        &mut self,
-        control: &SweepControl,
-    ) -> Option<Result<DispersionResult, DispersionError>> {
+    fn run(&mut self, control: &SweepControl) -> Option<Result<DispersionResult, DispersionError>> {
         let started = Instant::now();
         let total = self.study.len();
         loop {
@@ -196,7 +193,12 @@ impl Slices {
                 }));
             }
             let end = (self.next + SLICE_SAMPLES).min(total);
-            let slice = run_range(&self.study, self.next..end, &SweepControl::default(), |_| {});
+            let slice = run_range(
+                &self.study,
+                self.next..end,
+                &SweepControl::default(),
+                |_| {},
+            );
             self.part = Some(match self.part.take() {
                 Some(p) => match merge(vec![p, slice]) {
                     Ok(p) => p,
@@ -241,7 +243,10 @@ mod tests {
     fn finish(job: &mut DispersionJob) -> DispersionResult {
         let started = Instant::now();
         loop {
-            assert!(started.elapsed() < Duration::from_secs(120), "the study hangs");
+            assert!(
+                started.elapsed() < Duration::from_secs(120),
+                "the study hangs"
+            );
             if let Some(r) = job.poll() {
                 return r.unwrap();
             }

@@ -64,12 +64,16 @@ impl Recovery {
     /// The default data folder: eframe's storage folder, or one under the temp folder.
     pub fn default_dir() -> PathBuf {
         #[cfg(not(target_arch = "wasm32"))]
-        let dir = eframe::storage_dir("airbag-workbench");
-        // The browser has no folders: the session in local storage is saved on every edit.
-        // (and `temp_dir` would panic there).
+        {
+            eframe::storage_dir("airbag-workbench")
+                .unwrap_or_else(|| std::env::temp_dir().join("airbag-workbench"))
+        }
+        // The browser has no folders (and `temp_dir` panics there): the app does not autosave
+        // to a file there, the session in local storage is written on every edit instead.
         #[cfg(target_arch = "wasm32")]
-        let dir = Some(PathBuf::from("airbag-workbench"));
-        dir.unwrap_or_else(|| std::env::temp_dir().join("airbag-workbench"))
+        {
+            PathBuf::from("airbag-workbench")
+        }
     }
 
     /// Sets the autosave interval (tests use zero).

@@ -270,7 +270,10 @@ mod tests {
         let started = Instant::now();
         let mut rows = Vec::new();
         loop {
-            assert!(started.elapsed() < Duration::from_secs(120), "the sweep hangs");
+            assert!(
+                started.elapsed() < Duration::from_secs(120),
+                "the sweep hangs"
+            );
             let polled = job.poll();
             rows.extend(polled.rows);
             if let Some(done) = polled.done {

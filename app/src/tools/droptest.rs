@@ -103,7 +103,7 @@ pub struct DropTestView {
     path: String,
     /// The file picker under way: it sends the picked file's path, or in the browser its name
     /// and text.
-    picker: Option<Receiver<Option<(String, Option<String>)>>>,
+    picker: Option<Receiver<Picked>>,
     loaded: Option<Loaded>,
     load_error: Option<String>,
     align: AlignKind,
@@ -665,9 +665,13 @@ fn channel_plot(ui: &mut Ui, c: &Comparison, channel: &mut Quantity) {
         });
 }
 
+/// What the file picker sends: the picked file's path, or in the browser its name and text;
+/// `None` when cancelled.
+type Picked = Option<(String, Option<String>)>;
+
 /// Starts the drop test's file picker: a native dialog on a helper thread, or in the browser
 /// `rfd`'s async picker, which reads the file.
-fn pick_csv(ctx: &egui::Context) -> Receiver<Option<(String, Option<String>)>> {
+fn pick_csv(ctx: &egui::Context) -> Receiver<Picked> {
     let (tx, rx) = channel();
     let ctx = ctx.clone();
     #[cfg(not(target_arch = "wasm32"))]

@@ -3,8 +3,8 @@
 //! a row loads into the editor or is pinned as a baseline.
 
 use crate::state::Command;
-use crate::state::session::{SavedResults, SavedSweep};
 use crate::state::platform;
+use crate::state::session::{SavedResults, SavedSweep};
 use crate::state::sweep_worker::{MAX_ROWS, SweepJob};
 use crate::widgets::param::{ERROR_COLOR, entry_row};
 use crate::widgets::pick::clicked_point;
@@ -318,9 +318,13 @@ pub struct SweepView {
     scatter_y: Column,
     /// The file dialog under way: it sends the chosen path, and in the browser the picked
     /// spec's text.
-    dialog: Option<(FileJob, Instant, Receiver<Option<(PathBuf, Option<String>)>>)>,
+    dialog: Option<(FileJob, Instant, Receiver<Chosen>)>,
     prompt: Option<(FileJob, String)>,
 }
+
+/// What a sweep file dialog sends: the chosen path, with the picked file's text in the
+/// browser; `None` when cancelled.
+type Chosen = Option<(PathBuf, Option<String>)>;
 
 impl Default for SweepView {
     fn default() -> Self {

@@ -292,6 +292,8 @@ pub(crate) fn write_atomic_with(
             .map_err(during(format!("writing {shown}")))?;
         fs.sync(&f)
             .map_err(during(format!("flushing {shown} to disk")))?;
+        // Closed before the rename (on wasm32, with no file system, the handle has no Drop).
+        #[allow(clippy::drop_non_drop)]
         drop(f);
         fs.rename(&tmp, path)
             .map_err(during(format!("renaming {shown} over the file")))

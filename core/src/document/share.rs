@@ -122,10 +122,12 @@ pub fn decode_text(text: &str) -> Result<String, ShareError> {
     let packed = URL_SAFE_NO_PAD
         .decode(body.as_bytes())
         .map_err(|e| ShareError::Base64(e.to_string()))?;
-    let bytes = miniz_oxide::inflate::decompress_to_vec_with_limit(&packed, MAX_INFLATED)
-        .map_err(|e| match e.status {
-            miniz_oxide::inflate::TINFLStatus::HasMoreOutput => ShareError::TooLarge,
-            status => ShareError::Inflate(format!("{status:?}")),
+    let bytes =
+        miniz_oxide::inflate::decompress_to_vec_with_limit(&packed, MAX_INFLATED).map_err(|e| {
+            match e.status {
+                miniz_oxide::inflate::TINFLStatus::HasMoreOutput => ShareError::TooLarge,
+                status => ShareError::Inflate(format!("{status:?}")),
+            }
         })?;
     String::from_utf8(bytes).map_err(|_| ShareError::NotText)
 }
@@ -194,7 +196,10 @@ mod tests {
             Err(ShareError::Inflate(_) | ShareError::Base64(_))
         ));
         // Valid deflate of something that is not a design, or not text.
-        assert!(matches!(decode(&packed(b"(name: 3)")), Err(ShareError::Parse(_))));
+        assert!(matches!(
+            decode(&packed(b"(name: 3)")),
+            Err(ShareError::Parse(_))
+        ));
         assert_eq!(decode(&packed(&[0xff, 0xfe, 0])), Err(ShareError::NotText));
         assert!(matches!(decode(&packed(b"")), Err(ShareError::Parse(_))));
         let long = "#d=1".to_owned() + &"A".repeat(MAX_LINK);
@@ -215,11 +220,8 @@ mod tests {
 
     #[test]
     fn a_newer_design_format_is_refused_by_name() {
-        let text = design_text(&Design::default()).replacen(
-            "format_version:",
-            "format_version:999,x:",
-            1,
-        );
+        let text =
+            design_text(&Design::default()).replacen("format_version:", "format_version:999,x:", 1);
         let z = miniz_oxide::deflate::compress_to_vec(text.as_bytes(), 6);
         let err = decode(&format!("#d=1{}", URL_SAFE_NO_PAD.encode(z))).unwrap_err();
         assert!(err.to_string().contains("newer"), "{err}");

@@ -341,6 +341,9 @@ pub const MAX_VALUES: usize = 1_000_000;
 
 impl Grid {
     /// Checks the spec against the base design.
+    // On 32-bit targets (the browser's wasm32) MAX_POINTS is usize::MAX and its bound always
+    // holds: the overflow check of `checked_mul` is the limit there.
+    #[allow(clippy::absurd_extreme_comparisons)]
     pub fn new(base: &Design, spec: &SweepSpec) -> Result<Self, SweepError> {
         if spec.parameters.is_empty() {
             return Err(SweepError::Grid("the sweep varies no parameters".into()));
