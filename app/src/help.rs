@@ -35,7 +35,7 @@ const NOTES: &[(&str, &str)] = &[
     ),
     (
         "Using the workbench",
-        "Every edit reruns the simulation; hover any parameter for what it does. Pin a run as a baseline to compare changes against it. Click or drag in a plot to move the time cursor; the side view follows. Box-zoom with the right mouse button, Ctrl+scroll to zoom, double-click to reset. Undo with Ctrl+Z, redo with Ctrl+Shift+Z or Ctrl+Y.",
+        "Every edit reruns the simulation; hover any parameter for what it does. Pin a run as a baseline to compare changes against it. Click or drag in a plot to move the time cursor; the side view follows. Box-zoom with the right mouse button, Ctrl+scroll to zoom, double-click to reset. Undo with Ctrl+Z, redo with Ctrl+Shift+Z or Ctrl+Y.\n\nHelp > Lessons has guided demonstrations for a class (View > Presentation mode makes everything large). File > Copy share link puts the design into a link; File > Open link… opens one.",
     ),
 ];
 
