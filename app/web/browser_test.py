@@ -229,6 +229,22 @@ def main():
         hash_after = driver.js("return window.location.hash")
         check("the fragment is cleared after loading", hash_after == "", hash_after)
 
+        # The session went to local storage on the change, not on eframe's 30 s timer: a
+        # reload (without the link) comes back on the Lee box.
+        stored = driver.wait(
+            "const s = window.localStorage.getItem('airbag_workbench_session');"
+            f" return s !== null && s.includes({json.dumps(LEE_NAME)})",
+            10,
+        )
+        check("the session is in local storage at once", bool(stored))
+        driver.go("about:blank")
+        driver.go(url)
+        back = driver.wait(
+            f"return window.airbagReady === true && window.airbagDesignName === {json.dumps(LEE_NAME)}",
+            120,
+        )
+        check("a reload restores the design", bool(back), driver.js("return window.airbagDesignName"))
+
         # A corrupted link (a changed run of characters in the middle) while the app runs.
         mid = len(fragment) // 2
         bad = fragment[:mid] + "QQQQQQQQ" + fragment[mid + 8 : -20]
