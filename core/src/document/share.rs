@@ -161,8 +161,10 @@ mod tests {
             assert_eq!(decode(&f).unwrap(), design);
             let wrapped = format!("  #{}\n{}== ", &f[..40], &f[40..]);
             assert_eq!(decode(&wrapped).unwrap(), design);
-            // The budget: a preset is 1–3 kB of link text.
-            assert!(f.len() < 3000, "{name}: {} characters", f.len());
+            // The budget: a preset is 1–3 kB of link text (the landing presets, with
+            // their rigid-body section, 3.5–4 kB).
+            let budget = if design.landing.is_some() { 4000 } else { 3000 };
+            assert!(f.len() < budget, "{name}: {} characters", f.len());
             println!(
                 "{name}: RON {} B, fragment {} characters",
                 design_text(&design).len(),
