@@ -1,5 +1,6 @@
 //! Running the simulation for the editor: in the same frame when it is fast, on a worker
-//! thread when it may not be, so the window never stops responding.
+//! thread when it may not be, so the window never stops responding (in the browser, which has
+//! no threads, always in the frame).
 
 use airbag_core::{Design, Run, SimError, simulate};
 use std::sync::mpsc::{Receiver, Sender, channel};
@@ -74,6 +75,11 @@ struct Worker {
 
 impl Worker {
     fn spawn(ctx: Option<egui::Context>) -> Option<Self> {
+        // The browser has no threads: a slow run is simulated in its frame instead (one run
+        // cannot be cut into slices; the presets take well under a millisecond there).
+        if cfg!(target_arch = "wasm32") {
+            return None;
+        }
         let slot: Slot = Arc::new((Mutex::new(None), Condvar::new()));
         let (tx, results): (Sender<RunRecord>, _) = channel();
         let thread_slot = Arc::clone(&slot);
