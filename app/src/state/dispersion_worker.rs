@@ -273,9 +273,9 @@ mod tests {
         if job.poll().is_none() {
             job.cancel();
             let r = finish(&mut job);
-            assert!(r.part.cancelled);
+            // (The first poll may have run the last slice without ending the study yet.)
+            assert_eq!(r.part.cancelled, r.part.evaluated < 30);
             assert_eq!(r.part.evaluated, job.done());
-            assert!(r.part.evaluated < 30);
         }
     }
 }
