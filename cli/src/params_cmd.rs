@@ -23,6 +23,13 @@ pub fn apply_sets(design: &mut Design, sets: &[String]) -> Result<(), Failure> {
             .filter(|v: &f64| v.is_finite())
             .ok_or_else(|| bad(format!("`{value}` is not a finite number")))?;
         if set(design, &parsed, v, Split::Each) == 0 {
+            if parsed.is_landing() && design.landing.is_none() {
+                return Err(bad(format!(
+                    "`{path}` is a parameter of the rigid-body landing model and this design \
+                     has no `landing` section (it uses the vertical model); open a design with \
+                     one, e.g. the preset tl-stream-drift.ron"
+                )));
+            }
             return Err(bad(format!(
                 "`{path}` selects no field of this design (no such bag or vent, or a field of \
                  another variant; `airbag params` lists the paths)"

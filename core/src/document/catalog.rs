@@ -10,6 +10,7 @@
 //! field is the one that applies.
 
 use crate::document::design::{Criteria, Design};
+use crate::document::landing_section::{Landing, Mount};
 use crate::physics::atmosphere::Ambient;
 use crate::physics::bag::Bag;
 use crate::physics::discharge::DischargeModel;
@@ -28,6 +29,9 @@ pub enum Scope {
     Bag,
     /// Once per vent: `bags[B].vents[V].FIELD`.
     Vent,
+    /// Once per bag mount of a rigid-body design: `landing.mounts[B].FIELD`, `B` the mount's
+    /// index in `landing.mounts`, its bag's name or `*`.
+    Mount,
 }
 
 /// How the editor's slider moves over the range.
@@ -90,6 +94,11 @@ pub enum Access {
     Bag(for<'a> fn(&'a mut Bag) -> Option<Slot<'a>>),
     /// A field of each vent.
     Vent(for<'a> fn(&'a mut Vent) -> Option<Slot<'a>>),
+    /// A criterion of the rigid-body landing model: reached in a design only when it has a
+    /// landing section, in a sweep's criteria override always.
+    LandingCriteria(for<'a> fn(&'a mut Criteria) -> Option<Slot<'a>>),
+    /// A field of each bag mount of the landing section.
+    Mount(for<'a> fn(&'a mut Mount) -> Option<Slot<'a>>),
 }
 
 impl std::fmt::Debug for Access {
@@ -99,6 +108,8 @@ impl std::fmt::Debug for Access {
             Access::Criteria(_) => "Criteria(..)",
             Access::Bag(_) => "Bag(..)",
             Access::Vent(_) => "Vent(..)",
+            Access::LandingCriteria(_) => "LandingCriteria(..)",
+            Access::Mount(_) => "Mount(..)",
         })
     }
 }
@@ -188,10 +199,18 @@ impl Entry {
     /// Where it lives.
     pub fn scope(&self) -> Scope {
         match self.access {
-            Access::Design(_) | Access::Criteria(_) => Scope::Global,
+            Access::Design(_) | Access::Criteria(_) | Access::LandingCriteria(_) => Scope::Global,
             Access::Bag(_) => Scope::Bag,
             Access::Vent(_) => Scope::Vent,
+            Access::Mount(_) => Scope::Mount,
         }
+    }
+
+    /// True for the entries of the rigid-body landing model: they reach nothing in a design
+    /// without a landing section.
+    pub fn landing_only(&self) -> bool {
+        matches!(self.access, Access::LandingCriteria(_) | Access::Mount(_))
+            || self.field.starts_with("landing.")
     }
 
     /// The field of a global entry in `d`.
@@ -199,14 +218,18 @@ impl Entry {
         match self.access {
             Access::Design(f) => f(d),
             Access::Criteria(f) => f(&mut d.criteria),
-            Access::Bag(_) | Access::Vent(_) => None,
+            Access::LandingCriteria(f) => match d.landing {
+                Some(_) => f(&mut d.criteria),
+                None => None,
+            },
+            Access::Bag(_) | Access::Vent(_) | Access::Mount(_) => None,
         }
     }
 
     /// The field of a criteria entry in `c`.
     pub fn criteria_slot<'a>(&self, c: &'a mut Criteria) -> Option<Slot<'a>> {
         match self.access {
-            Access::Criteria(f) => f(c),
+            Access::Criteria(f) | Access::LandingCriteria(f) => f(c),
             _ => None,
         }
     }
@@ -227,7 +250,16 @@ impl Entry {
         }
     }
 
-    /// The path of this field under `prefix` (`""`, `bags[0]` or `bags[0].vents[1]`).
+    /// The field of a mount entry in `m`.
+    pub fn mount_slot<'a>(&self, m: &'a mut Mount) -> Option<Slot<'a>> {
+        match self.access {
+            Access::Mount(f) => f(m),
+            _ => None,
+        }
+    }
+
+    /// The path of this field under `prefix` (`""`, `bags[0]`, `bags[0].vents[1]` or
+    /// `landing.mounts[0]`).
     pub fn path_in(&self, prefix: &str) -> String {
         if prefix.is_empty() {
             self.field.to_owned()
@@ -242,6 +274,7 @@ impl Entry {
             Scope::Global => self.path_in(""),
             Scope::Bag => self.path_in("bags[B]"),
             Scope::Vent => self.path_in("bags[B].vents[V]"),
+            Scope::Mount => self.path_in("landing.mounts[B]"),
         }
     }
 }
@@ -253,6 +286,17 @@ macro_rules! variant {
         Access::$scope(|$x| match $place {
             $($pat)|+ => Some(Slot::Value($field)),
             _ => None,
+        })
+    };
+}
+
+/// An [`Access`] to a number of the design's landing section, `None` without one.
+macro_rules! landing {
+    (|$l:ident| $place:expr) => {
+        Access::Design(|d| {
+            d.landing
+                .as_mut()
+                .map(|$l: &mut Landing| Slot::Value(&mut $place))
         })
     };
 }
@@ -309,6 +353,50 @@ entries! {
     MAX_TIME_ABOVE "criteria.max_time_above_threshold_s" => Access::Criteria(|c| Some(Slot::Optional(&mut c.max_time_above_threshold_s)));
     /// The Dynamic Response Index limit.
     MAX_DRI "criteria.max_dri" => Access::Criteria(|c| Some(Slot::Optional(&mut c.max_dri)));
+    /// The landing's pitch limit (rigid-body designs).
+    MAX_PITCH "criteria.max_pitch_deg" => Access::LandingCriteria(|c| Some(Slot::Optional(&mut c.max_pitch_deg)));
+    /// The landing's roll limit (rigid-body designs).
+    MAX_ROLL "criteria.max_roll_deg" => Access::LandingCriteria(|c| Some(Slot::Optional(&mut c.max_roll_deg)));
+    /// The crew seats' peak-g limit (rigid-body designs).
+    MAX_SEAT_G "criteria.max_seat_g" => Access::LandingCriteria(|c| Some(Slot::Optional(&mut c.max_seat_g)));
+    /// Horizontal drift speed at touch-down.
+    DRIFT_SPEED "landing.touchdown.drift_speed_mps" => landing!(|l| l.touchdown.drift_speed_mps);
+    /// Direction of the drift in the body frame.
+    DRIFT_DIRECTION "landing.touchdown.drift_direction_deg" => landing!(|l| l.touchdown.drift_direction_deg);
+    /// Pitch at touch-down.
+    TOUCHDOWN_PITCH "landing.touchdown.pitch_deg" => landing!(|l| l.touchdown.pitch_deg);
+    /// Roll at touch-down.
+    TOUCHDOWN_ROLL "landing.touchdown.roll_deg" => landing!(|l| l.touchdown.roll_deg);
+    /// Pitch rate at touch-down.
+    PITCH_RATE "landing.touchdown.pitch_rate_dps" => landing!(|l| l.touchdown.pitch_rate_dps);
+    /// Roll rate at touch-down.
+    ROLL_RATE "landing.touchdown.roll_rate_dps" => landing!(|l| l.touchdown.roll_rate_dps);
+    /// Yaw rate at touch-down.
+    YAW_RATE "landing.touchdown.yaw_rate_dps" => landing!(|l| l.touchdown.yaw_rate_dps);
+    /// Roll moment of inertia.
+    IXX "landing.body.ixx_kg_m2" => landing!(|l| l.body.ixx_kg_m2);
+    /// Pitch moment of inertia.
+    IYY "landing.body.iyy_kg_m2" => landing!(|l| l.body.iyy_kg_m2);
+    /// Yaw moment of inertia.
+    IZZ "landing.body.izz_kg_m2" => landing!(|l| l.body.izz_kg_m2);
+    /// Product of inertia.
+    IXZ "landing.body.ixz_kg_m2" => landing!(|l| l.body.ixz_kg_m2);
+    /// Coulomb friction coefficient on the ground.
+    FRICTION "landing.ground.friction" => landing!(|l| l.ground.friction);
+    /// Regularisation speed of the friction.
+    FRICTION_SPEED "landing.ground.friction_speed_mps" => landing!(|l| l.ground.friction_speed_mps);
+    /// Slope of the ground.
+    SLOPE "landing.ground.slope_deg" => landing!(|l| l.ground.slope_deg);
+    /// Direction in which the ground falls.
+    DOWNHILL "landing.ground.downhill_deg" => landing!(|l| l.ground.downhill_deg);
+    /// Stiffness of an airframe point's ground contact.
+    CONTACT_STIFFNESS "landing.ground.contact_stiffness_n_per_m" => landing!(|l| l.ground.contact_stiffness_n_per_m);
+    /// Damping ratio of an airframe point's ground contact.
+    CONTACT_DAMPING "landing.ground.contact_damping_ratio" => landing!(|l| l.ground.contact_damping_ratio);
+    /// Strips each bag is cut into.
+    STRIPS "landing.strips" => Access::Design(|d| d.landing.as_mut().map(|l| Slot::Count(&mut l.strips)));
+    /// How long the landing is followed after the stroke.
+    SETTLE_TIME "landing.settle_time_s" => landing!(|l| l.settle_time_s);
     /// A box's footprint length.
     BOX_LENGTH "shape.length_m" => variant!(Bag, |b| &mut b.shape, Shape::Box { length_m, .. } => length_m);
     /// A box's footprint width.
@@ -349,6 +437,14 @@ entries! {
     LID_MAX "max_pressure_pa" => variant!(Vent, |v| v, Vent::Variable { max_pressure_pa, .. } => max_pressure_pa);
     /// A vent's constant discharge coefficient.
     DISCHARGE "discharge" => Access::Vent(constant_discharge);
+    /// A bag mount's forward position.
+    MOUNT_X "x_m" => Access::Mount(|m| Some(Slot::Value(&mut m.x_m)));
+    /// A bag mount's leftward position.
+    MOUNT_Y "y_m" => Access::Mount(|m| Some(Slot::Value(&mut m.y_m)));
+    /// A bag mount's height above the CG.
+    MOUNT_Z "z_m" => Access::Mount(|m| Some(Slot::Value(&mut m.z_m)));
+    /// A bag mount's axis direction.
+    MOUNT_AXIS "axis_deg" => Access::Mount(|m| Some(Slot::Value(&mut m.axis_deg)));
 }
 
 /// The field names of `scope`, each once, in table order: what a path may name.
@@ -385,7 +481,10 @@ pub fn markdown() -> String {
          this file and the table differ).\n\n\
          Every numeric parameter the editor shows, the sweep can vary and `airbag simulate \
          --set PATH=VALUE` can set. In a path, `B` is a bag and `V` a vent, each by index, by \
-         name or `*` for all (`bags[main].vents[lid].open_pressure_pa`). The range is the \
+         name or `*` for all (`bags[main].vents[lid].open_pressure_pa`); in \
+         `landing.mounts[B]` the mount of a bag, by its index in `landing.mounts`, its bag's \
+         name or `*`. Entries that exist when \"rigid-body landing\" need the design's \
+         `landing` section (the editor's \"Rigid-body landing\" box). The range is the \
          editor's slider; typed values may leave it and are checked by validation. An optional \
          parameter is off until set; *on* is the value the editor switches it on at, and \
          `--set` switches it on at the given value.\n\n\
@@ -460,6 +559,9 @@ mod tests {
                 b
             })
             .collect();
+        let mut landing = Landing::for_design(&d);
+        landing.mounts.iter_mut().for_each(|m| m.x_m = 0.1);
+        d.landing = Some(landing);
         d
     }
 
@@ -483,6 +585,7 @@ mod tests {
                 Scope::Global => "",
                 Scope::Bag => "bags[*]",
                 Scope::Vent => "bags[*].vents[*]",
+                Scope::Mount => "landing.mounts[*]",
             };
             let path = ParamPath::parse(&e.path_in(prefix))
                 .unwrap_or_else(|err| panic!("{}: {err}", e.field));
@@ -516,6 +619,11 @@ mod tests {
                         .iter_mut()
                         .flat_map(|b| b.vents.iter_mut())
                         .any(|v| e.vent_slot(v).is_some()),
+                    Scope::Mount => d
+                        .landing
+                        .iter_mut()
+                        .flat_map(|l| l.mounts.iter_mut())
+                        .any(|m| e.mount_slot(m).is_some()),
                 }
             });
             assert!(own, "{}'s accessor reaches nothing", e.key);
@@ -576,6 +684,29 @@ mod tests {
         assert_eq!(rows, TABLE.len());
         assert!(md.contains("\\|v_end\\| limit"));
         assert!(md.contains("| `bags[B].vents[V].area_m2` | fixed vent | Area A_fix |"));
+    }
+
+    #[test]
+    fn landing_entries_reach_nothing_without_a_landing_section() {
+        let mut vertical = default_design();
+        let mut rigid = vertical.clone();
+        rigid.landing = Some(Landing::for_design(&rigid));
+        for e in TABLE.iter().filter(|e| e.landing_only()) {
+            match e.scope() {
+                Scope::Global => {
+                    assert!(e.design_slot(&mut vertical).is_none(), "{}", e.key);
+                    assert!(e.design_slot(&mut rigid).is_some(), "{}", e.key);
+                }
+                Scope::Mount => {
+                    let l = rigid.landing.as_mut().unwrap();
+                    assert!(e.mount_slot(&mut l.mounts[0]).is_some(), "{}", e.key);
+                }
+                _ => panic!("{} is landing-only in another scope", e.key),
+            }
+            assert_eq!(e.info().when, "rigid-body landing", "{}", e.key);
+        }
+        // A sweep's criteria override may still hold the landing limits.
+        assert!(MAX_PITCH.criteria_slot(&mut vertical.criteria).is_some());
     }
 
     #[test]

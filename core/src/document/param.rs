@@ -3,8 +3,11 @@
 //! A path names a field the way the design file nests it. A bag or vent is selected by index
 //! (`bags[0]`), by name (`bags[main]`) or all at once (`bags[*]`); a path that selects several
 //! fields sets them all. The discharge coefficient of a vent with a constant `c_D` is
-//! `...vents[lid].discharge`. The fields a path may name are those of
-//! [`crate::document::catalog`].
+//! `...vents[lid].discharge`. A rigid-body design's bag mounts are `landing.mounts[M].FIELD`,
+//! `M` the mount's index in `landing.mounts`, its bag's name or `*`
+//! (`landing.mounts[main].x_m`); the landing section's other numbers are plain paths
+//! (`landing.touchdown.drift_speed_mps`) and select nothing in a design without one. The
+//! fields a path may name are those of [`crate::document::catalog`].
 
 use crate::document::catalog::{self, Entry, Scope, Slot};
 use crate::document::design::Design;
@@ -85,6 +88,13 @@ pub enum ParamPath {
         /// The vent field.
         field: String,
     },
+    /// `landing.mounts[M].FIELD`: the mount of a bag in the landing section.
+    Mount {
+        /// Which mounts (by index in `landing.mounts` or by bag name).
+        mount: Selector,
+        /// The mount field.
+        field: String,
+    },
 }
 
 /// Splits `name[sel]` into `(name, Some(sel))`.
@@ -126,17 +136,29 @@ impl ParamPath {
                     }
                 }
             }
+            ["landing", m, rest @ ..] if m.starts_with("mounts[") => {
+                let (_, ms) = indexed(m).ok_or_else(|| err("expected mounts[SELECTOR]"))?;
+                match rest {
+                    [field] => ParamPath::Mount {
+                        mount: Selector::parse(ms),
+                        field: (*field).to_owned(),
+                    },
+                    _ => return Err(err("expected landing.mounts[M].F")),
+                }
+            }
             _ => ParamPath::Global(path.to_owned()),
         };
         let known = catalog::fields(match &parsed {
             ParamPath::Global(_) => Scope::Global,
             ParamPath::Bag { .. } => Scope::Bag,
             ParamPath::Vent { .. } => Scope::Vent,
+            ParamPath::Mount { .. } => Scope::Mount,
         });
         let name = match &parsed {
             ParamPath::Global(f)
             | ParamPath::Bag { field: f, .. }
-            | ParamPath::Vent { field: f, .. } => f,
+            | ParamPath::Vent { field: f, .. }
+            | ParamPath::Mount { field: f, .. } => f,
         };
         if !known.contains(&name.as_str()) {
             return Err(err(&format!(
@@ -194,6 +216,24 @@ impl ParamPath {
                         })
                 })
                 .collect(),
+            ParamPath::Mount { mount, field } => d
+                .landing
+                .iter_mut()
+                .flat_map(|l| l.mounts.iter_mut().enumerate())
+                .filter(|(i, m)| mount.matches(*i, &m.bag))
+                .filter_map(|(_, m)| first_reaching(Scope::Mount, field, m, |e, m| e.mount_slot(m)))
+                .collect(),
+        }
+    }
+
+    /// True when the path names a field of the rigid-body landing model (the landing section
+    /// or its criteria), which a design without a landing section does not have.
+    pub fn is_landing(&self) -> bool {
+        match self {
+            ParamPath::Mount { .. } => true,
+            ParamPath::Global(f) => catalog::of_scope(Scope::Global, f)
+                .any(|e| e.field == f.as_str() && e.landing_only()),
+            _ => false,
         }
     }
 
@@ -321,6 +361,41 @@ mod tests {
             .unwrap()
             .entries(&d);
         assert_eq!(e[0].info().label, "Radius R = h0");
+    }
+
+    #[test]
+    fn landing_paths_select_only_in_rigid_body_designs() {
+        let mut d = preset("tl-stream-drift.ron").unwrap().unwrap();
+        let v = ParamPath::parse("landing.touchdown.drift_speed_mps").unwrap();
+        assert!(v.is_landing());
+        assert_eq!(v.values(&d), vec![5.0]);
+        assert_eq!(set(&mut d, &v, 7.5, Split::Each), 1);
+        assert_eq!(d.landing.as_ref().unwrap().touchdown.drift_speed_mps, 7.5);
+        let x = ParamPath::parse("landing.mounts[left-wing].y_m").unwrap();
+        assert_eq!(x.values(&d), vec![2.3]);
+        let all = ParamPath::parse("landing.mounts[*].x_m").unwrap();
+        assert_eq!(set(&mut d, &all, 0.25, Split::Each), 3);
+        let by_index = ParamPath::parse("landing.mounts[2].x_m").unwrap();
+        assert_eq!(by_index.values(&d), vec![0.25]);
+        let strips = ParamPath::parse("landing.strips").unwrap();
+        set(&mut d, &strips, 8.2, Split::Each);
+        assert_eq!(d.landing.as_ref().unwrap().strips, 8);
+        let pitch = ParamPath::parse("criteria.max_pitch_deg").unwrap();
+        assert!(pitch.is_landing());
+        assert_eq!(pitch.values(&d), vec![30.0]);
+        d.validate().unwrap();
+        // A vertical design has none of them: nothing is set, nothing panics.
+        let mut vertical = preset("tl-stream.ron").unwrap().unwrap();
+        let before = vertical.clone();
+        for p in [&v, &x, &all, &strips, &pitch] {
+            assert_eq!(set(&mut vertical, p, 1.0, Split::Each), 0);
+            assert!(p.values(&vertical).is_empty());
+        }
+        assert_eq!(vertical, before);
+        assert!(!ParamPath::parse("payload.mass_kg").unwrap().is_landing());
+        assert!(ParamPath::parse("landing.mounts[0].colour").is_err());
+        assert!(ParamPath::parse("landing.mounts[0]").is_err());
+        assert!(ParamPath::parse("landing.touchdown.frobs").is_err());
     }
 
     #[test]
