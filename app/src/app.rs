@@ -758,9 +758,11 @@ impl WorkbenchApp {
                             if view.animation
                                 && let Some((design, run)) = current
                             {
-                                ui.strong(
-                                    "Side view (bag sections to scale, coloured by pressure)",
-                                );
+                                ui.strong(if run.trace.landing.is_some() {
+                                    "Side and front views (attitude at the cursor, bags coloured by pressure)"
+                                } else {
+                                    "Side view (bag sections to scale, coloured by pressure)"
+                                });
                                 commands.extend(animation.ui(ui, design, run, *cursor_s));
                                 ui.separator();
                             }

@@ -23,11 +23,17 @@ pub enum Curve {
     Volume,
     /// Gas temperature per bag.
     Temperature,
+    /// Pitch and roll of a rigid-body landing (degrees).
+    Attitude,
+    /// Acceleration at each crew seat of a rigid-body landing, with the seat limit.
+    SeatG,
+    /// Height of each airframe point above the ground in a rigid-body landing.
+    Clearance,
 }
 
 impl Curve {
     /// Every plot, in stacking order.
-    pub const ALL: [Curve; 9] = [
+    pub const ALL: [Curve; 12] = [
         Curve::Height,
         Curve::Velocity,
         Curve::Acceleration,
@@ -37,7 +43,15 @@ impl Curve {
         Curve::Force,
         Curve::Volume,
         Curve::Temperature,
+        Curve::Attitude,
+        Curve::SeatG,
+        Curve::Clearance,
     ];
+
+    /// True for the plots of the rigid-body landing model, shown only for its runs.
+    pub fn landing_only(self) -> bool {
+        matches!(self, Curve::Attitude | Curve::SeatG | Curve::Clearance)
+    }
 
     /// The plot's title.
     pub fn title(self) -> &'static str {
@@ -51,6 +65,9 @@ impl Curve {
             Curve::Force => "Bag force on payload",
             Curve::Volume => "Bag volume",
             Curve::Temperature => "Gas temperature",
+            Curve::Attitude => "Pitch and roll (rigid body)",
+            Curve::SeatG => "Seat acceleration (rigid body)",
+            Curve::Clearance => "Airframe clearance (rigid body)",
         }
     }
 
@@ -66,6 +83,9 @@ impl Curve {
             Curve::Force => "force F",
             Curve::Volume => "volume V",
             Curve::Temperature => "temp. T",
+            Curve::Attitude => "attitude",
+            Curve::SeatG => "seat n",
+            Curve::Clearance => "clearance",
         }
     }
 
@@ -79,6 +99,9 @@ impl Curve {
                 | Curve::Pressure
                 | Curve::VentArea
                 | Curve::MassFlow
+                | Curve::Attitude
+                | Curve::SeatG
+                | Curve::Clearance
         )
     }
 }

@@ -1,5 +1,6 @@
 //! The side view: the payload on its bags, to scale, compressing as the time cursor plays or
-//! is scrubbed. The bags are coloured by gauge pressure.
+//! is scrubbed. The bags are coloured by gauge pressure. A rigid-body run is drawn by
+//! [`crate::widgets::landing_view`] instead (side and front views with the attitude).
 
 use crate::state::Command;
 use crate::widgets::sample;
@@ -114,7 +115,11 @@ impl Animation {
                 .on_hover_text("Slow motion: the stroke lasts a few tenths of a second.");
             ui.checkbox(looping, "Loop");
         });
-        draw(ui, design, run, cursor);
+        if run.trace.landing.is_some() {
+            crate::widgets::landing_view::draw(ui, design, run, cursor);
+        } else {
+            draw(ui, design, run, cursor);
+        }
         commands
     }
 }

@@ -1,6 +1,7 @@
 //! The design editor (left panel): every design parameter with a slider, an exact field, its
 //! unit, a tooltip saying what it does, and its validation message in place.
 
+use crate::widgets::landing_editor::{LandingEditor, sync_mounts};
 use crate::widgets::param::{ERROR_COLOR, entry_row, message_row};
 use airbag_core::document::catalog::{self, Entry, Scope, Slot};
 use airbag_core::physics::atmosphere::Ambient;
@@ -18,16 +19,19 @@ enum Structure {
     DuplicateVent(usize, usize),
 }
 
-/// Editor state that is not part of the design: the "set all vents" choice.
+/// Editor state that is not part of the design: the "set all vents" choice and the landing
+/// section's (the top view's drag, the pending CG shift).
 #[derive(Clone, Debug)]
 pub struct Editor {
     all_vents_model: DischargeModel,
+    landing: LandingEditor,
 }
 
 impl Default for Editor {
     fn default() -> Self {
         Self {
             all_vents_model: DischargeModel::Constant(0.8),
+            landing: LandingEditor::default(),
         }
     }
 }
@@ -69,11 +73,15 @@ fn bag_rows(ui: &mut Ui, prefix: &str, i: usize, bag: &mut Bag, problems: Option
 impl Editor {
     /// Shows the editor for `design`, with `problems` next to their fields.
     pub fn ui(&mut self, ui: &mut Ui, design: &mut Design, problems: Option<&Problems>) {
-        let Self { all_vents_model } = self;
+        let Self {
+            all_vents_model,
+            landing,
+        } = self;
         if let Some(problems) = problems {
             problems_summary(ui, problems);
         }
         let mut structure = Vec::new();
+        let bag_names: Vec<String> = design.bags.iter().map(|b| b.name.clone()).collect();
 
         CollapsingHeader::new("Design")
             .default_open(false)
@@ -120,6 +128,11 @@ impl Editor {
                 }
             });
 
+        CollapsingHeader::new("Landing attitude and wind")
+            .id_salt("landing_section")
+            .default_open(design.landing.is_some())
+            .show(ui, |ui| landing.ui(ui, design, problems));
+
         CollapsingHeader::new("Environment")
             .default_open(false)
             .show(ui, |ui| environment_ui(ui, design, problems));
@@ -138,6 +151,16 @@ impl Editor {
 
         for s in structure {
             apply(design, s);
+        }
+        // The landing section names bags: keep its mounts in step with them.
+        if design.landing.is_some()
+            && design
+                .bags
+                .iter()
+                .map(|b| &b.name)
+                .ne(bag_names.iter())
+        {
+            sync_mounts(design, &bag_names);
         }
     }
 }
@@ -686,7 +709,7 @@ fn solver_ui(ui: &mut Ui, design: &mut Design, problems: Option<&Problems>) {
     });
 }
 
-/// The criteria rows, from the table (the DRI limit last).
+/// The criteria rows, from the table (the landing limits only for a rigid-body design).
 fn criteria_ui(ui: &mut Ui, design: &mut Design, problems: Option<&Problems>) {
     grid(ui, "criteria", |ui| {
         for e in catalog::of_scope(Scope::Global, "criteria.") {

@@ -1,5 +1,6 @@
 //! The stacked plots: one per quantity, sharing a linked time axis and cursor, with limit
-//! lines, vent opening pressures, event markers, baselines and a hover readout.
+//! lines, vent opening pressures, event markers, baselines and a hover readout. A rigid-body
+//! run adds its pitch and roll, seat accelerations and airframe clearances.
 
 use crate::state::Command;
 use crate::state::baselines::Baseline;
@@ -224,6 +225,9 @@ fn unit_of(curve: Curve) -> Unit {
         Curve::Force => Unit::KN,
         Curve::Volume => Unit::M3,
         Curve::Temperature => Unit::K,
+        Curve::Attitude => Unit::DEG,
+        Curve::SeatG => Unit::G,
+        Curve::Clearance => Unit::M,
     }
 }
 
@@ -268,6 +272,24 @@ fn columns(curve: Curve, run: &Run) -> Vec<(String, &[f64])> {
                     .map(move |v| (format!("{}/{}", b.name, v.name), &v.mass_flow_kgps[..]))
             })
             .collect(),
+        Curve::Attitude => tr.landing.as_ref().map_or_else(Vec::new, |l| {
+            vec![
+                ("pitch (nose up +)".into(), &l.pitch_deg[..]),
+                ("roll (right wing down +)".into(), &l.roll_deg[..]),
+            ]
+        }),
+        Curve::SeatG => tr.landing.as_ref().map_or_else(Vec::new, |l| {
+            l.seat_g
+                .iter()
+                .map(|s| (s.name.clone(), &s.values[..]))
+                .collect()
+        }),
+        Curve::Clearance => tr.landing.as_ref().map_or_else(Vec::new, |l| {
+            l.clearance_m
+                .iter()
+                .map(|s| (s.name.clone(), &s.values[..]))
+                .collect()
+        }),
     }
 }
 
@@ -305,6 +327,26 @@ fn references(curve: Curve, design: &Design) -> Vec<(String, f64, bool)> {
                 out.push((format!("s_end limit {s} m"), s, true));
             }
         }
+        Curve::SeatG => {
+            if let Some(g) = design.criteria.max_seat_g {
+                out.push((format!("seat limit {g} g"), g, false));
+            }
+        }
+        Curve::Attitude => {
+            let k = &design.criteria;
+            let limits = match (k.max_pitch_deg, k.max_roll_deg) {
+                (Some(p), Some(r)) if p == r => vec![("pitch and roll", p)],
+                (p, r) => [("pitch", p), ("roll", r)]
+                    .into_iter()
+                    .filter_map(|(n, v)| v.map(|v| (n, v)))
+                    .collect(),
+            };
+            for (name, a) in limits {
+                out.push((format!("{name} limit ±{a}°"), a, false));
+                out.push((String::new(), -a, false));
+            }
+        }
+        Curve::Clearance => out.push(("ground".into(), 0.0, false)),
         Curve::Velocity => {
             if let Some(v) = design.criteria.max_end_speed_mps {
                 out.push((format!("|v_end| limit {v} m/s"), -v, true));
@@ -449,7 +491,15 @@ impl Plots {
             return (commands, Rect::from_min_size(top, ui.available_size()));
         };
         readout(ui, run, input.cursor_s, input.stale);
-        let curves = &view.curves;
+        // The rigid body's plots only for its runs.
+        let rigid = run.trace.landing.is_some();
+        let curves: Vec<Curve> = view
+            .curves
+            .iter()
+            .copied()
+            .filter(|c| rigid || !c.landing_only())
+            .collect();
+        let curves = &curves;
         if curves.is_empty() {
             ui.label("No plots selected (View > Plots).");
             return (commands, Rect::from_min_size(top, egui::Vec2::ZERO));
@@ -579,7 +629,10 @@ impl Plots {
                     if last {
                         plot = plot.x_axis_label("time since touch-down t [ms]");
                     }
-                    if matches!(curve, Curve::VentArea | Curve::MassFlow | Curve::Pressure) {
+                    if matches!(
+                        curve,
+                        Curve::VentArea | Curve::MassFlow | Curve::Pressure | Curve::Clearance
+                    ) {
                         plot = plot.include_y(0.0);
                     }
                     if do_reset {

@@ -34,6 +34,8 @@ impl Unit {
     };
     /// Kelvin.
     pub const K: Self = Self::si("K");
+    /// Degrees (the trace already stores degrees).
+    pub const DEG: Self = Self::si("°");
     /// Kilojoules (from J).
     pub const KJ: Self = Self {
         symbol: "kJ",

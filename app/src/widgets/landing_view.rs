@@ -1,0 +1,352 @@
+//! The side and front views of a rigid-body landing at the time cursor: the airframe drawn at
+//! its height, rotated by its pitch (side view) and roll (front view), each bag from its mount
+//! down to the ground, squashed where the body is low and coloured by its pressure, the seats,
+//! and the airframe points — red once they have struck.
+//!
+//! The body's pose is the trace's pitch, roll and CG height; its yaw and ground travel are not
+//! drawn (the ground's hatching scrolls with the travel). A bag's drawn height at each end is
+//! the height of its mount above the ground there, at most its inflated height: what the strip
+//! model computes along the bag.
+
+use crate::widgets::sample;
+use crate::widgets::units::{Unit, format_sig};
+use airbag_core::Run;
+use airbag_core::document::landing_section::{Landing, bag_length, bag_width};
+use airbag_core::run::results::EventKind;
+use airbag_core::{Design, Shape};
+use egui::{Align2, Color32, FontId, Pos2, Sense, Shape as Paint, Stroke, Ui, pos2, vec2};
+
+/// Colour of an airframe point that has struck the ground.
+const STRUCK: Color32 = Color32::from_rgb(0xff, 0x40, 0x40);
+/// Colour of an airframe point still clear of the ground.
+const CLEAR: Color32 = Color32::from_rgb(0xff, 0x9f, 0x40);
+/// Colour of the seats.
+const SEAT: Color32 = Color32::from_rgb(0x5c, 0xd6, 0x7a);
+
+/// The body's pose at one time: CG height (m), pitch and roll (rad), ground travel (m).
+#[derive(Clone, Copy, Debug)]
+struct Pose {
+    z: f64,
+    pitch: f64,
+    roll: f64,
+    travel: [f64; 2],
+}
+
+impl Pose {
+    /// A body point `(x, y, z)` relative to the point under the CG on the ground: roll about
+    /// `x` (right wing down positive), then pitch about `y` (nose up positive).
+    fn world(&self, p: [f64; 3]) -> [f64; 3] {
+        let (sf, cf) = self.roll.sin_cos();
+        let (st, ct) = self.pitch.sin_cos();
+        let (x, y, z) = (p[0], p[1], p[2]);
+        let (y1, z1) = (y * cf - z * sf, y * sf + z * cf);
+        [x * ct - z1 * st, y1, self.z + x * st + z1 * ct]
+    }
+}
+
+fn pose_at(run: &Run, t: f64) -> Option<Pose> {
+    let l = run.trace.landing.as_ref()?;
+    let ts = &run.trace.time_s;
+    let at = |ys: &[f64]| sample::at(ts, ys, t);
+    Some(Pose {
+        z: at(&l.z_m)?,
+        pitch: at(&l.pitch_deg)?.to_radians(),
+        roll: at(&l.roll_deg)?.to_radians(),
+        travel: [at(&l.x_m).unwrap_or(0.0), at(&l.y_m).unwrap_or(0.0)],
+    })
+}
+
+/// Pressure colour: blue at ambient to red at `p_max`.
+fn pressure_color(p: f64, p_max: f64) -> Color32 {
+    let x = if p_max > 0.0 {
+        (p / p_max).clamp(0.0, 1.0) as f32
+    } else {
+        0.0
+    };
+    let lerp = |a: f32, b: f32| (a + (b - a) * x) as u8;
+    Color32::from_rgb(lerp(60.0, 235.0), lerp(110.0, 70.0), lerp(200.0, 50.0))
+}
+
+/// Which view: the side (x–z, nose to the right) or the front (y–z, seen from ahead: the left
+/// wing on the right).
+#[derive(Clone, Copy, PartialEq)]
+enum View {
+    Side,
+    Front,
+}
+
+impl View {
+    /// The horizontal screen coordinate of a world point (m).
+    fn across(self, w: [f64; 3]) -> f64 {
+        match self {
+            View::Side => w[0],
+            View::Front => w[1],
+        }
+    }
+}
+
+/// The extent of the airframe across the view: its points, seats and mounts (m).
+fn extent(l: &Landing, view: View) -> (f64, f64) {
+    let vals: Vec<f64> = l
+        .points
+        .iter()
+        .chain(&l.seats)
+        .map(|p| if view == View::Side { p.x_m } else { p.y_m })
+        .chain(l.mounts.iter().map(|m| {
+            if view == View::Side {
+                m.x_m
+            } else {
+                m.y_m
+            }
+        }))
+        .collect();
+    let lo = vals.iter().copied().fold(-1.5, f64::min);
+    let hi = vals.iter().copied().fold(1.5, f64::max);
+    (lo, hi)
+}
+
+/// Draws one view.
+#[allow(clippy::too_many_lines)]
+fn view_ui(ui: &mut Ui, design: &Design, run: &Run, t: f64, view: View) {
+    let Some(l) = design.landing.as_ref() else {
+        return;
+    };
+    let Some(pose) = pose_at(run, t) else {
+        return;
+    };
+    let h0 = design.initial_height().max(0.1);
+    let (lo, hi) = extent(l, view);
+    let (lo, hi) = (lo - 0.5, hi + 0.5);
+    let top = pose.z.max(h0 + 0.3) + 1.2;
+    let width = ui.available_width().max(120.0);
+    let scale = (f64::from(width) / (hi - lo)).min(150.0 / top) as f32;
+    let height = top as f32 * scale + 18.0;
+    let (response, painter) = ui.allocate_painter(vec2(width, height), Sense::hover());
+    let rect = response.rect;
+    let visuals = ui.visuals().clone();
+    painter.rect_filled(rect, 4.0, visuals.extreme_bg_color);
+    let ground_y = rect.bottom() - 14.0;
+    // Screen x grows to the right: nose (side) or left wing (front, seen from ahead).
+    let x0 = rect.center().x - (0.5 * (lo + hi)) as f32 * scale;
+    let screen = |w: [f64; 3]| -> Pos2 {
+        pos2(
+            x0 + view.across(w) as f32 * scale,
+            ground_y - w[2] as f32 * scale,
+        )
+    };
+    // Ground, hatched, scrolling with the travel.
+    painter.line_segment(
+        [
+            pos2(rect.left() + 2.0, ground_y),
+            pos2(rect.right() - 2.0, ground_y),
+        ],
+        Stroke::new(2.0, visuals.text_color()),
+    );
+    let travel = match view {
+        View::Side => pose.travel[0],
+        View::Front => pose.travel[1],
+    };
+    let shift = ((travel as f32 * scale) % 10.0 + 10.0) % 10.0;
+    let mut x = rect.left() + 8.0 - shift;
+    while x < rect.right() - 6.0 {
+        if x > rect.left() + 6.0 {
+            painter.line_segment(
+                [pos2(x, ground_y + 1.0), pos2(x - 6.0, ground_y + 8.0)],
+                Stroke::new(1.0, visuals.weak_text_color()),
+            );
+        }
+        x += 10.0;
+    }
+    let stroke = Stroke::new(1.0, visuals.text_color());
+    // Bags, from their mounts down to the ground.
+    let p_max = run.summary.peak_pressure_pa.max(1.0);
+    let ts = &run.trace.time_s;
+    for m in &l.mounts {
+        let Some(i) = design.bags.iter().position(|b| b.name == m.bag) else {
+            continue;
+        };
+        let shape: &Shape = &design.bags[i].shape;
+        let bh0 = shape.initial_height();
+        let (s, c) = m.axis_deg.to_radians().sin_cos();
+        let (len, wid) = (bag_length(shape), bag_width(shape));
+        // Half extents of the footprint along the body's x and y.
+        let ex = 0.5 * ((len * c).abs() + (wid * s).abs());
+        let ey = 0.5 * ((len * s).abs() + (wid * c).abs());
+        let ends = match view {
+            View::Side => [[m.x_m - ex, m.y_m, m.z_m], [m.x_m + ex, m.y_m, m.z_m]],
+            View::Front => [[m.x_m, m.y_m - ey, m.z_m], [m.x_m, m.y_m + ey, m.z_m]],
+        };
+        let tops = ends.map(|e| pose.world(e));
+        let bottom = |w: [f64; 3]| [w[0], w[1], (w[2] - bh0).max(0.0)];
+        let pts = vec![
+            screen(bottom(tops[0])),
+            screen(bottom(tops[1])),
+            screen(tops[1]),
+            screen(tops[0]),
+        ];
+        let p = run
+            .trace
+            .bags
+            .get(i)
+            .and_then(|b| sample::at(ts, &b.gauge_pressure_pa, t))
+            .unwrap_or(0.0);
+        painter.add(Paint::convex_polygon(
+            pts,
+            pressure_color(p, p_max).gamma_multiply(0.7),
+            stroke,
+        ));
+    }
+    // The airframe: a fuselage (side) or the wing and fuselage section (front).
+    let body_line = Stroke::new(2.0, Color32::from_gray(190));
+    let belly = l
+        .mounts
+        .iter()
+        .map(|m| m.z_m)
+        .fold(-0.3, f64::min)
+        .max(-1.0);
+    let outline: Vec<[f64; 3]> = match view {
+        View::Side => {
+            let nose = l.points.iter().map(|p| p.x_m).fold(2.0, f64::max);
+            let tail = l.points.iter().map(|p| p.x_m).fold(-3.5, f64::min);
+            vec![
+                [nose, 0.0, belly + 0.25],
+                [nose - 0.6, 0.0, belly + 0.9],
+                [0.9, 0.0, belly + 1.25],
+                [-0.8, 0.0, belly + 1.2],
+                [tail, 0.0, belly + 0.7],
+                [tail, 0.0, belly + 0.45],
+                [-0.8, 0.0, belly],
+                [0.9, 0.0, belly],
+            ]
+        }
+        View::Front => {
+            let span = l.points.iter().map(|p| p.y_m.abs()).fold(3.0, f64::max);
+            let wing_z = l
+                .points
+                .iter()
+                .max_by(|a, b| a.y_m.abs().total_cmp(&b.y_m.abs()))
+                .map_or(belly + 0.3, |p| p.z_m);
+            vec![
+                [0.0, -span, wing_z],
+                [0.0, -0.55, belly + 0.45],
+                [0.0, -0.55, belly + 1.0],
+                [0.0, 0.0, belly + 1.25],
+                [0.0, 0.55, belly + 1.0],
+                [0.0, 0.55, belly + 0.45],
+                [0.0, span, wing_z],
+                [0.0, span, wing_z + 0.12],
+                [0.0, 0.55, belly + 0.6],
+                [0.0, 0.55, belly],
+                [0.0, -0.55, belly],
+                [0.0, -0.55, belly + 0.6],
+                [0.0, -span, wing_z + 0.12],
+            ]
+        }
+    };
+    let ring: Vec<Pos2> = outline.into_iter().map(|p| screen(pose.world(p))).collect();
+    painter.add(Paint::closed_line(ring, body_line));
+    // Seats, airframe points (red once struck), the CG.
+    for s in &l.seats {
+        painter.circle_filled(screen(pose.world([s.x_m, s.y_m, s.z_m])), 3.5, SEAT);
+    }
+    for (k, q) in l.points.iter().enumerate() {
+        let struck = run
+            .events
+            .iter()
+            .any(|e| e.kind == EventKind::Strike(k) && e.t <= t);
+        let color = if struck { STRUCK } else { CLEAR };
+        let p = screen(pose.world([q.x_m, q.y_m, q.z_m]));
+        let st = Stroke::new(2.0, color);
+        painter.line_segment([p + vec2(-4.0, -4.0), p + vec2(4.0, 4.0)], st);
+        painter.line_segment([p + vec2(-4.0, 4.0), p + vec2(4.0, -4.0)], st);
+        if struck {
+            painter.text(
+                p + vec2(0.0, -6.0),
+                Align2::CENTER_BOTTOM,
+                &q.name,
+                FontId::proportional(10.0),
+                STRUCK,
+            );
+        }
+    }
+    let cg = screen(pose.world([0.0, 0.0, 0.0]));
+    painter.circle(cg, 4.0, Color32::WHITE, Stroke::new(1.0, Color32::BLACK));
+    let (title, angle) = match view {
+        View::Side => ("side (nose →)", format!("pitch {:+.1}°", pose.pitch.to_degrees())),
+        View::Front => (
+            "front, from ahead (left wing →)",
+            format!("roll {:+.1}°", pose.roll.to_degrees()),
+        ),
+    };
+    painter.text(
+        rect.left_top() + vec2(6.0, 4.0),
+        Align2::LEFT_TOP,
+        title,
+        FontId::proportional(10.0),
+        visuals.weak_text_color(),
+    );
+    painter.text(
+        rect.right_top() + vec2(-6.0, 4.0),
+        Align2::RIGHT_TOP,
+        format!("{angle}\nCG {}", Unit::M.format(pose.z)),
+        FontId::monospace(11.0),
+        visuals.text_color(),
+    );
+}
+
+/// The side and front views of `run` at `t` (s), one above the other, with a line of the
+/// bags' strokes. Nothing for a vertical run.
+pub fn draw(ui: &mut Ui, design: &Design, run: &Run, t: f64) {
+    let Some(l) = run.trace.landing.as_ref() else {
+        return;
+    };
+    view_ui(ui, design, run, t, View::Side);
+    ui.add_space(2.0);
+    view_ui(ui, design, run, t, View::Front);
+    let ts = &run.trace.time_s;
+    let strokes: Vec<String> = l
+        .bag_stroke_m
+        .iter()
+        .map(|s| {
+            format!(
+                "{} {}",
+                s.name,
+                Unit::M.format(sample::at(ts, &s.values, t).unwrap_or(0.0))
+            )
+        })
+        .collect();
+    ui.label(
+        egui::RichText::new(format!(
+            "t {} ms · stroke {}",
+            format_sig(t * 1e3, 4),
+            strokes.join(" · ")
+        ))
+        .small()
+        .monospace(),
+    );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nose_up_raises_the_nose_and_right_wing_down_lowers_the_right_wing() {
+        let up = Pose {
+            z: 1.0,
+            pitch: 10f64.to_radians(),
+            roll: 0.0,
+            travel: [0.0; 2],
+        };
+        assert!(up.world([2.0, 0.0, 0.0])[2] > 1.0);
+        let bank = Pose {
+            z: 1.0,
+            pitch: 0.0,
+            roll: 10f64.to_radians(),
+            travel: [0.0; 2],
+        };
+        // The right wing is −y.
+        assert!(bank.world([0.0, -4.0, 0.0])[2] < 1.0);
+        assert!(bank.world([0.0, 4.0, 0.0])[2] > 1.0);
+    }
+}
