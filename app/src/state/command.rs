@@ -55,7 +55,8 @@ pub enum Command {
     SetCursor(f64),
     /// Show the sweep window.
     ShowSweep,
-    /// Show one of the tool windows (budget, crew, validation, drop test, dispersion).
+    /// Show one of the tool windows (budget, crew, validation, drop test, dispersion, landing
+    /// envelope).
     ShowTool(Tool),
     /// Make this design the current design (an undoable edit, e.g. a sweep row).
     EditDesign(Box<airbag_core::Design>),
@@ -90,15 +91,19 @@ pub enum Tool {
     DropTest,
     /// Landing dispersion: the probability that the design meets its criteria.
     Dispersion,
+    /// The landing envelope of a rigid-body design: the largest passing drift speed per
+    /// direction.
+    LandingEnvelope,
 }
 
 impl Tool {
     /// Every tool, in menu order, with its menu label.
-    pub const ALL: [(Tool, &'static str); 5] = [
+    pub const ALL: [(Tool, &'static str); 6] = [
         (Tool::Budget, "Weight budget and rescue envelope…"),
         (Tool::Crew, "Crew tolerance (DRI)…"),
         (Tool::Validation, "Validation report…"),
         (Tool::DropTest, "Compare with a drop test…"),
         (Tool::Dispersion, "Dispersion…"),
+        (Tool::LandingEnvelope, "Landing envelope…"),
     ];
 }

@@ -11,6 +11,7 @@ pub mod dispersion_worker;
 pub mod document;
 pub mod export;
 pub mod files;
+pub mod landing_worker;
 pub mod recovery;
 pub mod runner;
 pub mod session;

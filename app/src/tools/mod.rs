@@ -1,11 +1,12 @@
 //! The tool windows beside the sweep: weight budget and rescue envelope, crew tolerance,
-//! validation report, drop-test comparison and landing dispersion. Each view is a self-contained widget; this
+//! validation report, drop-test comparison, landing dispersion and the landing envelope. Each view is a self-contained widget; this
 //! file owns their windows and turns what they ask for into app [`Command`]s.
 
 pub mod budget;
 pub mod crew;
 pub mod dispersion;
 pub mod droptest;
+pub mod landing_envelope;
 pub(crate) mod sweep;
 pub mod validation;
 
@@ -14,6 +15,7 @@ use crate::tools::budget::{BudgetCommand, BudgetView};
 use crate::tools::crew::{CrewCommand, CrewView};
 use crate::tools::dispersion::{DispersionCommand, DispersionView};
 use crate::tools::droptest::{DropTestCommand, DropTestView};
+use crate::tools::landing_envelope::{LandingEnvelopeCommand, LandingEnvelopeView};
 use crate::tools::validation::{ValidationCommand, ValidationView};
 use airbag_core::validation::metrics::Overlay;
 use airbag_core::{Design, Run};
@@ -26,7 +28,8 @@ pub struct Tools {
     validation: ValidationView,
     droptest: DropTestView,
     dispersion: DispersionView,
-    open: [bool; 5],
+    landing_envelope: LandingEnvelopeView,
+    open: [bool; 6],
     /// Measured curves from the drop-test view, overlaid on the live plots.
     pub measured: Vec<Overlay>,
 }
@@ -39,6 +42,7 @@ impl Tools {
             Tool::Validation => 2,
             Tool::DropTest => 3,
             Tool::Dispersion => 4,
+            Tool::LandingEnvelope => 5,
         }
     }
 
@@ -67,6 +71,7 @@ impl Tools {
             validation,
             droptest,
             dispersion,
+            landing_envelope,
             open,
             measured,
         } = self;
@@ -130,6 +135,15 @@ impl Tools {
                 .open(&mut open[4])
                 .show(ctx, |ui| c = dispersion.ui(ui, design));
             if let DispersionCommand::Edit(d) = c {
+                commands.push(Command::EditDesign(d));
+            }
+        }
+        if open[5] {
+            let mut c = LandingEnvelopeCommand::None;
+            window("Landing envelope")
+                .open(&mut open[5])
+                .show(ctx, |ui| c = landing_envelope.ui(ui, design));
+            if let LandingEnvelopeCommand::Edit(d) = c {
                 commands.push(Command::EditDesign(d));
             }
         }

@@ -153,13 +153,7 @@ impl Editor {
             apply(design, s);
         }
         // The landing section names bags: keep its mounts in step with them.
-        if design.landing.is_some()
-            && design
-                .bags
-                .iter()
-                .map(|b| &b.name)
-                .ne(bag_names.iter())
-        {
+        if design.landing.is_some() && design.bags.iter().map(|b| &b.name).ne(bag_names.iter()) {
             sync_mounts(design, &bag_names);
         }
     }

@@ -16,8 +16,10 @@ mod tip {
     pub const MOVE_CG: &str = "Move the centre of gravity by this much in the body frame (x forward, y left, z up): every mount, seat and airframe point is shifted by the opposite, since they are measured from the CG. The moments of inertia stay as entered (they are about the CG: adjust them if the mass moved).";
     pub const SEATS: &str = "Crew seats (body frame, from the CG): the acceleration along each seat's spine (body z) axis is reported with its peak and DRI, and checked against the seat g limit.";
     pub const POINTS: &str = "Airframe points that must stay off the ground (propeller tip, tail, wing tips), body frame from the CG. Touching the ground is a strike; afterwards the point bears on the ground as a stiff contact.";
-    pub const ALLOW_STRIKE: &str = "Let an airframe point touch the ground without failing the design (it is still reported).";
-    pub const ALLOW_TIP: &str = "Let the body tip over without failing the design (it is still reported).";
+    pub const ALLOW_STRIKE: &str =
+        "Let an airframe point touch the ground without failing the design (it is still reported).";
+    pub const ALLOW_TIP: &str =
+        "Let the body tip over without failing the design (it is still reported).";
 }
 
 /// A change to the lists, applied after the rows are drawn.
@@ -168,7 +170,10 @@ impl LandingEditor {
         }
         let invalid = problems.is_some_and(|p| p.0.iter().any(|x| x.path.starts_with("landing")));
         if invalid {
-            ui.colored_label(ERROR_COLOR, "⚠ The landing section has problems (listed above).");
+            ui.colored_label(
+                ERROR_COLOR,
+                "⚠ The landing section has problems (listed above).",
+            );
         }
         ui.label(RichText::new("Top view (drag a bag to move it)").small());
         if let Some(MoveMount { index, x_m, y_m }) = top.ui(ui, design)
@@ -183,7 +188,13 @@ impl LandingEditor {
         CollapsingHeader::new("Touch-down: drift and attitude")
             .default_open(true)
             .show(ui, |ui| {
-                rows(ui, "landing_touchdown", "landing.touchdown.", design, problems);
+                rows(
+                    ui,
+                    "landing_touchdown",
+                    "landing.touchdown.",
+                    design,
+                    problems,
+                );
             });
         CollapsingHeader::new("Bag mounts")
             .default_open(false)
@@ -235,7 +246,14 @@ impl LandingEditor {
             .default_open(false)
             .show(ui, |ui| {
                 ui.label(RichText::new(tip::SEATS).small().weak());
-                point_list(ui, "Seat", &mut l.seats, problems, ListEdit::RemoveSeat, &mut edits);
+                point_list(
+                    ui,
+                    "Seat",
+                    &mut l.seats,
+                    problems,
+                    ListEdit::RemoveSeat,
+                    &mut edits,
+                );
                 if ui.button("➕ Seat").clicked() {
                     edits.push(ListEdit::AddSeat);
                 }

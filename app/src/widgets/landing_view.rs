@@ -92,13 +92,11 @@ fn extent(l: &Landing, view: View) -> (f64, f64) {
         .iter()
         .chain(&l.seats)
         .map(|p| if view == View::Side { p.x_m } else { p.y_m })
-        .chain(l.mounts.iter().map(|m| {
-            if view == View::Side {
-                m.x_m
-            } else {
-                m.y_m
-            }
-        }))
+        .chain(
+            l.mounts
+                .iter()
+                .map(|m| if view == View::Side { m.x_m } else { m.y_m }),
+        )
         .collect();
     let lo = vals.iter().copied().fold(-1.5, f64::min);
     let hi = vals.iter().copied().fold(1.5, f64::max);
@@ -272,7 +270,10 @@ fn view_ui(ui: &mut Ui, design: &Design, run: &Run, t: f64, view: View) {
     let cg = screen(pose.world([0.0, 0.0, 0.0]));
     painter.circle(cg, 4.0, Color32::WHITE, Stroke::new(1.0, Color32::BLACK));
     let (title, angle) = match view {
-        View::Side => ("side (nose →)", format!("pitch {:+.1}°", pose.pitch.to_degrees())),
+        View::Side => (
+            "side (nose →)",
+            format!("pitch {:+.1}°", pose.pitch.to_degrees()),
+        ),
         View::Front => (
             "front, from ahead (left wing →)",
             format!("roll {:+.1}°", pose.roll.to_degrees()),

@@ -86,6 +86,92 @@ fn published_ui(ui: &mut Ui, design: &Design, s: &airbag_core::Summary) {
     }
 }
 
+/// The landing summary of a rigid-body run: attitude extremes, strike, slide, tip-over and
+/// seat loads, each coloured against its criterion when the design sets one.
+fn landing_ui(ui: &mut Ui, design: &Design, l: &airbag_core::run::results::LandingSummary) {
+    let k = &design.criteria;
+    let verdict = |ok: bool| Some(if ok { PASS } else { ERROR_COLOR });
+    let ms = |t: f64| format!("{} ms", format_sig(t * 1e3, 4));
+    ui.add_space(6.0);
+    ui.strong("Landing (rigid body)");
+    Grid::new("landing_grid").num_columns(2).striped(true).show(ui, |ui| {
+        row(
+            ui,
+            "Max pitch",
+            format!("{}° at {}", format_sig(l.max_pitch_deg, 3), ms(l.max_pitch_time_s)),
+            k.max_pitch_deg.and_then(|m| verdict(l.max_pitch_deg <= m)),
+            "The largest pitch from level, nose up or down, over the stroke and the settling time.",
+        );
+        row(
+            ui,
+            "Max roll",
+            format!("{}° at {}", format_sig(l.max_roll_deg, 3), ms(l.max_roll_time_s)),
+            k.max_roll_deg.and_then(|m| verdict(l.max_roll_deg <= m)),
+            "The largest roll (bank) from level, either wing down.",
+        );
+        let strike = match &l.strike {
+            Some(st) => format!("{} at {}", st.point, ms(st.time_s)),
+            None => "none".into(),
+        };
+        row(
+            ui,
+            "Airframe strike",
+            strike,
+            if k.allow_strike { None } else { verdict(l.strike.is_none()) },
+            "The first airframe point (propeller tip, tail, wing tip …) to touch the ground, and when.",
+        );
+        let tip = if l.tipped_over {
+            format!("TIPPED OVER (margin {})", Unit::M.format(l.tip_margin_m))
+        } else {
+            format!("no (margin {})", Unit::M.format(l.tip_margin_m))
+        };
+        row(
+            ui,
+            "Tip-over",
+            tip,
+            if k.allow_tip_over { None } else { verdict(!l.tipped_over) },
+            "Tipped over: the CG passed outside the support polygon of the bags and airframe points and the body kept going. The margin is the smallest distance of the CG's ground projection inside that polygon (negative: it went outside).",
+        );
+        row(
+            ui,
+            "Slide",
+            format!(
+                "{} (end speed {})",
+                Unit::M.format(l.slide_m),
+                Unit::MPS.format(l.end_ground_speed_mps)
+            ),
+            None,
+            "How far the CG travelled over the ground from touch-down to the end of the landing, and its speed then.",
+        );
+        row(
+            ui,
+            "Seat peak",
+            format!("{} g", format_sig(l.seat_peak_g, 4)),
+            k.max_seat_g.and_then(|m| verdict(l.seat_peak_g <= m)),
+            "The largest peak acceleration over the crew seats, along the seat's spine axis (the CG's peak when there is no seat).",
+        );
+        for seat in &l.seats {
+            let dri = seat
+                .dri
+                .map_or(String::new(), |d| format!(", DRI {}", format_sig(d, 3)));
+            row(
+                ui,
+                &format!("Seat {}", seat.name),
+                format!("{} g at {}{dri}", format_sig(seat.peak_g, 4), ms(seat.peak_time_s)),
+                k.max_seat_g.and_then(|m| verdict(seat.peak_g <= m)),
+                "This seat's peak acceleration along its spine axis and its Dynamic Response Index (Stech & Payne 1969).",
+            );
+        }
+        row(
+            ui,
+            "Landing end",
+            ms(l.landing_end_time_s),
+            None,
+            "End of the landing: the stroke's end plus the settling time, or the tip-over.",
+        );
+    });
+}
+
 /// What the results panel shows.
 pub struct ResultsInput<'a> {
     /// The run on screen and its design.
@@ -153,6 +239,9 @@ pub fn ui(ui: &mut Ui, input: &ResultsInput<'_>, baselines: &mut [Baseline]) -> 
             row(ui, "Lid reopenings", format!("{} (oscillation)", s.lid_reopenings), Some(ERROR_COLOR), "A lid shut and reopened while the bag still stroked (section 1.12).");
         }
     });
+    if let Some(l) = &s.landing {
+        landing_ui(ui, design, l);
+    }
     published_ui(ui, design, s);
     ui.add_space(6.0);
     ui.strong("Criteria");

@@ -122,7 +122,9 @@ impl TopView {
         let margin = 0.5;
         let (span_x, span_y) = (hi[0] - lo[0] + 2.0 * margin, hi[1] - lo[1] + 2.0 * margin);
         let width = ui.available_width().max(160.0);
-        let scale = (f64::from(width) / span_y).min(320.0 / span_x).clamp(1.0, 400.0) as f32;
+        let scale = (f64::from(width) / span_y)
+            .min(320.0 / span_x)
+            .clamp(1.0, 400.0) as f32;
         let height = span_x as f32 * scale;
         let (rect, _) = ui.allocate_exact_size(vec2(width, height), Sense::hover());
         // Screen position of body (x, y); the extent's centre at the rect's centre.
@@ -151,7 +153,10 @@ impl TopView {
                 let s = f64::from(k) / 24.0;
                 let x = o.nose - s * len;
                 // Round nose, tapering tail.
-                let w = half_w * (1.0 - (2.0 * s - 0.6).abs().powi(2) / 1.96).max(0.05).sqrt();
+                let w = half_w
+                    * (1.0 - (2.0 * s - 0.6).abs().powi(2) / 1.96)
+                        .max(0.05)
+                        .sqrt();
                 (x, w)
             })
             .map(|(x, w)| to_screen(x, w))
@@ -183,7 +188,7 @@ impl TopView {
             let m = &l.mounts[*k];
             let pts: Vec<Pos2> = corners.iter().map(|p| to_screen(p[0], p[1])).collect();
             let hit = Rect::from_points(&pts);
-            let id = egui::Id::new(("top_view_bag", *k));
+            let id = egui::Id::unique(("top_view_bag", *k));
             let response = ui.interact(hit, id, Sense::drag());
             let name = &design.bags[*i].name;
             let value = format!("x {:.2} m, y {:.2} m", m.x_m, m.y_m);
@@ -203,9 +208,7 @@ impl TopView {
                 *drag = Some((*k, [m.x_m - b[0], m.y_m - b[1]]));
             }
             let active = drag.is_some_and(|(d, _)| d == *k) && response.dragged();
-            if active
-                && let (Some(p), Some((_, off))) = (pointer, *drag)
-            {
+            if active && let (Some(p), Some((_, off))) = (pointer, *drag) {
                 let b = to_body(p);
                 let snap = |v: f64| (v / SNAP_M).round() * SNAP_M;
                 let (x, y) = (snap(b[0] + off[0]), snap(b[1] + off[1]));
@@ -287,7 +290,9 @@ impl TopView {
         let t = &l.touchdown;
         if t.drift_speed_mps > 0.0 {
             let (s, c) = t.drift_direction_deg.to_radians().sin_cos();
-            let len = (t.drift_speed_mps / 12.0).min(1.0) * 0.3 * f64::from(rect.width().min(rect.height()));
+            let len = (t.drift_speed_mps / 12.0).min(1.0)
+                * 0.3
+                * f64::from(rect.width().min(rect.height()));
             let dir = vec2(-(s * len) as f32, -(c * len) as f32);
             painter.arrow(cg, dir, Stroke::new(2.5, DRIFT));
             painter.text(
