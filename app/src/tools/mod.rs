@@ -20,6 +20,14 @@ use crate::tools::validation::{ValidationCommand, ValidationView};
 use airbag_core::validation::metrics::Overlay;
 use airbag_core::{Design, Run};
 
+/// Every parameter path the sweep window offers for `design` (from the parameter table).
+pub fn sweep_candidates(design: &Design) -> Vec<String> {
+    sweep::candidates(design)
+        .into_iter()
+        .map(|c| c.path)
+        .collect()
+}
+
 /// The tool windows and what they hold.
 #[derive(Default)]
 pub struct Tools {

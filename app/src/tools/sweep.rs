@@ -244,6 +244,25 @@ pub fn candidates(design: &Design) -> Vec<Candidate> {
             }
         }
     }
+    // A rigid-body design's bag mounts: all at once, then each by its bag.
+    if let Some(l) = &design.landing {
+        let mount_fields = catalog::fields(Scope::Mount);
+        let mut sels: Vec<String> = Vec::new();
+        if l.mounts.len() > 1 {
+            sels.push("*".into());
+        }
+        sels.extend(
+            l.mounts
+                .iter()
+                .enumerate()
+                .map(|(i, m)| selector(&m.bag, i)),
+        );
+        for m in &sels {
+            for f in &mount_fields {
+                paths.push(format!("landing.mounts[{m}].{f}"));
+            }
+        }
+    }
     let mut out: Vec<Candidate> = Vec::new();
     for path in paths {
         let Ok(parsed) = ParamPath::parse(&path) else {
@@ -1344,7 +1363,10 @@ fn criteria_override_ui(ui: &mut Ui, spec: &mut SweepSpec, base: &Design) {
         .num_columns(3)
         .spacing([8.0, 4.0])
         .show(ui, |ui| {
-            for e in catalog::of_scope(Scope::Global, "criteria.") {
+            // The landing limits only judge rigid-body designs.
+            for e in catalog::of_scope(Scope::Global, "criteria.")
+                .filter(|e| base.landing.is_some() || !e.landing_only())
+            {
                 if let Some(slot) = e.criteria_slot(criteria) {
                     let name = format!("Sweep criteria: {}", e.info().name);
                     entry_row(ui, e, e.field, name, slot, None);

@@ -271,11 +271,11 @@ fn view_ui(ui: &mut Ui, design: &Design, run: &Run, t: f64, view: View) {
     painter.circle(cg, 4.0, Color32::WHITE, Stroke::new(1.0, Color32::BLACK));
     let (title, angle) = match view {
         View::Side => (
-            "side (nose →)",
+            "side (nose to the right)",
             format!("pitch {:+.1}°", pose.pitch.to_degrees()),
         ),
         View::Front => (
-            "front, from ahead (left wing →)",
+            "front, from ahead (left wing on the right)",
             format!("roll {:+.1}°", pose.roll.to_degrees()),
         ),
     };

@@ -306,7 +306,7 @@ impl TopView {
         painter.text(
             rect.left_top() + vec2(6.0, 4.0),
             Align2::LEFT_TOP,
-            "nose ↑   left ←",
+            "nose up, left wing left",
             FontId::proportional(10.0),
             visuals.weak_text_color(),
         );
