@@ -119,3 +119,43 @@ fn early_exit_keeps_every_valid_row_and_count() {
     }
     assert!(stopped > 0, "no run was stopped early");
 }
+
+#[test]
+fn a_rigid_body_design_sweeps_drift_speed_by_direction() {
+    // The landing section's scalars are sweep parameters like any other (issue 11).
+    use airbag_core::study::sweep::{SweepParameter, Values};
+    let base = preset("tl-stream-level.ron").unwrap().unwrap();
+    let spec = SweepSpec {
+        parameters: vec![
+            SweepParameter {
+                path: "landing.touchdown.drift_speed_mps".into(),
+                values: Values::List(vec![0.0, 3.0]),
+                split: Default::default(),
+            },
+            SweepParameter {
+                path: "landing.touchdown.drift_direction_deg".into(),
+                values: Values::List(vec![0.0, 90.0]),
+                split: Default::default(),
+            },
+        ],
+        ..SweepSpec::default()
+    };
+    let mut rows = Vec::new();
+    let r = run_sweep(&base, &spec, &SweepControl::default(), |c| {
+        rows.extend_from_slice(c)
+    })
+    .unwrap();
+    assert_eq!(r.evaluated, 4);
+    assert_eq!(r.invalid_designs + r.failed_runs, 0, "{rows:?}");
+    assert_eq!(rows[3].values, vec![3.0, 90.0]);
+    let ran = |i: usize| match &rows[i].outcome {
+        Outcome::Ran(m) => *m,
+        o => panic!("{o:?}"),
+    };
+    // Without drift the direction changes nothing; with drift it does.
+    assert_eq!(ran(0).peak_g, ran(1).peak_g);
+    assert!(ran(2).peak_g.is_finite() && ran(3).peak_g.is_finite());
+    // A vertical design has no such parameter: a clear error, not a panic.
+    let vertical = preset("tl-stream.ron").unwrap().unwrap();
+    assert!(run_sweep(&vertical, &spec, &SweepControl::default(), |_| {}).is_err());
+}
