@@ -2,6 +2,9 @@
 # Builds the release workbench, runs it in a real window under Xvfb, takes a screenshot into
 # assets/screenshot.png and checks that it is not blank.
 #
+# `screenshot.sh DESIGN OUT` opens the workbench on DESIGN instead (e.g.
+# `app/scripts/screenshot.sh presets/tl-stream-drift.ron assets/landing.png`).
+#
 # Needs: xvfb, xdotool, imagemagick (apt-get install -y xvfb xdotool imagemagick).
 # Uses a throw-away XDG config/data dir so no saved session changes what is shown.
 set -euo pipefail
@@ -9,7 +12,9 @@ cd "$(dirname "$0")/../.."
 target="${CARGO_TARGET_DIR:-target}"
 cargo build --release -p airbag-workbench
 bin="$target/release/airbag-workbench"
-out="assets/screenshot.png"
+design="${1:-}"
+out="${2:-assets/screenshot.png}"
+[ -z "$design" ] || design="'$(realpath "$design")'"
 mkdir -p assets
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
@@ -17,7 +22,7 @@ export XDG_DATA_HOME="$tmp/data" XDG_CONFIG_HOME="$tmp/config" HOME="$tmp"
 export WINIT_UNIX_BACKEND=x11
 unset WAYLAND_DISPLAY
 xvfb-run -a -s "-screen 0 1440x900x24" sh -c "
-  '$bin' & pid=\$!
+  '$bin' $design & pid=\$!
   sleep 6
   w=\$(xdotool search --name 'Airbag Workbench' | head -1)
   [ -n \"\$w\" ] && xdotool windowfocus --sync \"\$w\" || true

@@ -24,6 +24,6 @@ mod widgets;
 pub use app::WorkbenchApp;
 pub use state::command::{Command, Tool};
 pub use state::document::Document;
-pub use state::runner::{RunRecord, Runner};
+pub use state::runner::{RunRecord, Runner, run_now};
 pub use state::undo::History;
 pub use state::view::{Curve, ViewSettings};

@@ -1,4 +1,5 @@
-//! The Airbag Workbench desktop application.
+//! The Airbag Workbench desktop application: `airbag-workbench [DESIGN]` opens on the last
+//! session, or on the design file given.
 
 use airbag_workbench::WorkbenchApp;
 
@@ -14,6 +15,13 @@ fn main() -> eframe::Result {
     eframe::run_native(
         "airbag-workbench",
         options,
-        Box::new(|cc| Ok(Box::new(WorkbenchApp::new(cc)))),
+        Box::new(|cc| {
+            let mut app = WorkbenchApp::new(cc);
+            if let Some(path) = std::env::args_os().nth(1) {
+                // A file that does not open is shown in the error dialog; the session stays.
+                let _ = app.open_path(std::path::Path::new(&path));
+            }
+            Ok(Box::new(app))
+        }),
     )
 }

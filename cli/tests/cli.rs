@@ -613,6 +613,32 @@ fn params_lists_every_table_entry() {
 }
 
 #[test]
+fn landing_paths_set_rigid_body_designs_and_name_the_missing_section_otherwise() {
+    let o = airbag(&[
+        "simulate",
+        "presets/tl-stream-level.ron",
+        "--set",
+        "landing.touchdown.drift_speed_mps=2",
+        "--set",
+        "landing.mounts[main].x_m=0.1",
+        "--json",
+    ]);
+    assert!(o.status.code().is_some_and(|c| c <= 1), "{}", stderr(&o));
+    let o = airbag(&[
+        "simulate",
+        "presets/tl-stream.ron",
+        "--set",
+        "landing.touchdown.drift_speed_mps=2",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("has no `landing` section"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
 fn docs_parameters_md_is_what_the_table_generates() {
     let o = airbag(&["params", "--markdown"]);
     assert!(o.status.success(), "{}", stderr(&o));
