@@ -53,14 +53,17 @@ fn landing_frame(c: &mut Criterion) {
         );
     h.run_steps(4);
     let mut drift = 2.0;
-    c.bench_function("edit drift, rerun off-thread, replot (tl-stream-level)", |b| {
-        b.iter(|| {
-            drift = if drift == 2.0 { 2.1 } else { 2.0 };
-            h.get_by_role_and_label(Role::Slider, "Drift speed")
-                .set_value_accesskit(drift);
-            h.step();
-        });
-    });
+    c.bench_function(
+        "edit drift, rerun off-thread, replot (tl-stream-level)",
+        |b| {
+            b.iter(|| {
+                drift = if drift == 2.0 { 2.1 } else { 2.0 };
+                h.get_by_role_and_label(Role::Slider, "Drift speed")
+                    .set_value_accesskit(drift);
+                h.step();
+            });
+        },
+    );
     // How long one rigid-body run of it takes (the plotting trace included).
     let design = h.state().design().clone();
     c.bench_function("rigid-body run with plot trace (tl-stream-level)", |b| {
