@@ -26,11 +26,21 @@ xvfb-run -a -s "-screen 0 1440x900x24" sh -c "
   sleep 6
   w=\$(xdotool search --name 'Airbag Workbench' | head -1)
   [ -n \"\$w\" ] && xdotool windowfocus --sync \"\$w\" || true
-  # Pin the run as a baseline (Ctrl+B): its dashed curves and legend entry show.
-  xdotool mousemove 700 400 key ctrl+b || true
-  sleep 0.5
-  # Move the time cursor into the stroke so the side view shows the bags compressed.
-  xdotool mousemove 640 330 click 1 || true
+  if [ -z \"$design\" ]; then
+    # Pin the run as a baseline (Ctrl+B): its dashed curves and legend entry show.
+    xdotool mousemove 700 400 key ctrl+b || true
+    sleep 0.5
+    # Move the time cursor into the stroke so the side view shows the bags compressed.
+    xdotool mousemove 640 330 click 1 || true
+  else
+    # A given design: fold the bags (so the landing section shows), put the time cursor
+    # near the largest pitch, and move the pointer off the plots.
+    xdotool mousemove 41 192 click 1 || true
+    sleep 0.5
+    xdotool mousemove 578 300 click 1 || true
+    sleep 0.3
+    xdotool mousemove 1300 880 || true
+  fi
   sleep 1
   import -window root '$tmp/shot.png'
   kill \$pid || true
