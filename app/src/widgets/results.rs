@@ -151,15 +151,12 @@ fn landing_ui(ui: &mut Ui, design: &Design, l: &airbag_core::run::results::Landi
             "The largest peak acceleration over the crew seats, along the seat's spine axis (the CG's peak when there is no seat).",
         );
         for seat in &l.seats {
-            let dri = seat
-                .dri
-                .map_or(String::new(), |d| format!(", DRI {}", format_sig(d, 3)));
             row(
                 ui,
                 &format!("Seat {}", seat.name),
-                format!("{} g at {}{dri}", format_sig(seat.peak_g, 4), ms(seat.peak_time_s)),
+                format!("{} g at {}", format_sig(seat.peak_g, 4), ms(seat.peak_time_s)),
                 k.max_seat_g.and_then(|m| verdict(seat.peak_g <= m)),
-                "This seat's peak acceleration along its spine axis and its Dynamic Response Index (Stech & Payne 1969).",
+                "This seat's peak acceleration along its spine axis.",
             );
         }
         row(

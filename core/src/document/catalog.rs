@@ -373,6 +373,10 @@ entries! {
     ROLL_RATE "landing.touchdown.roll_rate_dps" => landing!(|l| l.touchdown.roll_rate_dps);
     /// Yaw rate at touch-down.
     YAW_RATE "landing.touchdown.yaw_rate_dps" => landing!(|l| l.touchdown.yaw_rate_dps);
+    /// CG height at the first instant, when given.
+    START_HEIGHT "landing.touchdown.cg_height_m" => Access::Design(|d| d.landing.as_mut().map(|l| Slot::Optional(&mut l.touchdown.cg_height_m)));
+    /// Vertical CG speed at the first instant, when given.
+    START_VERTICAL_SPEED "landing.touchdown.vertical_speed_mps" => Access::Design(|d| d.landing.as_mut().map(|l| Slot::Optional(&mut l.touchdown.vertical_speed_mps)));
     /// Roll moment of inertia.
     IXX "landing.body.ixx_kg_m2" => landing!(|l| l.body.ixx_kg_m2);
     /// Pitch moment of inertia.
