@@ -29,6 +29,6 @@ pub use state::command::{Command, Tool};
 pub use state::document::Document;
 pub use state::lessons::{LESSONS, Lesson, Step};
 pub use state::platform::hook as web_hook;
-pub use state::runner::{RunRecord, Runner};
+pub use state::runner::{RunRecord, Runner, run_now};
 pub use state::undo::History;
 pub use state::view::{Curve, ViewSettings};

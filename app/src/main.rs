@@ -1,4 +1,5 @@
-//! The Airbag Workbench: a desktop window, or (built for `wasm32` by `app/web/build.sh`) the
+//! The Airbag Workbench: a desktop window (`airbag-workbench [DESIGN]` opens on the last
+//! session, or on the design file given), or (built for `wasm32` by `app/web/build.sh`) the
 //! same app on the canvas of `app/web/index.html`.
 
 use airbag_workbench::WorkbenchApp;
@@ -16,7 +17,14 @@ fn main() -> eframe::Result {
     eframe::run_native(
         "airbag-workbench",
         options,
-        Box::new(|cc| Ok(Box::new(WorkbenchApp::new(cc)))),
+        Box::new(|cc| {
+            let mut app = WorkbenchApp::new(cc);
+            if let Some(path) = std::env::args_os().nth(1) {
+                // A file that does not open is shown in the error dialog; the session stays.
+                let _ = app.open_path(std::path::Path::new(&path));
+            }
+            Ok(Box::new(app))
+        }),
     )
 }
 

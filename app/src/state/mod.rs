@@ -12,6 +12,7 @@ pub mod dispersion_worker;
 pub mod document;
 pub mod export;
 pub mod files;
+pub mod landing_worker;
 pub mod lessons;
 pub mod platform;
 pub mod recovery;
