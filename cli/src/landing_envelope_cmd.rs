@@ -94,16 +94,17 @@ pub fn run(args: LandingEnvelopeArgs) -> Result<(), Failure> {
     apply_sets(&mut design, &args.set)?;
     let spec = spec_of(&args);
     let start = Instant::now();
-    let env = run_landing_envelope(&design, &spec, &EnvelopeControl::default(), |_| {}).map_err(
-        |e| match e {
-            LandingEnvelopeError::NoLanding => Failure::invalid(vec![e.to_string()]),
-            LandingEnvelopeError::Spec(_) => Failure::usage(e.to_string()),
-            LandingEnvelopeError::Design(SimError::Invalid(p)) => {
-                Failure::invalid(p.0.iter().map(ToString::to_string).collect())
+    let env =
+        run_landing_envelope(&design, &spec, &EnvelopeControl::default(), |_| {}).map_err(|e| {
+            match e {
+                LandingEnvelopeError::NoLanding => Failure::invalid(vec![e.to_string()]),
+                LandingEnvelopeError::Spec(_) => Failure::usage(e.to_string()),
+                LandingEnvelopeError::Design(SimError::Invalid(p)) => {
+                    Failure::invalid(p.0.iter().map(ToString::to_string).collect())
+                }
+                LandingEnvelopeError::Design(e) => Failure::invalid(vec![e.to_string()]),
             }
-            LandingEnvelopeError::Design(e) => Failure::invalid(vec![e.to_string()]),
-        },
-    )?;
+        })?;
     let elapsed = start.elapsed().as_secs_f64();
     if args.json {
         let mut v = serde_json::to_value(&env)

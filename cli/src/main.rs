@@ -17,6 +17,7 @@ mod dispersion_cmd;
 mod envelope_cmd;
 mod failure;
 mod input;
+mod landing_envelope_cmd;
 mod params_cmd;
 mod report_cmd;
 mod sweep_cmd;
@@ -79,6 +80,9 @@ enum Command {
     /// Print the weight budget of a design (sections 1.13–1.14): fabric, EDF inflation, power,
     /// covers, total mass and the rescue system's share of the MTOW.
     Budget(budget_cmd::BudgetArgs),
+    /// The landing envelope of a rigid-body design: for each drift direction the largest drift
+    /// speed that passes every criterion, and the criterion that limits it.
+    LandingEnvelope(landing_envelope_cmd::LandingEnvelopeArgs),
     /// Print the rescue envelope: the parachute's minimum activation height with and without
     /// the airbag.
     Envelope(envelope_cmd::EnvelopeArgs),
@@ -191,6 +195,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Eval(args) => dakota_cmd::run_eval(args),
         Command::Budget(args) => budget_cmd::run(args),
         Command::Envelope(args) => envelope_cmd::run(args),
+        Command::LandingEnvelope(args) => landing_envelope_cmd::run(args),
         Command::Compare(args) => compare_cmd::run(*args),
         Command::ValidateReport(args) => report_cmd::run(args),
         Command::Params { markdown } => params_cmd::run(markdown),
