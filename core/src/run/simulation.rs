@@ -1334,44 +1334,22 @@ pub fn checks(design: &Design, s: &Summary) -> Vec<Check> {
         k.max_time_above_threshold_s,
         "s",
     );
-    if let Some(limit) = k.min_g {
-        out.push(Check {
-            key: "min_g".into(),
-            label: "lowest acceleration n_min".into(),
-            value: s.min_g,
-            limit,
-            unit: "g".into(),
-            passed: s.min_g >= limit,
-        });
-    }
     if let Some(l) = &s.landing {
-        let mut limit = |key: &str, label: &str, value: f64, limit: Option<f64>, unit: &str| {
-            if let Some(limit) = limit {
-                out.push(Check {
-                    key: key.into(),
-                    label: label.into(),
-                    value,
-                    limit,
-                    unit: unit.into(),
-                    passed: value <= limit,
-                });
-            }
-        };
-        limit(
+        at_most(
             "max_pitch_deg",
             "largest pitch from level",
             l.max_pitch_deg,
             k.max_pitch_deg,
             "°",
         );
-        limit(
+        at_most(
             "max_roll_deg",
             "largest roll from level",
             l.max_roll_deg,
             k.max_roll_deg,
             "°",
         );
-        limit(
+        at_most(
             "max_seat_g",
             "peak seat acceleration",
             l.seat_peak_g,
@@ -1383,7 +1361,7 @@ pub fn checks(design: &Design, s: &Summary) -> Vec<Check> {
                 Some(st) => format!("no airframe strike ({} at {:.3} s)", st.point, st.time_s),
                 None => "no airframe strike".to_owned(),
             };
-            limit(
+            at_most(
                 "no_strike",
                 &label,
                 f64::from(u8::from(l.strike.is_some())),
@@ -1392,7 +1370,7 @@ pub fn checks(design: &Design, s: &Summary) -> Vec<Check> {
             );
         }
         if !k.allow_tip_over {
-            limit(
+            at_most(
                 "no_tip_over",
                 &format!("no tip-over (support margin {:.2} m)", l.tip_margin_m),
                 f64::from(u8::from(l.tipped_over)),
@@ -1400,6 +1378,16 @@ pub fn checks(design: &Design, s: &Summary) -> Vec<Check> {
                 "",
             );
         }
+    }
+    if let Some(limit) = k.min_g {
+        out.push(Check {
+            key: "min_g".into(),
+            label: "lowest acceleration n_min".into(),
+            value: s.min_g,
+            limit,
+            unit: "g".into(),
+            passed: s.min_g >= limit,
+        });
     }
     out
 }
