@@ -1,6 +1,7 @@
 //! A landing envelope on a worker thread: `airbag_core::study::landing_envelope` (itself
 //! parallel over directions on the rayon pool) sends each finished direction back over a
-//! channel while the window keeps painting; Cancel stops it at the next simulation.
+//! channel while the window keeps painting; Cancel stops it at the next simulation. The
+//! browser has no threads: there starting one fails and the window says why.
 
 use airbag_core::Design;
 use airbag_core::study::landing_envelope::{
@@ -9,7 +10,7 @@ use airbag_core::study::landing_envelope::{
 use std::sync::Arc;
 use std::sync::atomic::Ordering;
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
-use std::time::{Duration, Instant};
+use web_time::{Duration, Instant};
 
 /// What the worker sends back.
 enum Message {
