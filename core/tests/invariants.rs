@@ -422,6 +422,26 @@ fn show(d: &Design) -> String {
     }
 }
 
+/// One property case: the run finishes (or hits the step cap), keeps every invariant of
+/// [`check_run`], and is bit-identical when run twice (Debug prints every float exactly).
+fn keeps_every_invariant(d: &Design) -> Result<(), TestCaseError> {
+    match run(d) {
+        Err(e) => Err(TestCaseError::fail(format!("{e}\n{}", show(d)))),
+        Ok(Ran::StepCap) => Ok(()),
+        Ok(Ran::Finished(r)) => {
+            check_run(d, &r).map_err(|e| TestCaseError::fail(format!("{e}\n{}", show(d))))?;
+            let again = simulate(d).map_err(|e| TestCaseError::fail(e.to_string()))?;
+            if format!("{r:?}") != format!("{again:?}") {
+                return Err(TestCaseError::fail(format!(
+                    "not reproducible\n{}",
+                    show(d)
+                )));
+            }
+            Ok(())
+        }
+    }
+}
+
 /// The shrunk failing designs kept as regression fixtures.
 fn regressions() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fixtures/regressions")
@@ -432,18 +452,7 @@ proptest! {
 
     #[test]
     fn random_designs_keep_every_invariant(d in design()) {
-        match run(&d) {
-            Err(e) => prop_assert!(false, "{e}\n{}", show(&d)),
-            Ok(Ran::StepCap) => {}
-            Ok(Ran::Finished(r)) => {
-                if let Err(e) = check_run(&d, &r) {
-                    prop_assert!(false, "{e}\n{}", show(&d));
-                }
-                // Bit-identical when run twice (Debug prints every float exactly).
-                let again = simulate(&d).map_err(|e| TestCaseError::fail(e.to_string()))?;
-                prop_assert!(format!("{r:?}") == format!("{again:?}"), "not reproducible\n{}", show(&d));
-            }
-        }
+        keeps_every_invariant(&d)?;
     }
 }
 
@@ -452,17 +461,7 @@ proptest! {
 
     #[test]
     fn random_rigid_body_designs_keep_every_invariant(d in rigid_design()) {
-        match run(&d) {
-            Err(e) => prop_assert!(false, "{e}\n{}", show(&d)),
-            Ok(Ran::StepCap) => {}
-            Ok(Ran::Finished(r)) => {
-                if let Err(e) = check_run(&d, &r) {
-                    prop_assert!(false, "{e}\n{}", show(&d));
-                }
-                let again = simulate(&d).map_err(|e| TestCaseError::fail(e.to_string()))?;
-                prop_assert!(format!("{r:?}") == format!("{again:?}"), "not reproducible\n{}", show(&d));
-            }
-        }
+        keeps_every_invariant(&d)?;
     }
 }
 

@@ -206,6 +206,17 @@ impl BodyModel {
     }
 }
 
+/// Calls `f` with a zeroed buffer of `n` bag states `(gauge, density)`: on the stack for up to
+/// 16 bags (the right-hand side allocates nothing), on the heap beyond.
+pub(crate) fn with_bag_states<R>(n: usize, f: impl FnOnce(&mut [(f64, f64)]) -> R) -> R {
+    if n <= 16 {
+        let mut stack = [(0.0f64, 0.0f64); 16];
+        f(&mut stack[..n])
+    } else {
+        f(&mut vec![(0.0, 0.0); n])
+    }
+}
+
 /// The kinematic state of the body, read from a state vector.
 #[derive(Clone, Copy, Debug)]
 pub struct Pose {
@@ -479,15 +490,11 @@ impl Model {
 
     /// The rigid-body right-hand side.
     pub(crate) fn rhs_body(&self, body: &BodyModel, y: &[f64], dy: &mut [f64]) {
-        let nb = self.bags.len();
-        let mut stack = [(0.0f64, 0.0f64); 16];
-        let mut heap;
-        let st: &mut [(f64, f64)] = if nb <= 16 {
-            &mut stack[..nb]
-        } else {
-            heap = vec![(0.0, 0.0); nb];
-            &mut heap
-        };
+        with_bag_states(self.bags.len(), |st| self.rhs_body_with(body, y, dy, st));
+    }
+
+    /// [`Self::rhs_body`] with a buffer for the bags' states.
+    fn rhs_body_with(&self, body: &BodyModel, y: &[f64], dy: &mut [f64], st: &mut [(f64, f64)]) {
         let l = self.body_loads(body, y, st);
         let e = self.body_index();
         let pose = self.pose(body, y);
@@ -540,13 +547,7 @@ impl Model {
 
     /// [`Self::body_loads`] with the bag states kept on the stack (up to 16 bags).
     pub fn body_loads_only(&self, body: &BodyModel, y: &[f64]) -> Loads {
-        let nb = self.bags.len();
-        if nb <= 16 {
-            let mut st = [(0.0f64, 0.0f64); 16];
-            self.body_loads(body, y, &mut st[..nb])
-        } else {
-            self.body_loads(body, y, &mut vec![(0.0, 0.0); nb])
-        }
+        with_bag_states(self.bags.len(), |st| self.body_loads(body, y, st))
     }
 
     /// Acceleration of the CG (ground frame, m/s²) and angular acceleration (ground frame,

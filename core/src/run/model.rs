@@ -510,20 +510,13 @@ impl Model {
     /// positive), from the state alone (no vent flows needed).
     pub fn pressures_and_accel(&self, y: &[f64], out: &mut [f64]) -> f64 {
         if let Some(body) = &self.body {
-            let nb = self.bags.len();
-            let mut stack = [(0.0f64, 0.0f64); 16];
-            let mut heap;
-            let st: &mut [(f64, f64)] = if nb <= 16 {
-                &mut stack[..nb]
-            } else {
-                heap = vec![(0.0, 0.0); nb];
-                &mut heap
-            };
-            let l = self.body_loads(body, y, st);
-            for (o, (g, _)) in out.iter_mut().zip(st.iter()) {
-                *o = *g;
-            }
-            return (l.force.z / self.mass + body.gravity.z) / self.g;
+            return crate::run::landing::with_bag_states(self.bags.len(), |st| {
+                let l = self.body_loads(body, y, st);
+                for (o, (g, _)) in out.iter_mut().zip(st.iter()) {
+                    *o = *g;
+                }
+                (l.force.z / self.mass + body.gravity.z) / self.g
+            });
         }
         let mut force = 0.0;
         for i in 0..self.bags.len() {
