@@ -28,6 +28,7 @@
 
 use airbag_core::document::io::{self, Format};
 use airbag_core::physics::discharge::DischargeModel;
+use airbag_core::physics::hinged_lid::LidAreaLaw;
 use airbag_core::run::results::EventKind;
 use airbag_core::{
     Bag, Design, EndReason, Gas, Impact, Payload, Run, RunOptions, Shape, SimError, Summary, Vent,
@@ -173,6 +174,48 @@ fn vent() -> impl Strategy<Value = Vent> {
                 max_pressure_pa: lo + span,
                 discharge: cd,
             }),
+        // Hinged lids with inertia (issue 15): from a variable vent's window, then the flap's
+        // own numbers.
+        (
+            (log_uniform(1e-4, 1.0), open_pressure(), 0.0f64..15_000.0),
+            (
+                log_uniform(100.0, 10_000.0),
+                discharge(),
+                log_uniform(0.05, 1.0)
+            ),
+            (
+                log_uniform(1e-3, 5.0),
+                0.0f64..1.5,
+                10.0f64..90.0,
+                0.0f64..0.8
+            ),
+            any::<bool>(),
+        )
+            .prop_map(|((a, p, lo), (span, cd, l), (m, zeta, full, e), curtain)| {
+                let lid = Vent::Variable {
+                    name: String::new(),
+                    max_area_m2: a,
+                    open_pressure_pa: p,
+                    min_pressure_pa: lo,
+                    max_pressure_pa: lo + span,
+                    discharge: cd,
+                };
+                let mut v = lid.hinged_like(l, m, zeta, full).expect("variable");
+                if let Vent::Hinged {
+                    restitution,
+                    area_law,
+                    max_angle_deg,
+                    ..
+                } = &mut v
+                {
+                    *restitution = e;
+                    if curtain {
+                        *area_law = LidAreaLaw::Curtain;
+                        *max_angle_deg = 90.0;
+                    }
+                }
+                v
+            }),
     ]
 }
 
@@ -219,6 +262,8 @@ fn scaled_copy(b: &Bag, k: f64) -> Bag {
         match v {
             Vent::Fixed { area_m2, .. } => *area_m2 *= k,
             Vent::Variable { max_area_m2, .. } => *max_area_m2 *= k,
+            // Not merged: the copy is a second lid.
+            Vent::Hinged { .. } => {}
         }
     }
     c

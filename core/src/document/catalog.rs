@@ -439,6 +439,24 @@ entries! {
     LID_MIN "min_pressure_pa" => variant!(Vent, |v| v, Vent::Variable { min_pressure_pa, .. } => min_pressure_pa);
     /// The pressure at or above which a lid is fully open.
     LID_MAX "max_pressure_pa" => variant!(Vent, |v| v, Vent::Variable { max_pressure_pa, .. } => max_pressure_pa);
+    /// A hinged lid's orifice (and flap) area.
+    HINGE_AREA "area_m2" => variant!(Vent, |v| v, Vent::Hinged { area_m2, .. } => area_m2);
+    /// A hinged lid's membrane burst pressure.
+    HINGE_OPEN "open_pressure_pa" => variant!(Vent, |v| v, Vent::Hinged { open_pressure_pa, .. } => open_pressure_pa);
+    /// A hinged lid's length from hinge to free edge.
+    HINGE_LENGTH "length_m" => variant!(Vent, |v| v, Vent::Hinged { length_m, .. } => length_m);
+    /// A hinged lid's flap mass.
+    HINGE_MASS "mass_kg" => variant!(Vent, |v| v, Vent::Hinged { mass_kg, .. } => mass_kg);
+    /// A hinged lid's torsion spring stiffness.
+    HINGE_STIFFNESS "stiffness_nm_per_rad" => variant!(Vent, |v| v, Vent::Hinged { stiffness_nm_per_rad, .. } => stiffness_nm_per_rad);
+    /// A hinged lid's crack pressure (its spring's preload).
+    HINGE_CRACK "crack_pressure_pa" => variant!(Vent, |v| v, Vent::Hinged { crack_pressure_pa, .. } => crack_pressure_pa);
+    /// A hinged lid's damping ratio.
+    HINGE_DAMPING "damping_ratio" => variant!(Vent, |v| v, Vent::Hinged { damping_ratio, .. } => damping_ratio);
+    /// A hinged lid's opening limit.
+    HINGE_MAX_ANGLE "max_angle_deg" => variant!(Vent, |v| v, Vent::Hinged { max_angle_deg, .. } => max_angle_deg);
+    /// A hinged lid's restitution at its stops.
+    HINGE_RESTITUTION "restitution" => variant!(Vent, |v| v, Vent::Hinged { restitution, .. } => restitution);
     /// A vent's constant discharge coefficient.
     DISCHARGE "discharge" => Access::Vent(constant_discharge);
     /// A bag mount's forward position.
@@ -523,7 +541,9 @@ pub fn markdown() -> String {
 /// The value of a vent's discharge coefficient when its model is a constant.
 fn constant_discharge(v: &mut Vent) -> Option<Slot<'_>> {
     match v {
-        Vent::Fixed { discharge, .. } | Vent::Variable { discharge, .. } => match discharge {
+        Vent::Fixed { discharge, .. }
+        | Vent::Variable { discharge, .. }
+        | Vent::Hinged { discharge, .. } => match discharge {
             DischargeModel::Constant(c) => Some(Slot::Value(c)),
             _ => None,
         },
@@ -549,13 +569,17 @@ mod tests {
                 let mut b = template.clone();
                 b.name = name.to_owned();
                 b.shape = shape;
-                b.vents = vec![
-                    Vent::fixed("f", 0.1, 1000.0),
-                    Vent::variable("l", 0.2, 3e3, 2e3, 4e3),
-                ];
+                let lid = Vent::variable("l", 0.2, 3e3, 2e3, 4e3);
+                let flap = lid
+                    .hinged_like(0.3, 0.2, 0.5, 40.0)
+                    .expect("a variable vent");
+                b.vents = vec![Vent::fixed("f", 0.1, 1000.0), lid, flap];
+                *b.vents[2].name_mut() = "h".into();
                 for v in &mut b.vents {
                     match v {
-                        Vent::Fixed { discharge, .. } | Vent::Variable { discharge, .. } => {
+                        Vent::Fixed { discharge, .. }
+                        | Vent::Variable { discharge, .. }
+                        | Vent::Hinged { discharge, .. } => {
                             *discharge = DischargeModel::Constant(0.7);
                         }
                     }

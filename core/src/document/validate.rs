@@ -614,6 +614,55 @@ fn check_vent(c: &mut Checker, p: &str, vent: &Vent) {
             }
             check_cd(c, format!("{p}.discharge"), discharge);
         }
+        Vent::Hinged {
+            area_m2,
+            length_m,
+            mass_kg,
+            stiffness_nm_per_rad,
+            crack_pressure_pa,
+            open_pressure_pa,
+            damping_ratio,
+            max_angle_deg,
+            restitution,
+            area_law,
+            discharge,
+            ..
+        } => {
+            c.positive_max((p, "area_m2"), *area_m2, 1e4, "m²");
+            c.positive_max((p, "length_m"), *length_m, 100.0, "m");
+            c.positive_max((p, "mass_kg"), *mass_kg, 1e4, "kg");
+            c.positive_max(
+                (p, "stiffness_nm_per_rad"),
+                *stiffness_nm_per_rad,
+                1e9,
+                "N·m/rad",
+            );
+            c.non_negative_max(
+                (p, "crack_pressure_pa"),
+                *crack_pressure_pa,
+                MAX_PRESSURE_PA,
+                "Pa",
+            );
+            c.non_negative_max(
+                (p, "open_pressure_pa"),
+                *open_pressure_pa,
+                MAX_PRESSURE_PA,
+                "Pa",
+            );
+            c.non_negative_max((p, "damping_ratio"), *damping_ratio, 100.0, "");
+            if c.positive((p, "max_angle_deg"), *max_angle_deg) {
+                c.range((p, "max_angle_deg"), *max_angle_deg, 0.0, 180.0, "°");
+            }
+            c.range((p, "restitution"), *restitution, 0.0, 0.99, "");
+            if let crate::physics::hinged_lid::LidAreaLaw::Proportional { full_open_deg } = area_law
+            {
+                let path = format!("{p}.area_law.full_open_deg");
+                if c.positive(&path, *full_open_deg) {
+                    c.range(&path, *full_open_deg, 0.0, 180.0, "°");
+                }
+            }
+            check_cd(c, format!("{p}.discharge"), discharge);
+        }
     }
 }
 

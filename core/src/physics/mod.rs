@@ -9,6 +9,7 @@ pub mod atmosphere;
 pub mod bag;
 pub mod discharge;
 pub mod gas;
+pub mod hinged_lid;
 pub mod impact;
 pub mod orifice;
 pub mod parachute;

@@ -509,7 +509,7 @@ impl Model {
             if self.open[first..first + nv].iter().any(|&o| o) {
                 let flux = self.flux(i, p, rho);
                 for j in 0..nv {
-                    let mdot = self.vent_point(i, j, p, flux).mass_flow_kgps;
+                    let mdot = self.vent_point(i, j, p, flux, y).mass_flow_kgps;
                     dy[self.vent_mass_index(first + j)] = mdot;
                     out += mdot;
                 }
@@ -524,6 +524,9 @@ impl Model {
             } else {
                 0.0
             };
+            if !self.hinges.is_empty() {
+                self.lid_rhs(i, gauge, y, dy);
+            }
         }
         let a = l.force / self.mass + body.gravity;
         dy[H] = y[V];

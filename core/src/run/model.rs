@@ -5,6 +5,9 @@
 //! - `y[0] = h`, payload height above the ground (m);
 //! - `y[1] = v`, payload vertical velocity (m/s, up positive; negative while falling);
 //! - per bag `i`: `y[2+i] = m_i`, gas mass (kg);
+//! - the rigid body's states, for a landing design (module `landing`);
+//! - per hinged lid `l` (all bags, in vent order): its angle `θ_l` (rad) and rate `θ̇_l`
+//!   (rad/s) (module [`crate::physics::hinged_lid`]);
 //! - `y[2+n_bags] = W`, work done by the bags on the payload so far, `W = −∫F·v dt` (J);
 //! - per bag `i`: `y[3+n_bags+i] = H_i`, enthalpy vented so far, `∫c_p·T·ṁ dt` (J);
 //! - per vent `j` (all bags, in order): `y[3+2·n_bags+j]`, mass vented through it (kg).
@@ -12,11 +15,13 @@
 //! Equations: `dh/dt = v`; `m·dv/dt = Σ_i (p_i − p_atm)·dV_i/dh − m·g` (virtual-work force,
 //! NOTES.md note 3); `dm_i/dt = −Σ ṁ_j` over the bag's open vents (orifice law, module
 //! [`crate::physics::orifice`]); `p_i = K_i·(m_i/V_i(h))^γ` (isentrope, [`crate::physics::gas`]).
-//! Which vents have burst open is discrete state held here, changed by the simulation's events.
+//! Which vents have burst open, and whether each hinged lid sits on its seat, swings or rests
+//! against its limit, is discrete state held here, changed by the simulation's events.
 
 use crate::document::design::Design;
 use crate::physics::discharge::DischargeModel;
 use crate::physics::gas::Isentrope;
+use crate::physics::hinged_lid::{Flap, LidMode};
 use crate::physics::orifice::{FlowRegime, Orifice};
 use crate::physics::shape::Shape;
 use crate::physics::vent::Vent;
@@ -132,6 +137,8 @@ pub struct VentModel {
     pub lid: Option<(f64, f64)>,
     /// The discharge model.
     pub discharge: DischargeModel,
+    /// A hinged lid's flap and the index of its angle in the state vector (its rate follows).
+    pub flap: Option<(Flap, usize)>,
 }
 
 impl VentModel {
@@ -142,12 +149,17 @@ impl VentModel {
             max_area: v.max_area(),
             lid: v.lid_close_pressure().zip(v.lid_open_pressure()),
             discharge: v.discharge().clone(),
+            flap: v.flap().map(|f| (f, 0)),
         }
     }
 
-    /// Open area (m²) at gauge pressure `p_gauge` (Pa) once burst: [`Vent::open_area`].
+    /// Open area (m²) at gauge pressure `p_gauge` (Pa) and state `y` once burst:
+    /// [`Vent::open_area`], or a hinged lid's area at its angle in `y`.
     #[inline]
-    pub fn open_area(&self, p_gauge: f64) -> f64 {
+    pub fn open_area(&self, p_gauge: f64, y: &[f64]) -> f64 {
+        if let Some((flap, k)) = &self.flap {
+            return flap.open_area(y[*k]);
+        }
         match self.lid {
             None => self.max_area,
             Some((p_min, p_max)) => {
@@ -267,6 +279,10 @@ pub struct Model {
     pub open: Vec<bool>,
     /// The rigid body of a landing design (module `landing`); `None`: the vertical model.
     pub body: Option<Box<crate::run::landing::BodyModel>>,
+    /// The hinged lids, in vent order: `(bag, global vent index)`.
+    pub hinges: Vec<(usize, usize)>,
+    /// Where each hinged lid is (same order as [`Self::hinges`]).
+    pub lid_mode: Vec<LidMode>,
 }
 
 impl Model {
@@ -282,6 +298,8 @@ impl Model {
             bags: Vec::new(),
             open: Vec::new(),
             body: None,
+            hinges: Vec::new(),
+            lid_mode: Vec::new(),
         };
         m.assign(d);
         m
@@ -361,11 +379,25 @@ impl Model {
             .landing
             .as_ref()
             .map(|l| Box::new(crate::run::landing::BodyModel::new(d, l, self.h0)));
+        // Hinged lids' states follow the gas masses and the rigid body's.
+        self.hinges.clear();
+        let mut next = 2 + self.bags.len() + self.body_extra();
+        for (i, b) in self.bags.iter_mut().enumerate() {
+            for (j, v) in b.vents.iter_mut().enumerate() {
+                if let Some((_, k)) = &mut v.flap {
+                    *k = next;
+                    next += 2;
+                    self.hinges.push((i, b.first_vent + j));
+                }
+            }
+        }
+        self.lid_mode.clear();
+        self.lid_mode.resize(self.hinges.len(), LidMode::Seated);
     }
 
     /// Number of rigid-body states after the gas masses: 0 for the vertical model.
     #[inline]
-    fn extra(&self) -> usize {
+    fn body_extra(&self) -> usize {
         if self.body.is_some() {
             crate::run::landing::EXTRA
         } else {
@@ -373,9 +405,47 @@ impl Model {
         }
     }
 
+    /// Number of states between the gas masses and the quadratures: the rigid body's and
+    /// two per hinged lid.
+    #[inline]
+    fn extra(&self) -> usize {
+        self.body_extra() + 2 * self.hinges.len()
+    }
+
+    /// The flap of hinged lid `l` (in [`Self::hinges`] order) and the index of its angle.
+    pub fn flap(&self, l: usize) -> (&Flap, usize) {
+        let (i, k) = self.hinges[l];
+        let b = &self.bags[i];
+        let (f, s) = b.vents[k - b.first_vent]
+            .flap
+            .as_ref()
+            .expect("hinges lists hinged vents");
+        (f, *s)
+    }
+
+    /// Hinged lids' equations into `dy`, for the lids of bag `i` at gauge pressure `gauge`
+    /// (Pa): `θ̇ = ω`, `ω̇` from [`Flap::angular_accel`] while the lid swings; both zero while
+    /// it sits on a stop or its membrane holds.
+    #[inline]
+    pub(crate) fn lid_rhs(&self, i: usize, gauge: f64, y: &[f64], dy: &mut [f64]) {
+        for (l, &(bag, _)) in self.hinges.iter().enumerate() {
+            if bag != i {
+                continue;
+            }
+            let (f, s) = self.flap(l);
+            if self.lid_mode[l] == LidMode::Free {
+                dy[s] = y[s + 1];
+                dy[s + 1] = f.angular_accel(gauge, y[s], y[s + 1]);
+            } else {
+                dy[s] = 0.0;
+                dy[s + 1] = 0.0;
+            }
+        }
+    }
+
     /// Length of the state vector.
     pub fn dim_total(&self) -> usize {
-        let vertical = 3 + 2 * self.bags.len() + self.open.len();
+        let vertical = 3 + 2 * self.bags.len() + self.open.len() + 2 * self.hinges.len();
         if self.body.is_some() {
             vertical + crate::run::landing::EXTRA + 4
         } else {
@@ -460,6 +530,15 @@ impl Model {
                 s[self.vent_mass_index(b.first_vent + j)] = b.m0.max(1e-12);
             }
         }
+        for l in 0..self.hinges.len() {
+            let (f, k) = self.flap(l);
+            s[k] = f.max_angle;
+            // The faster of the flap's own swing and the stroke.
+            let rate = (f.stiffness / f.inertia)
+                .sqrt()
+                .max(self.v1 / self.h0.max(1e-3));
+            s[k + 1] = f.max_angle * rate;
+        }
         if let Some(body) = &self.body {
             let e = self.body_index();
             let v = self.v1.max(body.v0.xy().norm()).max(1e-3);
@@ -541,12 +620,13 @@ impl Model {
         j: usize,
         p: f64,
         flux: (f64, FlowRegime),
+        y: &[f64],
     ) -> VentPoint {
         let b = &self.bags[i];
         let vent = &b.vents[j];
         let ratio = self.p_atm / p.max(1e-300);
         let area = if self.open[b.first_vent + j] {
-            vent.open_area(p - self.p_atm)
+            vent.open_area(p - self.p_atm, y)
         } else {
             0.0
         };
@@ -587,7 +667,7 @@ impl Model {
         let flux = self.flux(i, p, rho);
         let mut flow = 0.0;
         for j in 0..self.bags[i].vents.len() {
-            let vp = self.vent_point(i, j, p, flux);
+            let vp = self.vent_point(i, j, p, flux, y);
             flow += vp.mass_flow_kgps;
             each_vent(j, vp);
         }
@@ -637,12 +717,12 @@ impl OdeSystem for Model {
     /// The vertical model's count: a level rigid-body landing, whose extra states stay at
     /// rest, takes exactly the vertical model's steps.
     fn norm_dim(&self) -> usize {
-        3 + 2 * self.bags.len() + self.open.len()
+        3 + 2 * self.bags.len() + self.open.len() + 2 * self.hinges.len()
     }
 
     fn first_step_skip(&self) -> std::ops::Range<usize> {
         let e = 2 + self.bags.len();
-        e..e + self.extra()
+        e..e + self.body_extra()
     }
 
     /// The equations of the module doc, bag by bag. The flux per unit area is computed once per
@@ -654,7 +734,9 @@ impl OdeSystem for Model {
             return;
         }
         let nb = self.bags.len();
-        let n = 3 + 2 * nb + self.open.len();
+        // Hinged lids' states sit between the gas masses and the quadratures.
+        let x = 2 * self.hinges.len();
+        let n = 3 + 2 * nb + self.open.len() + x;
         let (y, dy) = (&y[..n], &mut dy[..n]);
         let (h, v) = (y[H], y[V]);
         let p_atm = self.p_atm;
@@ -669,13 +751,17 @@ impl OdeSystem for Model {
             force += gauge * dvdh;
             let nv = b.vents.len();
             let open = &self.open[b.first_vent..b.first_vent + nv];
-            let dm = &mut dy[3 + 2 * nb + b.first_vent..][..nv];
+            let dm = &mut dy[3 + 2 * nb + x + b.first_vent..][..nv];
             let mut out = 0.0;
             if open.iter().any(|&o| o) {
                 let (flux, regime) = self.flux(i, p, rho);
                 let ratio = p_atm / p.max(1e-300);
                 for ((vent, &is_open), d) in b.vents.iter().zip(open).zip(dm.iter_mut()) {
-                    let area = if is_open { vent.open_area(gauge) } else { 0.0 };
+                    let area = if is_open {
+                        vent.open_area(gauge, y)
+                    } else {
+                        0.0
+                    };
                     let mdot = if area <= 0.0 {
                         0.0
                     } else {
@@ -696,14 +782,17 @@ impl OdeSystem for Model {
             }
             dy[2 + i] = -out;
             // c_p·T = γ/(γ − 1)·p/ρ.
-            dy[3 + nb + i] = if rho > 0.0 {
+            dy[3 + nb + x + i] = if rho > 0.0 {
                 b.cp_over_r * (p / rho) * out
             } else {
                 0.0
             };
+            if x > 0 {
+                self.lid_rhs(i, gauge, y, dy);
+            }
         }
         dy[H] = v;
         dy[V] = force / self.mass - self.g;
-        dy[2 + nb] = -force * v;
+        dy[2 + nb + x] = -force * v;
     }
 }

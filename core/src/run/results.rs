@@ -84,6 +84,9 @@ pub struct VentTrace {
     pub mass_flow_kgps: Vec<f64>,
     /// Flow regime.
     pub regime: Vec<FlowRegime>,
+    /// A hinged lid's opening angle (degrees); empty for the other vents.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub lid_angle_deg: Vec<f64>,
 }
 
 /// One bag's time series.
@@ -268,6 +271,12 @@ pub struct VentSummary {
     pub lid_reopenings: u32,
     /// Gas vented through this vent by the end of the run (kg).
     pub vented_mass_kg: f64,
+    /// A hinged lid's largest opening angle (degrees); `None` for the other vents.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_lid_angle_deg: Option<f64>,
+    /// When the hinged lid was open widest (s).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_lid_angle_time_s: Option<f64>,
 }
 
 /// One bag's summary.

@@ -17,6 +17,7 @@
 use crate::document::design::Design;
 use crate::document::validate::Problems;
 use crate::physics::discharge::{DischargeModel, EQ10_MAX_RATIO, EQ10_MIN_RATIO};
+use crate::physics::hinged_lid::LidMode;
 use crate::run::model::{H, Model, V};
 use crate::run::results::{
     BagSummary, BagTrace, Check, EndReason, EnergyBalance, Event, EventKind, Run, SolverStats,
@@ -169,6 +170,9 @@ enum Cut {
     /// A bag strip of a rigid-body design touched or left the ground, or went flat: the
     /// force law has a kink there.
     Strip,
+    /// Hinged lid `l` (in `Model::hinges` order) lifts off its seat, reaches its seat or its
+    /// limit, or leaves its limit.
+    Lid(usize),
 }
 
 /// A running maximum of one quantity, refined between steps.
@@ -408,6 +412,8 @@ struct Simulation<'a> {
     failed_early: Option<(&'static str, f64)>,
     /// The rigid body's bookkeeping, for rigid-body designs.
     landing: Option<Box<crate::run::landing_watch::Watch>>,
+    /// Each hinged lid's largest angle (rad), refined between steps.
+    lid_peaks: Vec<Peak>,
 }
 
 impl<'a> Simulation<'a> {
@@ -504,6 +510,7 @@ impl<'a> Simulation<'a> {
             early_exit: false,
             failed_early: None,
             landing: None,
+            lid_peaks: vec![Peak::new(0.0, 0.0); model.hinges.len()],
             model,
         }
         .with_landing()
@@ -616,6 +623,7 @@ impl<'a> Simulation<'a> {
                     self.start_landing_phase(t1, t_max);
                 }
                 Some(Cut::Strip) => {}
+                Some(Cut::Lid(l)) => self.lid_stop(l, t1, &mut y1),
                 Some(Cut::Strike(k)) => {
                     if let Some(w) = &mut self.landing {
                         w.strike(k, t1);
@@ -760,6 +768,50 @@ impl<'a> Simulation<'a> {
                 Cut::Bottom,
             );
         }
+        // Hinged lids: lifting off the seat, reaching a stop, leaving the limit.
+        for (l, &(i, k)) in model.hinges.iter().enumerate() {
+            if !model.open[k] {
+                continue;
+            }
+            let (f, s) = model.flap(l);
+            match model.lid_mode[l] {
+                LidMode::Seated => {
+                    // The pressure moment beats the preload.
+                    let p_lift = f.holding_pressure(0.0);
+                    let (ga, gb) = (self.pbuf[i], model.gauge(i, y1));
+                    consider(
+                        &mut best,
+                        ga - p_lift,
+                        gb - p_lift,
+                        &|y| model.gauge(i, y) - p_lift,
+                        Cut::Lid(l),
+                    );
+                }
+                LidMode::Free => {
+                    consider(&mut best, -y0[s], -y1[s], &|y| -y[s], Cut::Lid(l));
+                    let top = f.max_angle;
+                    consider(
+                        &mut best,
+                        y0[s] - top,
+                        y1[s] - top,
+                        &|y| y[s] - top,
+                        Cut::Lid(l),
+                    );
+                }
+                LidMode::AtLimit => {
+                    // The spring at the limit beats the pressure moment.
+                    let p_hold = f.holding_pressure(f.max_angle);
+                    let (ga, gb) = (self.pbuf[i], model.gauge(i, y1));
+                    consider(
+                        &mut best,
+                        p_hold - ga,
+                        p_hold - gb,
+                        &|y| p_hold - model.gauge(i, y),
+                        Cut::Lid(l),
+                    );
+                }
+            }
+        }
         // Strip kinks, kept apart: one that falls with another event (a level landing's strips
         // go flat as the stroke bottoms out) gives way to it.
         let mut strip_best: Option<(f64, Cut)> = None;
@@ -865,6 +917,10 @@ impl<'a> Simulation<'a> {
             }
             w.observe(model, body, t1, y1);
         }
+        for (l, peak) in self.lid_peaks.iter_mut().enumerate() {
+            let (_, s) = model.flap(l);
+            refine(peak, y1[s], &|y| y[s]);
+        }
         if stroke {
             refine(&mut self.peak_g, n1, &g_of);
             refine(&mut self.min_g, -n1, &|y| -g_of(y));
@@ -889,6 +945,7 @@ impl<'a> Simulation<'a> {
         } else if self.phase == Phase::Rebound {
             refine(&mut self.peak_up, y1[V], &|y| y[V]);
         }
+
         // Lid crossings of p_A-min. A shut lid counts as open again only once the pressure is
         // LID_HYSTERESIS of its travel above p_A-min, so that integration noise at the edge is
         // not taken for the oscillation of section 1.12.
@@ -992,6 +1049,16 @@ impl<'a> Simulation<'a> {
         let k = self.model.bags[i].first_vent + j;
         self.model.open[k] = true;
         self.burst_time[k] = Some(t);
+        if let Some(l) = self.model.hinges.iter().position(|&(_, v)| v == k) {
+            // The membrane gave way: the flap swings if the pressure already beats its
+            // preload (it starts from rest on its seat).
+            let (f, _) = self.model.flap(l);
+            if self.model.gauge(i, y) >= f.holding_pressure(0.0) {
+                self.model.lid_mode[l] = LidMode::Free;
+                self.lids[k].opened_once = true;
+            }
+            self.lids[k].tracking = true;
+        }
         if let Some(p_min) = self.model.bags[i].vents[j].lid_close_pressure() {
             let above = self.model.gauge(i, y) > p_min;
             self.lids[k] = LidState {
@@ -1002,6 +1069,63 @@ impl<'a> Simulation<'a> {
             };
         }
         self.push_event(t, EventKind::VentOpened, Some(i), Some(j));
+    }
+
+    /// Hinged lid `l` reached an edge of its travel at `(t, y)`: it lifts off its seat, stops
+    /// on its seat or its limit (or bounces with its restitution), or leaves its limit. `y`'s
+    /// angle and rate are set to the stop's.
+    fn lid_stop(&mut self, l: usize, t: f64, y: &mut [f64]) {
+        /// Below this rebound rate (rad/s) a bounce is a stop (no Zeno chatter).
+        const STICK_RATE: f64 = 1e-3;
+        let (f, s) = {
+            let (f, s) = self.model.flap(l);
+            (*f, s)
+        };
+        let (i, k) = self.model.hinges[l];
+        let gauge = self.model.gauge(i, y);
+        let j = k - self.model.bags[i].first_vent;
+        let mode = &mut self.model.lid_mode[l];
+        match *mode {
+            LidMode::Seated => {
+                *mode = LidMode::Free;
+                y[s] = 0.0;
+                y[s + 1] = 0.0;
+                let lid = &mut self.lids[k];
+                if lid.opened_once {
+                    lid.reopenings += 1;
+                    if self.phase == Phase::Stroke {
+                        lid.stroke_reopenings += 1;
+                    }
+                    self.push_event(t, EventKind::LidReopened, Some(i), Some(j));
+                }
+                self.lids[k].opened_once = true;
+            }
+            LidMode::Free => {
+                let at_seat = y[s] <= 0.5 * f.max_angle;
+                let edge = if at_seat { 0.0 } else { f.max_angle };
+                let rebound = -f.restitution * y[s + 1];
+                y[s] = edge;
+                if rebound.abs() > STICK_RATE {
+                    y[s + 1] = rebound;
+                } else {
+                    y[s + 1] = 0.0;
+                    // A dead stop, held while the net moment presses the flap against it.
+                    let m = f.moment(gauge, edge, 0.0);
+                    if at_seat && m < 0.0 {
+                        *mode = LidMode::Seated;
+                        self.lids[k].closings += 1;
+                        self.push_event(t, EventKind::LidClosed, Some(i), Some(j));
+                    } else if !at_seat && m > 0.0 {
+                        *mode = LidMode::AtLimit;
+                    }
+                }
+            }
+            LidMode::AtLimit => {
+                *mode = LidMode::Free;
+                y[s] = f.max_angle;
+                y[s + 1] = 0.0;
+            }
+        }
     }
 
     fn end_stroke(&mut self, t: f64, y: &[f64], reason: EndReason) {
@@ -1071,10 +1195,14 @@ impl<'a> Simulation<'a> {
         tr.force_n.push(model.mass * (acc + model.g));
         for (i, bt) in tr.bags.iter_mut().enumerate() {
             let vents = &mut bt.vents;
+            let bag = &model.bags[i];
             let bp = model.observe_bag(i, y, |j, vp| {
                 vents[j].area_m2.push(vp.area_m2);
                 vents[j].mass_flow_kgps.push(vp.mass_flow_kgps);
                 vents[j].regime.push(vp.regime);
+                if let Some((_, s)) = &bag.vents[j].flap {
+                    vents[j].lid_angle_deg.push(y[*s].to_degrees());
+                }
             });
             bt.gauge_pressure_pa.push(bp.gauge_pa);
             bt.volume_m3.push(bp.volume_m3);
@@ -1107,6 +1235,7 @@ impl<'a> Simulation<'a> {
             eq10_range,
             end_y,
             last_y,
+            lid_peaks,
             ..
         } = self;
         let (design, peak_g, min_g, peak_up, g_threshold, time_above, eq10_range) = (
@@ -1160,6 +1289,16 @@ impl<'a> Simulation<'a> {
                         lid_closings: lids[k].closings,
                         lid_reopenings: lids[k].reopenings,
                         vented_mass_kg: y_last[model.vent_mass_index(k)],
+                        max_lid_angle_deg: model
+                            .hinges
+                            .iter()
+                            .position(|&(_, v)| v == k)
+                            .map(|l| lid_peaks[l].best.to_degrees()),
+                        max_lid_angle_time_s: model
+                            .hinges
+                            .iter()
+                            .position(|&(_, v)| v == k)
+                            .map(|l| lid_peaks[l].t_best),
                     }
                 })
                 .collect();

@@ -239,6 +239,8 @@ pub fn reduce(d: &Design) -> Option<Reduction> {
                         match &mut v {
                             Vent::Fixed { area_m2, .. } => *area_m2 *= total,
                             Vent::Variable { max_area_m2, .. } => *max_area_m2 *= total,
+                            // Never merged (vents_scale), so `total` is 1 here.
+                            Vent::Hinged { .. } => {}
                         }
                         v
                     })
@@ -294,6 +296,7 @@ pub fn expand(original: &Design, red: &Reduction, mut run: Run) -> Run {
                             area_m2: scale(&v.area_m2, f),
                             mass_flow_kgps: scale(&v.mass_flow_kgps, f),
                             regime: v.regime.clone(),
+                            lid_angle_deg: v.lid_angle_deg.clone(),
                         })
                         .collect(),
                 }
