@@ -623,7 +623,11 @@ impl<'a> Simulation<'a> {
                     self.start_landing_phase(t1, t_max);
                 }
                 Some(Cut::Strip) => {}
-                Some(Cut::Lid(l)) => self.lid_stop(l, t1, &mut y1),
+                Some(Cut::Lid(l)) => {
+                    self.lid_stop(l, t1, &mut y1);
+                    // Other lids at an edge at the same instant (identical bags).
+                    self.settle_lids(l, t1, &mut y1);
+                }
                 Some(Cut::Strike(k)) => {
                     if let Some(w) = &mut self.landing {
                         w.strike(k, t1);
@@ -788,15 +792,15 @@ impl<'a> Simulation<'a> {
                     );
                 }
                 LidMode::Free => {
-                    consider(&mut best, -y0[s], -y1[s], &|y| -y[s], Cut::Lid(l));
+                    // A stop is reached a hair (1e-12 of the travel) beyond it, so that a flap
+                    // set free on a stop with a moment that turns against it (rounding) is
+                    // still caught.
                     let top = f.max_angle;
-                    consider(
-                        &mut best,
-                        y0[s] - top,
-                        y1[s] - top,
-                        &|y| y[s] - top,
-                        Cut::Lid(l),
-                    );
+                    let hair = 1e-12 * top;
+                    let seat = |y: &[f64]| -y[s] - hair;
+                    consider(&mut best, seat(y0), seat(y1), &seat, Cut::Lid(l));
+                    let limit = |y: &[f64]| y[s] - top - hair;
+                    consider(&mut best, limit(y0), limit(y1), &limit, Cut::Lid(l));
                 }
                 LidMode::AtLimit => {
                     // The spring at the limit beats the pressure moment.
@@ -1124,6 +1128,42 @@ impl<'a> Simulation<'a> {
                 *mode = LidMode::Free;
                 y[s] = f.max_angle;
                 y[s + 1] = 0.0;
+            }
+        }
+    }
+
+    /// Applies [`Self::lid_stop`] to every hinged lid but `skip` that is at an edge of its
+    /// travel at `(t, y)` to within [`BURST_TOLERANCE`]: lids of bags that reach it together in
+    /// exact arithmetic do so here, whatever the rounding.
+    fn settle_lids(&mut self, skip: usize, t: f64, y: &mut [f64]) {
+        for l in 0..self.model.hinges.len() {
+            let (i, k) = self.model.hinges[l];
+            if l == skip || !self.model.open[k] {
+                continue;
+            }
+            let (f, s) = {
+                let (f, s) = self.model.flap(l);
+                (*f, s)
+            };
+            let gauge = self.model.gauge(i, y);
+            let tol = |p: f64| BURST_TOLERANCE * p.abs().max(1.0);
+            let top = f.max_angle;
+            let at_edge = match self.model.lid_mode[l] {
+                LidMode::Seated => {
+                    let p = f.holding_pressure(0.0);
+                    gauge >= p - tol(p)
+                }
+                LidMode::Free => {
+                    (y[s] <= 0.0 && y[s + 1] <= 0.0)
+                        || (y[s] >= top - BURST_TOLERANCE * top && y[s + 1] >= 0.0)
+                }
+                LidMode::AtLimit => {
+                    let p = f.holding_pressure(top);
+                    gauge <= p + tol(p)
+                }
+            };
+            if at_edge {
+                self.lid_stop(l, t, y);
             }
         }
     }

@@ -1,0 +1,170 @@
+//! The hinged lid with inertia (issue 15): its quasi-static limit is today's variable vent, a
+//! real flap lags and overshoots, its stops hold, and no plausible lid gives the drop rig's 7 g.
+
+use airbag_core::document::design::Design;
+use airbag_core::document::presets::preset;
+use airbag_core::physics::discharge::DischargeModel;
+use airbag_core::physics::hinged_lid::{Flap, LidAreaLaw};
+use airbag_core::physics::vent::Vent;
+use airbag_core::run::results::EventKind;
+use airbag_core::run::simulation::RunOptions;
+use airbag_core::run::simulation::{simulate, simulate_with};
+
+fn load(name: &str) -> Design {
+    preset(name).expect("known preset").expect("valid preset")
+}
+
+/// `d` with every variable vent replaced by the hinged lid it describes
+/// ([`Vent::hinged_like`]): a square flap of `mass_kg`, damped at `zeta`, full open at 30°.
+fn hinged(d: &Design, mass_kg: f64, zeta: f64) -> Design {
+    let mut h = d.clone();
+    for b in &mut h.bags {
+        for v in &mut b.vents {
+            if let Some(lid) = v.hinged_like(v.max_area().sqrt(), mass_kg, zeta, 30.0) {
+                *v = lid;
+            }
+        }
+    }
+    h
+}
+
+/// A square curtain-law flap over the orifice of area `area`, of mass `mass`, cracking at
+/// `crack` and holding the orifice fully uncovered at `crack + span` (Pa).
+fn curtain_flap(area: f64, mass: f64, crack: f64, span: f64, membrane: f64, zeta: f64) -> Vent {
+    let l = area.sqrt();
+    let probe = Flap::new(area, l, 1.0, 1.0, 0.0, 0.0, 90.0, 0.0, LidAreaLaw::Curtain);
+    Vent::Hinged {
+        name: "lid".into(),
+        area_m2: area,
+        length_m: l,
+        mass_kg: mass,
+        stiffness_nm_per_rad: Flap::matching_stiffness(
+            area,
+            l,
+            crack,
+            crack + span,
+            probe.full_open_angle(),
+        ),
+        crack_pressure_pa: crack,
+        open_pressure_pa: membrane,
+        damping_ratio: zeta,
+        max_angle_deg: 90.0,
+        restitution: 0.0,
+        area_law: LidAreaLaw::Curtain,
+        discharge: DischargeModel::PaperEq10,
+    }
+}
+
+/// Item 1: with a vanishing inertia (1e-10 kg, critically damped) the proportional-law flap
+/// that matches a variable vent gives every summary number of the TL Stream presets and the
+/// drop rig within 1e-4 relative (the lag error falls as √m: 6e-4 at 1e-6 kg, 6e-5 at 1e-8).
+#[test]
+fn quasi_static_limit_is_the_variable_vent() {
+    for name in [
+        "tl-stream.ron",
+        "tl-stream-2524.ron",
+        "tl-stream-2104.ron",
+        "tl-stream-2581.ron",
+        "tl-stream-2509.ron",
+        "drop-rig-variable-vent.ron",
+    ] {
+        let d = load(name);
+        let base = simulate(&d).expect("runs");
+        let lid = simulate(&hinged(&d, 1e-10, 1.0)).expect("runs");
+        let nb: std::collections::HashMap<_, _> = base.summary.numbers().into_iter().collect();
+        let mut compared = 0;
+        for (k, x) in lid.summary.numbers() {
+            let Some(&y) = nb.get(&k) else { continue };
+            compared += 1;
+            assert!(
+                (x - y).abs() <= 1e-4 * y.abs().max(1e-6),
+                "{name} {k}: hinged {x} against variable {y}"
+            );
+        }
+        assert!(compared > 20, "{name}: compared {compared}");
+        assert_eq!(lid.summary.passes, base.summary.passes, "{name}");
+    }
+}
+
+/// Item 2: a flap with mass lags behind the pressure, so the peak pressure climbs above the
+/// membrane's 12 kPa, the further the heavier the flap (set 2509, proportional law).
+#[test]
+fn a_heavier_flap_overshoots_more() {
+    let d = load("tl-stream-2509.ron");
+    let mut last = 12_000.0;
+    for mass in [1e-4, 1e-3, 1e-2, 1e-1] {
+        let r = simulate(&hinged(&d, mass, 0.2)).expect("runs");
+        let p = r.summary.peak_pressure_pa;
+        assert!(p > last + 1.0, "{mass} kg: {p} Pa after {last} Pa");
+        last = p;
+    }
+    assert!(last > 12_300.0, "{last}");
+}
+
+/// The stops hold: the angle stays in `[0, θ_max]` at every trace point, a flap that hits its
+/// limit with no restitution peaks exactly there, and each closing is an event.
+#[test]
+fn the_flap_stays_between_its_stops() {
+    let d = load("tl-stream-2509.ron");
+    let mut h = d.clone();
+    for b in &mut h.bags {
+        for v in &mut b.vents {
+            if let Vent::Variable { max_area_m2, .. } = v {
+                let mut f = curtain_flap(*max_area_m2, 0.1, 8000.0, 2200.0, 12_000.0, 0.1);
+                if let Vent::Hinged { max_angle_deg, .. } = &mut f {
+                    *max_angle_deg = 35.0;
+                }
+                *v = f;
+            }
+        }
+    }
+    let r = simulate_with(&h, RunOptions { trace: true }).expect("runs");
+    let mut lids = 0;
+    for (bt, bs) in r.trace.bags.iter().zip(&r.summary.bags) {
+        for (vt, vs) in bt.vents.iter().zip(&bs.vents) {
+            let Some(max) = vs.max_lid_angle_deg else {
+                assert!(vt.lid_angle_deg.is_empty());
+                continue;
+            };
+            lids += 1;
+            assert_eq!(vt.lid_angle_deg.len(), r.trace.time_s.len());
+            let bad: Vec<_> = vt.lid_angle_deg.iter().filter(|&&a| !(0.0..=35.0).contains(&a)).collect();
+            assert!(bad.is_empty(), "{} {}: {bad:?} {:?}", bt.name, vt.name, r.events);
+            assert!((max - 35.0).abs() < 1e-9, "{max}");
+            assert!(vs.lid_closings >= 1);
+        }
+    }
+    assert_eq!(lids, 3);
+    let closed = r
+        .events
+        .iter()
+        .filter(|e| e.kind == EventKind::LidClosed)
+        .count();
+    assert!(closed >= 3, "{closed}");
+}
+
+/// Item 2's honest answer: over a grid of plausible flaps for the drop rig's 0.0118 m²
+/// orifice (10–100 g, crack pressure 0–8 kPa, fully open 0.3–30 kPa above it, with and without
+/// the 5.5 kPa O-ring, ζ 0.2 and 1) none comes near the measured 7 g at 4.85 m/s: the least is
+/// 11.9 g, against 12.5 g with the fixed orifice (README, "Vents that move").
+#[test]
+fn no_plausible_flap_gives_the_rigs_seven_g() {
+    let var = load("drop-rig-variable-vent.ron");
+    let mut least = f64::INFINITY;
+    for mass in [0.01, 0.045, 0.1] {
+        for crack in [0.0, 1000.0, 2500.0, 4000.0, 5500.0, 8000.0] {
+            for span in [300.0, 1000.0, 3000.0, 10_000.0, 30_000.0] {
+                for membrane in [0.0, 5500.0] {
+                    for zeta in [0.2, 1.0] {
+                        let mut d = var.clone();
+                        d.bags[0].vents[0] =
+                            curtain_flap(0.0118, mass, crack, span, membrane, zeta);
+                        let r = simulate(&d).expect("runs");
+                        least = least.min(r.summary.peak_g);
+                    }
+                }
+            }
+        }
+    }
+    assert!(least > 11.0 && least < 12.5, "{least}");
+}
