@@ -128,8 +128,18 @@ fn the_flap_stays_between_its_stops() {
             };
             lids += 1;
             assert_eq!(vt.lid_angle_deg.len(), r.trace.time_s.len());
-            let bad: Vec<_> = vt.lid_angle_deg.iter().filter(|&&a| !(0.0..=35.0).contains(&a)).collect();
-            assert!(bad.is_empty(), "{} {}: {bad:?} {:?}", bt.name, vt.name, r.events);
+            let bad: Vec<_> = vt
+                .lid_angle_deg
+                .iter()
+                .filter(|&&a| !(0.0..=35.0).contains(&a))
+                .collect();
+            assert!(
+                bad.is_empty(),
+                "{} {}: {bad:?} {:?}",
+                bt.name,
+                vt.name,
+                r.events
+            );
             assert!((max - 35.0).abs() < 1e-9, "{max}");
             assert!(vs.lid_closings >= 1);
         }
@@ -167,4 +177,82 @@ fn no_plausible_flap_gives_the_rigs_seven_g() {
         }
     }
     assert!(least > 11.0 && least < 12.5, "{least}");
+}
+
+/// `d` with every variable vent replaced by a square curtain flap of areal density `rho_a`
+/// (kg/m²) cracking at its `p_A-min`, holding the orifice uncovered at its `p_A-max`, behind
+/// its membrane, with a 45° limit and `ζ = 0.2`: the rule of `tl-stream-2509-dynamic-lid.ron`.
+fn plausible(d: &Design, rho_a: f64) -> Design {
+    let mut h = d.clone();
+    for b in &mut h.bags {
+        for v in &mut b.vents {
+            if let Vent::Variable {
+                max_area_m2,
+                open_pressure_pa,
+                min_pressure_pa,
+                max_pressure_pa,
+                discharge,
+                ..
+            } = v.clone()
+            {
+                let mut f = curtain_flap(
+                    max_area_m2,
+                    rho_a * max_area_m2,
+                    min_pressure_pa,
+                    max_pressure_pa - min_pressure_pa,
+                    open_pressure_pa,
+                    0.2,
+                );
+                if let Vent::Hinged {
+                    max_angle_deg,
+                    discharge: dc,
+                    ..
+                } = &mut f
+                {
+                    *max_angle_deg = 45.0;
+                    *dc = discharge;
+                }
+                *v = f;
+            }
+        }
+    }
+    h
+}
+
+/// Item 2, Table 2: with flaps of 2.4 kg/m² every set's peak pressure climbs above its static
+/// value (the membrane's, or p_A-max for 2104) and the peak g rises; with 0.1 kg/m² flaps the
+/// overshoot stays under 1 kPa. The 2509 preset is this rule (README, "Vents that move").
+#[test]
+fn table_2_sets_overshoot_with_a_plausible_flap() {
+    for name in [
+        "tl-stream-2524.ron",
+        "tl-stream-2104.ron",
+        "tl-stream-2581.ron",
+        "tl-stream-2509.ron",
+    ] {
+        let d = load(name);
+        let s = simulate(&d).expect("runs").summary;
+        let heavy = simulate(&plausible(&d, 2.4)).expect("runs").summary;
+        let light = simulate(&plausible(&d, 0.1)).expect("runs").summary;
+        let (p0, p1, p2) = (
+            s.peak_pressure_pa,
+            heavy.peak_pressure_pa,
+            light.peak_pressure_pa,
+        );
+        assert!(
+            p1 > p0 + 400.0 && p1 < p0 + 8000.0,
+            "{name}: {p1} against {p0}"
+        );
+        assert!(p2 > p0 && p2 < p0 + 1100.0, "{name}: {p2} against {p0}");
+        assert!(heavy.peak_g > s.peak_g, "{name}");
+        assert!((heavy.work_j / s.work_j - 1.0).abs() < 1e-3, "{name}");
+    }
+    let rule = simulate(&plausible(&load("tl-stream-2509.ron"), 2.4))
+        .expect("runs")
+        .summary;
+    let preset = simulate(&load("tl-stream-2509-dynamic-lid.ron"))
+        .expect("runs")
+        .summary;
+    assert!((rule.peak_g / preset.peak_g - 1.0).abs() < 1e-4);
+    assert!((rule.peak_pressure_pa / preset.peak_pressure_pa - 1.0).abs() < 1e-4);
 }

@@ -26,6 +26,10 @@ pub const PRESETS: &[(&str, &str)] = &[
         include_str!("../../../presets/tl-stream-2509.ron"),
     ),
     (
+        "tl-stream-2509-dynamic-lid.ron",
+        include_str!("../../../presets/tl-stream-2509-dynamic-lid.ron"),
+    ),
+    (
         "tl-stream-level.ron",
         include_str!("../../../presets/tl-stream-level.ron"),
     ),
@@ -48,6 +52,10 @@ pub const PRESETS: &[(&str, &str)] = &[
     (
         "drop-rig-variable-vent.ron",
         include_str!("../../../presets/drop-rig-variable-vent.ron"),
+    ),
+    (
+        "drop-rig-dynamic-lid.ron",
+        include_str!("../../../presets/drop-rig-dynamic-lid.ron"),
     ),
 ];
 

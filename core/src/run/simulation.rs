@@ -1329,11 +1329,13 @@ impl<'a> Simulation<'a> {
                         lid_closings: lids[k].closings,
                         lid_reopenings: lids[k].reopenings,
                         vented_mass_kg: y_last[model.vent_mass_index(k)],
-                        max_lid_angle_deg: model
-                            .hinges
-                            .iter()
-                            .position(|&(_, v)| v == k)
-                            .map(|l| lid_peaks[l].best.to_degrees()),
+                        max_lid_angle_deg: model.hinges.iter().position(|&(_, v)| v == k).map(
+                            |l| {
+                                // The refined peak may sit a hair past a stop.
+                                let top = model.flap(l).0.max_angle;
+                                lid_peaks[l].best.min(top).to_degrees()
+                            },
+                        ),
                         max_lid_angle_time_s: model
                             .hinges
                             .iter()

@@ -51,6 +51,10 @@ pub const BUILTIN: &[(&str, &str)] = &[
         include_str!("../../../reference/drop-rig-variable-vent.ron"),
     ),
     (
+        "drop-rig-dynamic-lid.ron",
+        include_str!("../../../reference/drop-rig-dynamic-lid.ron"),
+    ),
+    (
         "tl-stream-2524.ron",
         include_str!("../../../reference/tl-stream-2524.ron"),
     ),
@@ -65,6 +69,10 @@ pub const BUILTIN: &[(&str, &str)] = &[
     (
         "tl-stream-2509.ron",
         include_str!("../../../reference/tl-stream-2509.ron"),
+    ),
+    (
+        "tl-stream-2509-dynamic-lid.ron",
+        include_str!("../../../reference/tl-stream-2509-dynamic-lid.ron"),
     ),
 ];
 
