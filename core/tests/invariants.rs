@@ -28,6 +28,7 @@
 
 use airbag_core::document::io::{self, Format};
 use airbag_core::physics::discharge::DischargeModel;
+use airbag_core::physics::fabric::Fabric;
 use airbag_core::physics::hinged_lid::LidAreaLaw;
 use airbag_core::run::results::EventKind;
 use airbag_core::{
@@ -231,12 +232,28 @@ fn gas() -> impl Strategy<Value = Gas> {
 }
 
 fn bag() -> impl Strategy<Value = Bag> {
-    (shape(), gas(), prop::collection::vec(vent(), 0..=4)).prop_map(|(shape, gas, vents)| Bag {
-        name: String::new(),
-        shape,
-        gas,
-        vents,
-    })
+    (
+        shape(),
+        gas(),
+        prop::collection::vec(vent(), 0..=4),
+        // A compliant fabric in one bag of four (issue 15): from a stiff coated fabric to a
+        // soft one, radius from the shape (tables get one).
+        prop_oneof![
+            3 => Just(None),
+            1 => log_uniform(5e3, 1e6).prop_map(|et| Some(Fabric {
+                membrane_stiffness_n_per_m: et,
+                poisson: 0.3,
+                radius_m: Some(0.5),
+            })),
+        ],
+    )
+        .prop_map(|(shape, gas, vents, fabric)| Bag {
+            name: String::new(),
+            shape,
+            gas,
+            vents,
+            fabric,
+        })
 }
 
 /// A scaled copy of `b` (volumes and vent areas times `k`), which the engine merges with it.

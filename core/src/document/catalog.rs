@@ -427,6 +427,12 @@ entries! {
     INITIAL_GAUGE "gas.initial_gauge_pressure_pa" => Access::Bag(|b| Some(Slot::Value(&mut b.gas.initial_gauge_pressure_pa)));
     /// A bag's gas temperature at touch-down.
     INITIAL_TEMPERATURE "gas.initial_temperature_k" => Access::Bag(|b| Some(Slot::Optional(&mut b.gas.initial_temperature_k)));
+    /// A compliant fabric's membrane stiffness.
+    FABRIC_STIFFNESS "fabric.membrane_stiffness_n_per_m" => Access::Bag(|b| b.fabric.as_mut().map(|f| Slot::Value(&mut f.membrane_stiffness_n_per_m)));
+    /// A compliant fabric's Poisson's ratio.
+    FABRIC_POISSON "fabric.poisson" => Access::Bag(|b| b.fabric.as_mut().map(|f| Slot::Value(&mut f.poisson)));
+    /// A compliant fabric's membrane radius (off: the shape's).
+    FABRIC_RADIUS "fabric.radius_m" => Access::Bag(|b| b.fabric.as_mut().map(|f| Slot::Optional(&mut f.radius_m)));
     /// A fixed vent's area.
     FIXED_AREA "area_m2" => variant!(Vent, |v| v, Vent::Fixed { area_m2, .. } => area_m2);
     /// A fixed vent's burst pressure.
@@ -574,6 +580,11 @@ mod tests {
                     .hinged_like(0.3, 0.2, 0.5, 40.0)
                     .expect("a variable vent");
                 b.vents = vec![Vent::fixed("f", 0.1, 1000.0), lid, flap];
+                b.fabric = Some(crate::physics::fabric::Fabric {
+                    membrane_stiffness_n_per_m: 1e5,
+                    poisson: 0.3,
+                    radius_m: Some(0.4),
+                });
                 *b.vents[2].name_mut() = "h".into();
                 for v in &mut b.vents {
                     match v {

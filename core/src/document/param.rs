@@ -117,7 +117,7 @@ impl ParamPath {
                 let (_, b) = indexed(first).ok_or_else(|| err("expected bags[SELECTOR]"))?;
                 let bag = Selector::parse(b);
                 match rest {
-                    [group @ ("shape" | "gas"), field] => ParamPath::Bag {
+                    [group @ ("shape" | "gas" | "fabric"), field] => ParamPath::Bag {
                         bag,
                         field: format!("{group}.{field}"),
                     },
@@ -131,7 +131,7 @@ impl ParamPath {
                     }
                     _ => {
                         return Err(err(
-                            "expected bags[B].shape.F, bags[B].gas.F or bags[B].vents[V].F",
+                            "expected bags[B].shape.F, bags[B].gas.F, bags[B].fabric.F or bags[B].vents[V].F",
                         ));
                     }
                 }

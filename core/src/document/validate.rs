@@ -336,6 +336,27 @@ impl Design {
                 }
                 check_vent(&mut c, &vp, vent);
             }
+            if let Some(f) = &bag.fabric {
+                let fp = format!("{p}.fabric");
+                c.positive_max(
+                    (&*fp, "membrane_stiffness_n_per_m"),
+                    f.membrane_stiffness_n_per_m,
+                    1e12,
+                    "N/m",
+                );
+                // K = E·t/(r·(5/2 − 2ν)) must stay positive.
+                c.range((&*fp, "poisson"), f.poisson, 0.0, 1.0, "");
+                match f.radius_m {
+                    Some(r) => {
+                        c.positive_max((&*fp, "radius_m"), r, 100.0, "m");
+                    }
+                    None if bag.membrane_radius().is_none() => c.push(
+                        format!("{fp}.radius_m"),
+                        "a table bag's fabric needs its membrane radius",
+                    ),
+                    None => {}
+                }
+            }
         }
         let s = &self.solver;
         c.range("solver.rtol", s.rtol, 1e-13, 1e-2, "");

@@ -1,5 +1,6 @@
 //! One airbag: a shape, its gas and its vents.
 
+use crate::physics::fabric::Fabric;
 use crate::physics::gas::Gas;
 use crate::physics::shape::Shape;
 use crate::physics::vent::Vent;
@@ -21,6 +22,37 @@ pub struct Bag {
     pub gas: Gas,
     /// Vents, any number. Default none (a sealed bag).
     pub vents: Vec<Vent>,
+    /// A compliant fabric whose stretch adds volume with pressure (module
+    /// [`crate::physics::fabric`]). Default `None`: inextensible, as in the paper.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fabric: Option<Fabric>,
+}
+
+impl Bag {
+    /// The membrane radius of this bag's fabric (m): the fabric's own, else the shape's
+    /// radius (semicylinder `r`, cylinders `d/2`, box and pillow half their height); `None`
+    /// for a table bag without one or a bag without a fabric.
+    pub fn membrane_radius(&self) -> Option<f64> {
+        let f = self.fabric.as_ref()?;
+        f.radius_m.or(match self.shape {
+            crate::physics::shape::Shape::Semicylinder { radius_m, .. } => Some(radius_m),
+            crate::physics::shape::Shape::HorizontalCylinder { diameter_m, .. }
+            | crate::physics::shape::Shape::VerticalCylinder { diameter_m, .. } => {
+                Some(diameter_m / 2.0)
+            }
+            crate::physics::shape::Shape::Box { height_m, .. }
+            | crate::physics::shape::Shape::Pillow { height_m, .. } => Some(height_m / 2.0),
+            crate::physics::shape::Shape::Table { .. } => None,
+        })
+    }
+
+    /// The bag's compliance `C = V₀/K` (m³/Pa); 0 for an inextensible bag.
+    pub fn compliance(&self) -> f64 {
+        match (&self.fabric, self.membrane_radius()) {
+            (Some(f), Some(r)) => f.compliance(self.shape.initial_volume(), r),
+            _ => 0.0,
+        }
+    }
 }
 
 impl Default for Bag {
@@ -30,6 +62,7 @@ impl Default for Bag {
             shape: Shape::default(),
             gas: Gas::default(),
             vents: Vec::new(),
+            fabric: None,
         }
     }
 }

@@ -8,6 +8,7 @@
 pub mod atmosphere;
 pub mod bag;
 pub mod discharge;
+pub mod fabric;
 pub mod gas;
 pub mod hinged_lid;
 pub mod impact;

@@ -421,9 +421,8 @@ impl Model {
                 }
             }
             let inv_n = body.inv_n[i];
-            let vol = (vol * inv_n).max(b.v_floor);
-            let rho = y[self.mass_index(i)].max(0.0) / vol;
-            let gauge = b.gas.pressure(rho) - self.p_atm;
+            let (p, _, rho) = b.gas_state(vol * inv_n, y[self.mass_index(i)], self.p_atm);
+            let gauge = p - self.p_atm;
             bags[i] = (gauge, rho);
             // Vertical velocity of the strip at ξ: va + ξ·vu.
             let va = v.z + w.cross(&a).z;

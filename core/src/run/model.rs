@@ -63,6 +63,9 @@ pub struct BagModel {
     pub kernel: Kernel,
     /// Smallest volume used for the pressure, a millionth of the inflated one (m³).
     pub v_floor: f64,
+    /// Fabric compliance `C` (m³/Pa): the stretch adds `C·(p − p_atm)` to the volume
+    /// (module [`crate::physics::fabric`]); 0 for the paper's inextensible bag.
+    pub compliance: f64,
 }
 
 /// A bag's volume law `V(h)`, `dV/dh` with its constants precomputed, for `0 ≤ h < h0`; the
@@ -217,6 +220,43 @@ impl BagModel {
         }
     }
 
+    /// Pressure (Pa), volume (m³) and density (kg/m³) of gas mass `m` (kg) in geometric
+    /// volume `vg` (m³): the isentrope at `m/vg` (the volume floored at [`Self::v_floor`]),
+    /// or, for a compliant fabric above ambient, in the stretched volume `vg + C·(p − p_atm)`
+    /// ([`crate::physics::fabric::compliant_pressure`]).
+    #[inline(always)]
+    pub fn gas_state(&self, vg: f64, m: f64, p_atm: f64) -> (f64, f64, f64) {
+        let vol = vg.max(self.v_floor);
+        let rho = m.max(0.0) / vol;
+        let p = self.gas.pressure(rho);
+        if self.compliance == 0.0 || p <= p_atm {
+            return (p, vol, rho);
+        }
+        self.stretched_state(vol, m, p_atm, p)
+    }
+
+    /// [`Self::gas_state`] of a compliant bag, out of line.
+    #[cold]
+    #[inline(never)]
+    fn stretched_state(&self, vol: f64, m: f64, p_atm: f64, p_rigid: f64) -> (f64, f64, f64) {
+        let (p, v) = crate::physics::fabric::compliant_pressure(
+            vol,
+            m.max(0.0),
+            self.compliance,
+            p_atm,
+            self.gas.gamma,
+            p_rigid,
+            |rho| self.gas.pressure(rho),
+        );
+        (p, v, m.max(0.0) / v)
+    }
+
+    /// Strain energy (J) stored in a compliant fabric at gauge pressure `gauge` (Pa):
+    /// `½·C·max(gauge, 0)²`.
+    pub fn fabric_energy(&self, gauge: f64) -> f64 {
+        0.5 * self.compliance * gauge.max(0.0).powi(2)
+    }
+
     /// [`Self::volume`] for pillows and tables, out of line so that the common laws inline.
     #[cold]
     #[inline(never)]
@@ -342,6 +382,7 @@ impl Model {
                 bm.root_coeff = (p_atm / gas.k).powf(1.0 / b.gas.gamma);
                 bm.kernel = Kernel::of(&b.shape);
                 bm.v_floor = 1e-6 * v0;
+                bm.compliance = b.compliance();
             };
             if i < self.bags.len() {
                 fill(&mut self.bags[i]);
@@ -361,6 +402,7 @@ impl Model {
                     root_coeff: 0.0,
                     kernel: Kernel::General,
                     v_floor: 0.0,
+                    compliance: 0.0,
                 };
                 fill(&mut bm);
                 self.bags.push(bm);
@@ -562,9 +604,7 @@ impl Model {
     pub fn bag_pressure(&self, i: usize, h: f64, m: f64) -> (f64, f64, f64, f64) {
         let b = &self.bags[i];
         let (vol, dvdh) = b.volume(h);
-        let vol = vol.max(b.v_floor);
-        let rho = m.max(0.0) / vol;
-        let p = b.gas.pressure(rho);
+        let (p, vol, rho) = b.gas_state(vol, m, self.p_atm);
         (p, vol, dvdh, rho)
     }
 
@@ -578,9 +618,8 @@ impl Model {
                 let b = &self.bags[i];
                 let pose = self.pose(body, y);
                 let (vol, dvdh) = self.body_bag_volume(body, &pose, i, y[H]);
-                let vol = vol.max(b.v_floor);
-                let rho = y[self.mass_index(i)].max(0.0) / vol;
-                (b.gas.pressure(rho), vol, dvdh, rho)
+                let (p, vol, rho) = b.gas_state(vol, y[self.mass_index(i)], self.p_atm);
+                (p, vol, dvdh, rho)
             }
         }
     }
@@ -744,9 +783,7 @@ impl OdeSystem for Model {
         for (i, b) in self.bags.iter().enumerate() {
             let m = y[2 + i];
             let (vol, dvdh) = b.volume(h);
-            let vol = vol.max(b.v_floor);
-            let rho = m.max(0.0) / vol;
-            let p = b.gas.pressure(rho);
+            let (p, _, rho) = b.gas_state(vol, m, p_atm);
             let gauge = p - p_atm;
             force += gauge * dvdh;
             let nv = b.vents.len();

@@ -1317,6 +1317,10 @@ impl<'a> Simulation<'a> {
             gas_work += b.gas.internal_energy(p1, vol1) - b.gas.internal_energy(p0, vol0)
                 + y_end[model.enthalpy_index(i)]
                 + model.p_atm * (vol1 - vol0);
+            if b.compliance > 0.0 {
+                // The fabric's strain energy (module `physics::fabric`).
+                gas_work += b.fabric_energy(p1 - model.p_atm) - b.fabric_energy(p0 - model.p_atm);
+            }
             let vents = b
                 .vents
                 .iter()

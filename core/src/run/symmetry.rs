@@ -200,7 +200,7 @@ pub fn reduce(d: &Design) -> Option<Reduction> {
     'bags: for (i, b) in d.bags.iter().enumerate() {
         for (first, members) in groups.iter_mut() {
             let a: &Bag = &d.bags[*first];
-            if a.gas != b.gas {
+            if a.gas != b.gas || a.fabric != b.fabric {
                 continue;
             }
             // Mixed pillow kinds (and pillows, unless identical) do not scale.
@@ -231,6 +231,8 @@ pub fn reduce(d: &Design) -> Option<Reduction> {
                 name: a.name.clone(),
                 shape: scaled_shape(&a.shape, total),
                 gas: a.gas.clone(),
+                // Same fabric and radius: the compliance scales with the volume, as it must.
+                fabric: a.fabric.clone(),
                 vents: a
                     .vents
                     .iter()

@@ -1,4 +1,7 @@
-//! Probe: the drop rig's 7 g (scratch, not committed).
+//! The drop rig's 7 g (issue 15, README "Vents that move"): the least peak g over a grid of
+//! hinged flaps, and the fixed and variable vents under a plate-limited volume law (the force
+//! acting on the 364 × 305 mm plate only). `cargo run --release -p airbag_core --example
+//! drop_rig_study`.
 use airbag_core::document::presets::preset;
 use airbag_core::physics::discharge::DischargeModel;
 use airbag_core::physics::hinged_lid::{Flap, LidAreaLaw};
@@ -55,6 +58,7 @@ fn plate_limited(r: f64, l: f64, a_plate: f64) -> Shape {
 }
 
 fn main() {
+    fabric_study();
     let fixed = preset("drop-rig-fixed-vent.ron").unwrap().unwrap();
     let var = preset("drop-rig-variable-vent.ron").unwrap().unwrap();
     println!(
@@ -115,5 +119,36 @@ fn main() {
             rh.summary.peak_g,
             rh.summary.peak_pressure_pa
         );
+    }
+}
+
+/// Fabric stretch: the fixed and the variable vent with a compliant fabric of membrane
+/// stiffness `E·t` (N/m), ν 0.3, radius 0.3 m.
+#[allow(dead_code)]
+fn fabric_study() {
+    use airbag_core::physics::fabric::Fabric;
+    let fixed = preset("drop-rig-fixed-vent.ron").unwrap().unwrap();
+    let var = preset("drop-rig-variable-vent.ron").unwrap().unwrap();
+    for et in [f64::INFINITY, 1e6, 3e5, 1e5, 3e4, 1e4, 3e3] {
+        let mut row = Vec::new();
+        for d in [&fixed, &var] {
+            let mut d = d.clone();
+            if et.is_finite() {
+                d.bags[0].fabric = Some(Fabric {
+                    membrane_stiffness_n_per_m: et,
+                    poisson: 0.3,
+                    radius_m: None,
+                });
+            }
+            let r = simulate(&d).unwrap();
+            row.push(format!(
+                "{:.2} g (p {:.0}, end {:.3} {:?})",
+                r.summary.peak_g,
+                r.summary.peak_pressure_pa,
+                r.summary.end_height_m,
+                r.summary.end_reason
+            ));
+        }
+        println!("E·t {et:e} N/m: fixed {} variable {}", row[0], row[1]);
     }
 }
