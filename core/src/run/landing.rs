@@ -33,7 +33,7 @@
 use crate::document::design::Design;
 use crate::document::landing_section::{Landing, bag_length, bag_width};
 use crate::physics::rigid_body::{
-    angular_acceleration, attitude, contact, friction, quaternion_rate, rotation,
+    NOISE_SPEED, angular_acceleration, attitude, contact, friction, quaternion_rate, rotation,
 };
 use crate::run::model::{H, Model, V};
 use nalgebra::{Matrix3, Vector2, Vector3};
@@ -42,6 +42,10 @@ use nalgebra::{Matrix3, Vector2, Vector3};
 /// and the body rates. The position `x, y` is a quadrature (nothing depends on it on a plane)
 /// and sits with the others at the end, out of the stiff solver's Jacobian.
 pub const EXTRA: usize = 9;
+
+/// Height spread of a bag's strips (relative to its height) below which the bag counts as
+/// level and its strips collapse into one (`Model::level_bag_loads`): rounding level.
+pub const LEVEL_SPREAD: f64 = 1e-13;
 
 /// One strip of a bag, compiled.
 #[derive(Clone, Debug, PartialEq)]
@@ -65,6 +69,13 @@ pub struct BodyModel {
     pub axes: Vec<Vector3<f64>>,
     /// Per bag, the strips' positions `ξ_s` along the axis from the mount (m).
     pub xi: Vec<Vec<f64>>,
+    /// Per bag, the largest `|ξ_s|` (m): the outermost strip's distance from the mount.
+    pub half_span: Vec<f64>,
+    /// Per bag, `Σ ξ_s²/N` (m²).
+    pub xi_sq_mean: Vec<f64>,
+    /// Whether level bags' strips collapse into one (`Model::level_bag_loads`); false forces
+    /// the strip-by-strip sums (for tests that compare the two). Default true.
+    pub collapse_level: bool,
     /// Per bag, `1/N`.
     pub inv_n: Vec<f64>,
     /// Per bag, half its width across the axis as a body-frame vector (m): the support
@@ -179,6 +190,15 @@ impl BodyModel {
             edges,
             mounts,
             axes,
+            collapse_level: true,
+            xi_sq_mean: xis
+                .iter()
+                .map(|x| x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64)
+                .collect(),
+            half_span: xis
+                .iter()
+                .map(|x| x.iter().fold(0.0f64, |m, v| m.max(v.abs())))
+                .collect(),
             xi: xis,
             seats: l.seats.iter().map(point).collect(),
             points: l.points.iter().map(point).collect(),
@@ -403,6 +423,10 @@ impl Model {
         for (i, b) in self.bags.iter().enumerate() {
             let a = pose.r * body.mounts[i];
             let u = pose.r * body.axes[i];
+            if body.collapse_level && self.level_bag_loads(body, &pose, y, i, &a, &u, bags, &mut l)
+            {
+                continue;
+            }
             // First pass: each strip's height and volume law (kept for the second when the
             // bag has at most CACHE strips), the bag's volume and so its pressure.
             const CACHE: usize = 64;
@@ -485,6 +509,111 @@ impl Model {
             self.add_contact(body, &pose, &d, -z, 1.0, &mut l);
         }
         l
+    }
+
+    /// [`Self::body_loads`] for bag `i` when it lies level: its strips' heights differ by
+    /// less than [`LEVEL_SPREAD`] of its height, so every strip has the centre's volume law
+    /// and depth. The strips are symmetric about the mount (`Σ ξ = 0`), so the gas force sums
+    /// to `N` times the centre strip's with no moment along the bag, and a flat bag's contact,
+    /// linear in each strip's rate `va + ξ·vu` while no strip's damper would pull, sums in
+    /// closed form with `Σ ξ² /N`. Friction, linear in the normal force, collapses too when the
+    /// slip varies along the bag by less than `NOISE_SPEED`; otherwise it is summed strip by
+    /// strip. The difference from the strip-by-strip sums is rounding plus terms of the order
+    /// of the spread squared (1e-26 relative). Returns false (nothing added) when the bag is
+    /// not level or a strip's contact is clamped.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn level_bag_loads(
+        &self,
+        body: &BodyModel,
+        pose: &Pose,
+        y: &[f64],
+        i: usize,
+        a: &Vector3<f64>,
+        u: &Vector3<f64>,
+        bags: &mut [(f64, f64)],
+        l: &mut Loads,
+    ) -> bool {
+        let b = &self.bags[i];
+        let half = body.half_span[i];
+        if (u.z * half).abs() > LEVEL_SPREAD * b.h0 {
+            return false;
+        }
+        let (v, w) = (pose.vel, pose.w);
+        let va = v.z + w.cross(a).z;
+        let vu = w.cross(u).z;
+        let hs = y[H] + (body.c_ref + a.z);
+        let depth = body.h_flat - hs;
+        let m2 = body.xi_sq_mean[i];
+        // A flat bag's contact: per strip inv_n·depth·(k − λ·(va + ξ·vu)), if positive for all.
+        let (mut sn, mut snx, mut power) = (0.0, 0.0, 0.0);
+        if depth > 0.0 {
+            let least = body.k - body.lambda * (va + half * vu.abs());
+            if least <= 0.0 {
+                return false;
+            }
+            let k_eff = body.k - body.lambda * va;
+            sn = depth * k_eff;
+            snx = -depth * body.lambda * vu * m2;
+            power = depth * (k_eff * va - body.lambda * vu * vu * m2);
+        }
+        let (vs, dv) = self.strip_volume(body, i, hs);
+        let (p, _, rho) = b.gas_state(vs, y[self.mass_index(i)], self.p_atm);
+        let gauge = p - self.p_atm;
+        // The gas's normal share under the strips (only while the bag is below its height).
+        let fz = gauge * dv;
+        let normal_gas = if fz != 0.0 && hs < b.h0 { fz } else { 0.0 };
+        let friction_on = body.mu > 0.0;
+        // Each strip's normal force is inv_n·(normal_gas + sn) + ξ·(per-ξ part of the contact):
+        // its extremes are at ξ = ±half.
+        let spread_n = if depth > 0.0 {
+            depth * body.lambda * vu.abs() * half
+        } else {
+            0.0
+        };
+        let (n_lo, n_hi) = (
+            (normal_gas + sn) * body.inv_n[i] - spread_n * body.inv_n[i],
+            (normal_gas + sn) * body.inv_n[i] + spread_n * body.inv_n[i],
+        );
+        if friction_on && n_lo <= 0.0 && n_hi > 0.0 {
+            // Some strips slip under load, some not: strip by strip.
+            return false;
+        }
+        bags[i] = (gauge, rho);
+        let f_z = fz + sn;
+        l.force.z += f_z;
+        l.torque += a.cross(&Vector3::new(0.0, 0.0, f_z)) + u.cross(&Vector3::new(0.0, 0.0, snx));
+        l.gas_power += fz * va;
+        l.contact_power += power;
+        if friction_on && n_lo > 0.0 {
+            let g0 = Vector3::new(a.x, a.y, -pose.pos.z);
+            let g1 = Vector3::new(u.x, u.y, 0.0);
+            let s0 = v + w.cross(&g0);
+            let s1 = w.cross(&g1);
+            let (mut f0, mut f1) = (Vector2::zeros(), Vector2::zeros());
+            if s1.x.hypot(s1.y) * half <= NOISE_SPEED {
+                // Friction is linear in the normal force: Σ f(N_s) = f(Σ N_s), Σ ξ·f = f(Σ ξ·N_s).
+                let slip = Vector2::new(s0.x, s0.y);
+                f0 = friction(body.mu, normal_gas + sn, slip, body.v_eps);
+                f1 = friction(body.mu, snx, slip, body.v_eps);
+                l.friction_power += f0.dot(&slip);
+            } else {
+                let inv_n = body.inv_n[i];
+                let n0 = (normal_gas + sn) * inv_n;
+                let n1 = -depth.max(0.0) * body.lambda * vu * inv_n;
+                for &xi in &body.xi[i] {
+                    let slip = Vector2::new(s0.x + xi * s1.x, s0.y + xi * s1.y);
+                    let f = friction(body.mu, n0 + xi * n1, slip, body.v_eps);
+                    f0 += f;
+                    f1 += f * xi;
+                    l.friction_power += f.dot(&slip);
+                }
+            }
+            let (f0, f1) = (Vector3::new(f0.x, f0.y, 0.0), Vector3::new(f1.x, f1.y, 0.0));
+            l.force += f0;
+            l.torque += g0.cross(&f0) + g1.cross(&f1);
+        }
+        true
     }
 
     /// The rigid-body right-hand side.
@@ -581,5 +710,67 @@ impl Model {
         let p = self.pose(body, y);
         0.5 * self.mass * p.vel.norm_squared() + 0.5 * p.w_body.dot(&(body.inertia * p.w_body))
             - self.mass * body.gravity.dot(&p.pos)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::document::presets::preset;
+
+    /// The collapsed sums of a level bag equal the strip-by-strip ones: pressed in, flat on the
+    /// ground with a pitch rate and a roll rate, sliding, at rest.
+    #[test]
+    fn level_bags_collapse_to_the_strip_sums() {
+        let d = preset("tl-stream-level.ron").unwrap().unwrap();
+        let mut m = Model::new(&d);
+        let y0 = m.initial_state();
+        let e = m.body_index();
+        let nb = m.bags.len();
+        let mut cases = Vec::new();
+        for (h, vz, vx, wx, wy) in [
+            (0.9, -10.0, 0.0, 0.0, 0.0),
+            (0.5, -3.0, 4.0, 0.0, 0.0),
+            (0.005, -0.5, 2.0, 0.3, -0.2),
+            (0.005, 0.0, 1e-9, 0.0, 0.0),
+            (0.0, 0.2, 0.0, 0.0, 1e-13),
+        ] {
+            let mut y = y0.clone();
+            y[H] = h;
+            y[V] = vz;
+            y[e] = vx;
+            y[e + 6] = wx;
+            y[e + 7] = wy;
+            cases.push(y);
+        }
+        for y in &cases {
+            let body = m.body.as_ref().unwrap();
+            let mut st = vec![(0.0, 0.0); nb];
+            let fast = m.body_loads(body, y, &mut st);
+            let st_fast = st.clone();
+            m.body.as_mut().unwrap().collapse_level = false;
+            let body = m.body.as_ref().unwrap();
+            let slow = m.body_loads(body, y, &mut st);
+            m.body.as_mut().unwrap().collapse_level = true;
+            let scale = slow.force.norm().max(1.0);
+            assert!((fast.force - slow.force).norm() <= 1e-11 * scale, "{y:?}");
+            assert!(
+                (fast.torque - slow.torque).norm() <= 1e-11 * scale * 3.0,
+                "{y:?}"
+            );
+            for (a, b) in [
+                (fast.gas_power, slow.gas_power),
+                (fast.contact_power, slow.contact_power),
+                (fast.friction_power, slow.friction_power),
+            ] {
+                assert!((a - b).abs() <= 1e-11 * scale * 10.0, "{y:?}: {a} {b}");
+            }
+            for (a, b) in st_fast.iter().zip(&st) {
+                assert!(
+                    (a.0 - b.0).abs() <= 1e-9 * b.0.abs().max(1.0),
+                    "{a:?} {b:?}"
+                );
+            }
+        }
     }
 }

@@ -175,6 +175,9 @@ enum Cut {
     Lid(usize),
 }
 
+/// Relative margin within which two bags' peak pressures count as the same peak.
+const PEAK_TIE: f64 = 1e-9;
+
 /// A running maximum of one quantity, refined between steps.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Peak {
@@ -1357,10 +1360,18 @@ impl<'a> Simulation<'a> {
                 vents,
             });
         }
+        // The highest bag peak; bags that reach it to within PEAK_TIE (a plateau at a vent's
+        // opening pressure that several bags touch) give the earliest of them, so rounding
+        // does not pick among equal peaks.
+        let top = peak_p
+            .iter()
+            .map(|p| p.best)
+            .fold(f64::NEG_INFINITY, f64::max);
         let (peak_bag, peak) = peak_p
             .iter()
             .enumerate()
-            .max_by(|a, b| a.1.best.total_cmp(&b.1.best))
+            .filter(|(_, p)| p.best >= top - PEAK_TIE * top.abs())
+            .min_by(|a, b| a.1.t_best.total_cmp(&b.1.t_best))
             .map(|(i, p)| (i, *p))
             .unwrap_or((0, Peak::new(0.0, 0.0)));
         let stroke_reopenings: u32 = lids.iter().map(|l| l.stroke_reopenings).sum();
