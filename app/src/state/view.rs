@@ -17,6 +17,8 @@ pub enum Curve {
     VentArea,
     /// Mass flow per vent.
     MassFlow,
+    /// Opening angle of each hinged lid (degrees), shown only for runs that have one.
+    LidAngle,
     /// Total bag force on the payload.
     Force,
     /// Bag volume per bag.
@@ -33,13 +35,14 @@ pub enum Curve {
 
 impl Curve {
     /// Every plot, in stacking order.
-    pub const ALL: [Curve; 12] = [
+    pub const ALL: [Curve; 13] = [
         Curve::Height,
         Curve::Velocity,
         Curve::Acceleration,
         Curve::Pressure,
         Curve::VentArea,
         Curve::MassFlow,
+        Curve::LidAngle,
         Curve::Force,
         Curve::Volume,
         Curve::Temperature,
@@ -62,6 +65,7 @@ impl Curve {
             Curve::Pressure => "Gauge pressure p − p_atm",
             Curve::VentArea => "Vent open area",
             Curve::MassFlow => "Vent mass flow",
+            Curve::LidAngle => "Lid angle (hinged lids)",
             Curve::Force => "Bag force on payload",
             Curve::Volume => "Bag volume",
             Curve::Temperature => "Gas temperature",
@@ -80,6 +84,7 @@ impl Curve {
             Curve::Pressure => "p gauge",
             Curve::VentArea => "vent area",
             Curve::MassFlow => "vent flow",
+            Curve::LidAngle => "lid angle",
             Curve::Force => "force F",
             Curve::Volume => "volume V",
             Curve::Temperature => "temp. T",
@@ -99,6 +104,7 @@ impl Curve {
                 | Curve::Pressure
                 | Curve::VentArea
                 | Curve::MassFlow
+                | Curve::LidAngle
                 | Curve::Attitude
                 | Curve::SeatG
                 | Curve::Clearance

@@ -5,6 +5,9 @@ use crate::widgets::landing_editor::{LandingEditor, sync_mounts};
 use crate::widgets::param::{ERROR_COLOR, entry_row, message_row};
 use airbag_core::document::catalog::{self, Entry, Scope, Slot};
 use airbag_core::physics::atmosphere::Ambient;
+use crate::widgets::param::Param;
+use crate::widgets::units::Unit;
+use airbag_core::physics::hinged_lid::LidAreaLaw;
 use airbag_core::{Bag, Design, DischargeModel, Impact, Problems, Shape, Vent};
 use egui::{CollapsingHeader, Grid, RichText, Ui};
 
@@ -14,9 +17,19 @@ enum Structure {
     RemoveBag(usize),
     DuplicateBag(usize),
     MoveBag(usize, isize),
-    AddVent(usize, bool),
+    AddVent(usize, VentKind),
     RemoveVent(usize, usize),
     DuplicateVent(usize, usize),
+    /// Replaces a variable vent by the hinged lid it describes ([`flap_like`]).
+    ConvertToHinged(usize, usize),
+}
+
+/// The kind of vent an "add" button makes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum VentKind {
+    Fixed,
+    Variable,
+    Hinged,
 }
 
 /// Editor state that is not part of the design: the "set all vents" choice and the landing
@@ -43,6 +56,76 @@ mod tip {
         "A short name for the design, shown in plots' baselines and saved in the file.";
     pub const CD: &str = "Discharge coefficient model of this vent: how much of the ideal orifice flow gets through. Higher c_D vents more: lower peak pressure.";
     pub const PAST_STOP: &str = "Run on past the first stop to measure the rebound (largest upward speed). Needed for the rebound criterion.";
+    pub const AREA_LAW: &str = "How the flap's angle becomes an open area. Curtain: the gap between flap and seat (the free edge's strip and the two side triangles), capped at the orifice. Proportional: in proportion to the angle, full at the full-open angle (the law a variable vent implies).";
+    pub const FULL_OPEN: &str = "Proportional law: the angle at which the orifice is fully open. Converting a variable vent sets it to the flap's opening limit.";
+    pub const HINGED: &str = "A hinged lid with inertia: a flap on a torsion spring whose angle is part of the simulation. It lags, overshoots and can flutter. Defaults from this bag's first variable vent if it has one (its quasi-static twin), else a plausible square flap.";
+    pub const CONVERT: &str = "Replace this variable vent by the hinged lid it describes: the same orifice, cracking at p_A-min, the spring that holds it full open at p_A-max (proportional area law), a square flap of 2 kg/m², damping 0.2 of critical (one undo step).";
+    pub const DERIVED: &str = "Derived from the flap (read only): its undamped natural frequency √(k/I)/2π; the variable vent it becomes as its mass vanishes (p_A-min = crack pressure, p_A-max = the pressure that holds it at full open; exact for the proportional law); and the angle at which the orifice is fully uncovered.";
+}
+
+/// Areal density of the default flap (kg/m²): a stiffened fabric or thin composite panel
+/// (1 mm of aluminium is 2.7 kg/m²). An assumption for a starting point, not a measured lid.
+const FLAP_AREAL_DENSITY: f64 = 2.0;
+/// Damping ratio of the default flap (the core's default for a hinged lid, an assumption).
+const FLAP_DAMPING: f64 = 0.2;
+/// Full-open angle (and limit) of a flap converted from a variable vent (degrees).
+const FLAP_FULL_OPEN_DEG: f64 = 30.0;
+
+/// The hinged lid a variable vent describes ([`Vent::hinged_like`]): a square flap over the
+/// same orifice of [`FLAP_AREAL_DENSITY`], damped at [`FLAP_DAMPING`], full open at
+/// [`FLAP_FULL_OPEN_DEG`]. `None` unless `vent` is variable.
+fn flap_like(vent: &Vent) -> Option<Vent> {
+    let area = vent.max_area().max(0.0);
+    let length = area.sqrt().max(0.01);
+    let mass = (FLAP_AREAL_DENSITY * area).max(0.001);
+    vent.hinged_like(length, mass, FLAP_DAMPING, FLAP_FULL_OPEN_DEG)
+}
+
+/// A new hinged lid for a bag with `vents`, named `name`: the twin of its first variable vent
+/// if it has one, else of the default variable vent the "➕ Variable vent" button adds.
+fn new_flap(vents: &[Vent], name: String) -> Vent {
+    let template = vents
+        .iter()
+        .find(|v| matches!(v, Vent::Variable { .. }))
+        .cloned()
+        .unwrap_or_else(default_variable);
+    let mut flap = flap_like(&template)
+        .or_else(|| flap_like(&default_variable()))
+        .unwrap_or_else(default_variable);
+    *flap.name_mut() = name;
+    flap
+}
+
+/// The variable vent the "➕ Variable vent" button adds (named "lid").
+fn default_variable() -> Vent {
+    Vent::variable("lid", 0.1, 12_000.0, 8_000.0, 10_200.0)
+}
+
+/// A figure for people, or "—" when it is not a finite number (a flap being edited may have
+/// no mass or no spring yet).
+fn figure(x: f64, show: impl Fn(f64) -> String) -> String {
+    if x.is_finite() {
+        show(x)
+    } else {
+        "—".to_owned()
+    }
+}
+
+/// The read-only figures of a hinged lid: natural frequency, the equivalent variable vent's
+/// `p_A-min` / `p_A-max`, and the full-open angle. `None` for the other vents.
+fn flap_figures(vent: &Vent) -> Option<String> {
+    let flap = vent.flap()?;
+    let (p_min, p_max) = flap.equivalent_pressures();
+    Some(format!(
+        "f_n {} · equivalent p_A-min {}, p_A-max {} · full open at {}",
+        figure(flap.natural_frequency_hz(), |f| format!(
+            "{} Hz",
+            crate::widgets::units::format_sig(f, 3)
+        )),
+        figure(p_min, |p| Unit::KPA.format(p)),
+        figure(p_max, |p| Unit::KPA.format(p)),
+        figure(flap.full_open_angle().to_degrees(), |a| format!("{a:.1}°")),
+    ))
 }
 
 /// The row of global table entry `e`, when `design` has its field.
@@ -306,14 +389,21 @@ fn bag_ui(
                     .on_hover_text("A vent of fixed area that bursts open at a gauge pressure and stays open.")
                     .clicked()
                 {
-                    structure.push(Structure::AddVent(i, false));
+                    structure.push(Structure::AddVent(i, VentKind::Fixed));
                 }
                 if ui
                     .button("➕ Variable vent")
                     .on_hover_text("A spring-loaded lid: held shut by a membrane until p_A-open, then open in proportion to pressure between p_A-min and p_A-max.")
                     .clicked()
                 {
-                    structure.push(Structure::AddVent(i, true));
+                    structure.push(Structure::AddVent(i, VentKind::Variable));
+                }
+                if ui
+                    .button("➕ Hinged lid")
+                    .on_hover_text(tip::HINGED)
+                    .clicked()
+                {
+                    structure.push(Structure::AddVent(i, VentKind::Hinged));
                 }
             });
         });
@@ -512,6 +602,7 @@ fn vent_ui(
     let kind = match vent {
         Vent::Fixed { .. } => "Fixed vent",
         Vent::Variable { .. } => "Variable vent (lid)",
+        Vent::Hinged { .. } => "Hinged lid (dynamic)",
     };
     egui::Frame::group(ui.style()).show(ui, |ui| {
         ui.horizontal(|ui| {
@@ -533,6 +624,14 @@ fn vent_ui(
             {
                 structure.push(Structure::RemoveVent(i, j));
             }
+            if matches!(vent, Vent::Variable { .. })
+                && ui
+                    .small_button("Convert to hinged lid")
+                    .on_hover_text(tip::CONVERT)
+                    .clicked()
+            {
+                structure.push(Structure::ConvertToHinged(i, j));
+            }
         });
         if let Some(pr) = problems.and_then(|pr| pr.at(&format!("{vp}.name"))) {
             ui.colored_label(ERROR_COLOR, format!("⚠ {}", pr.message));
@@ -548,8 +647,18 @@ fn vent_ui(
                     entry_row(ui, e, e.path_in(&vp), name(&e.info().name), slot, problems);
                 }
             }
+            if let Vent::Hinged {
+                area_law,
+                max_angle_deg,
+                ..
+            } = vent
+            {
+                area_law_rows(ui, &vp, &name, area_law, *max_angle_deg, problems);
+            }
             let discharge = match vent {
-                Vent::Fixed { discharge, .. } | Vent::Variable { discharge, .. } => discharge,
+                Vent::Fixed { discharge, .. }
+                | Vent::Variable { discharge, .. }
+                | Vent::Hinged { discharge, .. } => discharge,
             };
             discharge_row(
                 ui,
@@ -559,7 +668,62 @@ fn vent_ui(
                 problems,
             );
         });
+        if let Some(text) = flap_figures(vent) {
+            let response = ui
+                .label(RichText::new(&text).weak().small())
+                .on_hover_text(tip::DERIVED);
+            ui.ctx().accesskit_node_builder(response.id, |node| {
+                node.set_label(name("flap figures"));
+                node.set_value(text);
+            });
+        }
     });
+}
+
+/// A hinged lid's area law combo and, for the proportional law, its full-open angle row.
+fn area_law_rows(
+    ui: &mut Ui,
+    vp: &str,
+    name: &dyn Fn(&str) -> String,
+    law: &mut LidAreaLaw,
+    max_angle_deg: f64,
+    problems: Option<&Problems>,
+) {
+    let proportional = matches!(law, LidAreaLaw::Proportional { .. });
+    ui.label("Area law").on_hover_text(tip::AREA_LAW);
+    egui::ComboBox::from_id_salt(("area_law", vp))
+        .selected_text(if proportional {
+            "Proportional"
+        } else {
+            "Curtain"
+        })
+        .width(150.0)
+        .show_ui(ui, |ui| {
+            if ui.selectable_label(!proportional, "Curtain").clicked() && proportional {
+                *law = LidAreaLaw::Curtain;
+            }
+            if ui.selectable_label(proportional, "Proportional").clicked() && !proportional {
+                *law = LidAreaLaw::Proportional {
+                    full_open_deg: if max_angle_deg.is_finite() && max_angle_deg > 0.0 {
+                        max_angle_deg.min(180.0)
+                    } else {
+                        FLAP_FULL_OPEN_DEG
+                    },
+                };
+            }
+        })
+        .response
+        .on_hover_text(tip::AREA_LAW);
+    ui.label("");
+    ui.end_row();
+    if let LidAreaLaw::Proportional { full_open_deg } = law {
+        Param::new("Full open θ_full", format!("{vp}.area_law.full_open_deg"), 1.0..=180.0)
+            .name(name("Full-open angle"))
+            .unit("°")
+            .tooltip(tip::FULL_OPEN)
+            .decimals(1)
+            .show(ui, full_open_deg, problems);
+    }
 }
 
 /// The discharge model combo and, for a constant, its value.
@@ -674,7 +838,9 @@ fn discharge_ui(ui: &mut Ui, design: &mut Design, model: &mut DischargeModel) {
         for bag in &mut design.bags {
             for vent in &mut bag.vents {
                 match vent {
-                    Vent::Fixed { discharge, .. } | Vent::Variable { discharge, .. } => {
+                    Vent::Fixed { discharge, .. }
+                    | Vent::Variable { discharge, .. }
+                    | Vent::Hinged { discharge, .. } => {
                         *discharge = model.clone();
                     }
                 }
@@ -747,21 +913,27 @@ fn apply(design: &mut Design, s: Structure) {
                 bags.swap(i, j as usize);
             }
         }
-        Structure::AddVent(i, variable) if i < bags.len() => {
+        Structure::AddVent(i, kind) if i < bags.len() => {
             let vents = &mut bags[i].vents;
             let taken: Vec<&str> = vents.iter().map(|v| v.name()).collect();
-            let vent = if variable {
-                Vent::variable(
-                    &unique_name("lid", &taken),
-                    0.1,
-                    12_000.0,
-                    8_000.0,
-                    10_200.0,
-                )
-            } else {
-                Vent::fixed(&unique_name("fixed", &taken), 0.1, 1_000.0)
+            let vent = match kind {
+                VentKind::Variable => {
+                    let mut lid = default_variable();
+                    *lid.name_mut() = unique_name("lid", &taken);
+                    lid
+                }
+                VentKind::Fixed => Vent::fixed(&unique_name("fixed", &taken), 0.1, 1_000.0),
+                VentKind::Hinged => {
+                    let name = unique_name("flap", &taken);
+                    new_flap(vents, name)
+                }
             };
             vents.push(vent);
+        }
+        Structure::ConvertToHinged(i, j) if i < bags.len() && j < bags[i].vents.len() => {
+            if let Some(flap) = flap_like(&bags[i].vents[j]) {
+                bags[i].vents[j] = flap;
+            }
         }
         Structure::RemoveVent(i, j) if i < bags.len() && j < bags[i].vents.len() => {
             bags[i].vents.remove(j);
@@ -786,7 +958,7 @@ mod tests {
         let mut d = airbag_core::document::presets::default_design();
         apply(&mut d, Structure::DuplicateBag(0));
         apply(&mut d, Structure::AddBag);
-        apply(&mut d, Structure::AddVent(0, true));
+        apply(&mut d, Structure::AddVent(0, VentKind::Variable));
         apply(&mut d, Structure::DuplicateVent(0, 0));
         assert_eq!(d.bags.len(), 5);
         assert_eq!(d.bags[1].name, "main copy");

@@ -222,6 +222,7 @@ fn unit_of(curve: Curve) -> Unit {
         Curve::Pressure => Unit::KPA,
         Curve::VentArea => Unit::M2,
         Curve::MassFlow => Unit::KGPS,
+        Curve::LidAngle => Unit::DEG,
         Curve::Force => Unit::KN,
         Curve::Volume => Unit::M3,
         Curve::Temperature => Unit::K,
@@ -270,6 +271,16 @@ fn columns(curve: Curve, run: &Run) -> Vec<(String, &[f64])> {
                 b.vents
                     .iter()
                     .map(move |v| (format!("{}/{}", b.name, v.name), &v.mass_flow_kgps[..]))
+            })
+            .collect(),
+        Curve::LidAngle => tr
+            .bags
+            .iter()
+            .flat_map(|b| {
+                b.vents
+                    .iter()
+                    .filter(|v| !v.lid_angle_deg.is_empty())
+                    .map(move |v| (format!("{}/{}", b.name, v.name), &v.lid_angle_deg[..]))
             })
             .collect(),
         Curve::Attitude => tr.landing.as_ref().map_or_else(Vec::new, |l| {
@@ -409,12 +420,62 @@ fn references(curve: Curve, design: &Design) -> Vec<(String, f64, bool)> {
                                 true,
                             );
                         }
+                        Vent::Hinged {
+                            open_pressure_pa,
+                            crack_pressure_pa,
+                            ..
+                        } => {
+                            if *open_pressure_pa > 0.0 {
+                                add(
+                                    format!(
+                                        "{} p_open {}",
+                                        vent.name(),
+                                        Unit::KPA.format(*open_pressure_pa)
+                                    ),
+                                    *open_pressure_pa,
+                                    false,
+                                );
+                            }
+                            add(
+                                format!(
+                                    "{} p_crack {}",
+                                    vent.name(),
+                                    Unit::KPA.format(*crack_pressure_pa)
+                                ),
+                                *crack_pressure_pa,
+                                true,
+                            );
+                        }
                         Vent::Fixed { .. } => {}
                     }
                 }
             }
         }
+        Curve::LidAngle => out.extend(lid_angle_references(design)),
         _ => {}
+    }
+    out
+}
+
+/// The lid-angle plot's lines: each hinged lid's opening limit (solid) and, when it comes
+/// before the limit, the angle at which its orifice is fully open (dashed), in degrees.
+fn lid_angle_references(design: &Design) -> Vec<(String, f64, bool)> {
+    let mut out: Vec<(String, f64, bool)> = Vec::new();
+    for vent in design.bags.iter().flat_map(|b| &b.vents) {
+        let Some(flap) = vent.flap() else {
+            continue;
+        };
+        let limit = flap.max_angle.to_degrees();
+        let full = flap.full_open_angle().to_degrees();
+        let mut add = |label: String, y: f64, dashed: bool| {
+            if y.is_finite() && !out.iter().any(|(_, v, _)| (v - y).abs() < 1e-9) {
+                out.push((label, y, dashed));
+            }
+        };
+        add(format!("{} θ_max {limit:.1}°", vent.name()), limit, false);
+        if full < limit - 1e-9 {
+            add(format!("{} full open {full:.1}°", vent.name()), full, true);
+        }
     }
     out
 }
@@ -493,11 +554,14 @@ impl Plots {
         readout(ui, run, input.cursor_s, input.stale);
         // The rigid body's plots only for its runs.
         let rigid = run.trace.landing.is_some();
+        // The lid-angle plot only for runs with a hinged lid.
+        let hinged = has_lid_angles(run);
         let curves: Vec<Curve> = view
             .curves
             .iter()
             .copied()
             .filter(|c| rigid || !c.landing_only())
+            .filter(|&c| hinged || c != Curve::LidAngle)
             .collect();
         let curves = &curves;
         if curves.is_empty() {
@@ -631,7 +695,11 @@ impl Plots {
                     }
                     if matches!(
                         curve,
-                        Curve::VentArea | Curve::MassFlow | Curve::Pressure | Curve::Clearance
+                        Curve::VentArea
+                            | Curve::MassFlow
+                            | Curve::Pressure
+                            | Curve::Clearance
+                            | Curve::LidAngle
                     ) {
                         plot = plot.include_y(0.0);
                     }
@@ -738,6 +806,11 @@ impl Plots {
                             None
                         }
                     });
+                    // The plot is named by its title for screen readers (and tests).
+                    ui.ctx()
+                        .accesskit_node_builder(response.response.id, |node| {
+                            node.set_label(curve.title());
+                        });
                     rect = rect.union(response.response.rect);
                     if let Some(t) = response.inner {
                         commands.push(Command::SetCursor(t.max(0.0)));
@@ -746,6 +819,14 @@ impl Plots {
             });
         (commands, rect)
     }
+}
+
+/// True when `run` traced a hinged lid's angle.
+fn has_lid_angles(run: &Run) -> bool {
+    run.trace
+        .bags
+        .iter()
+        .any(|b| b.vents.iter().any(|v| !v.lid_angle_deg.is_empty()))
 }
 
 /// The values at the time cursor, one line above the plots.
@@ -765,6 +846,16 @@ fn readout(ui: &mut Ui, run: &Run, t: f64, stale: bool) {
             b.name,
             Unit::KPA.format(at(&b.gauge_pressure_pa))
         ));
+    }
+    for b in &tr.bags {
+        for v in b.vents.iter().filter(|v| !v.lid_angle_deg.is_empty()) {
+            parts.push(format!(
+                "{}/{} {}",
+                b.name,
+                v.name,
+                Unit::DEG.format(at(&v.lid_angle_deg))
+            ));
+        }
     }
     ui.horizontal_wrapped(|ui| {
         if stale {

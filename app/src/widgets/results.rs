@@ -169,6 +169,31 @@ fn landing_ui(ui: &mut Ui, design: &Design, l: &airbag_core::run::results::Landi
     });
 }
 
+/// A hinged lid's widest angle and when, for people: `23.4° at 12.30 ms`; `None` for the
+/// other vents.
+fn lid_angle_text(v: &airbag_core::run::results::VentSummary) -> Option<String> {
+    let angle = v.max_lid_angle_deg?;
+    Some(match v.max_lid_angle_time_s {
+        Some(t) => format!(
+            "{}° at {} ms",
+            format_sig(angle, 3),
+            format_sig(t * 1e3, 4)
+        ),
+        None => format!("{}°", format_sig(angle, 3)),
+    })
+}
+
+/// `(bag/vent, widest angle)` of every hinged lid in the bags' summaries, in bag and vent order.
+fn lid_angles(bags: &[airbag_core::run::results::BagSummary]) -> Vec<(String, String)> {
+    bags.iter()
+        .flat_map(|b| {
+            b.vents.iter().filter_map(move |v| {
+                lid_angle_text(v).map(|text| (format!("{}/{}", b.name, v.name), text))
+            })
+        })
+        .collect()
+}
+
 /// What the results panel shows.
 pub struct ResultsInput<'a> {
     /// The run on screen and its design.
@@ -235,6 +260,9 @@ pub fn ui(ui: &mut Ui, input: &ResultsInput<'_>, baselines: &mut [Baseline]) -> 
         if s.lid_reopenings > 0 {
             row(ui, "Lid reopenings", format!("{} (oscillation)", s.lid_reopenings), Some(ERROR_COLOR), "A lid shut and reopened while the bag still stroked (section 1.12).");
         }
+        for (name, text) in lid_angles(&s.bags) {
+            row(ui, &format!("Max lid angle {name}"), text, None, "A hinged lid's widest opening angle over the run, and when (its limit θ_max is a stop).");
+        }
     });
     if let Some(l) = &s.landing {
         landing_ui(ui, design, l);
@@ -296,7 +324,7 @@ pub fn ui(ui: &mut Ui, input: &ResultsInput<'_>, baselines: &mut [Baseline]) -> 
                             let burst = v.burst_time_s.map_or("never opened".to_owned(), |t| {
                                 format!("opened {} ms", format_sig(t * 1e3, 4))
                             });
-                            let lid = if v.lid_closings > 0 {
+                            let mut lid = if v.lid_closings > 0 {
                                 format!(
                                     ", shut {}×, reopened {}×",
                                     v.lid_closings, v.lid_reopenings
@@ -304,12 +332,15 @@ pub fn ui(ui: &mut Ui, input: &ResultsInput<'_>, baselines: &mut [Baseline]) -> 
                             } else {
                                 String::new()
                             };
+                            if let Some(text) = lid_angle_text(v) {
+                                lid.push_str(&format!(", max angle {text}"));
+                            }
                             row(
                                 ui,
                                 &format!("  {}/{}", b.name, v.name),
                                 format!("{burst}{lid}"),
                                 None,
-                                "When the vent burst open, and how often a lid shut and reopened.",
+                                "When the vent burst open, how often a lid shut and reopened, and a hinged lid's widest angle.",
                             );
                         }
                     }
@@ -407,4 +438,33 @@ pub fn ui(ui: &mut Ui, input: &ResultsInput<'_>, baselines: &mut [Baseline]) -> 
         });
     }
     commands
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use airbag_core::run::results::{BagSummary, VentSummary};
+
+    #[test]
+    fn only_hinged_lids_get_a_max_angle_row() {
+        let flap = VentSummary {
+            name: "flap".into(),
+            max_lid_angle_deg: Some(23.45),
+            max_lid_angle_time_s: Some(0.0123),
+            ..VentSummary::default()
+        };
+        let fixed = VentSummary {
+            name: "burst".into(),
+            ..VentSummary::default()
+        };
+        let bags = [BagSummary {
+            name: "main".into(),
+            vents: vec![fixed, flap],
+            ..BagSummary::default()
+        }];
+        assert_eq!(
+            lid_angles(&bags),
+            [("main/flap".to_owned(), "23.4° at 12.30 ms".to_owned())]
+        );
+    }
 }
