@@ -333,9 +333,14 @@ fn print_table(design: &Design, run: &Run) {
             let burst = v
                 .burst_time_s
                 .map_or("never opened".to_owned(), |t| format!("opened at {t:.4} s"));
+            let lid = match (v.max_lid_angle_deg, v.max_lid_angle_time_s) {
+                (Some(a), Some(t)) => format!(", max lid angle {a:.1}° at {t:.4} s"),
+                (Some(a), None) => format!(", max lid angle {a:.1}°"),
+                _ => String::new(),
+            };
             row(
                 &format!("vent {}/{}", b.name, v.name),
-                format!("{burst}, vented {:.3} kg", v.vented_mass_kg),
+                format!("{burst}, vented {:.3} kg{lid}", v.vented_mass_kg),
             );
         }
     }

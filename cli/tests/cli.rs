@@ -688,3 +688,42 @@ fn airbag_core_design(path: &str) -> airbag_core::Design {
         .join(path);
     airbag_core::document::io::load_design(&full).unwrap()
 }
+
+#[test]
+fn simulate_prints_and_reports_a_hinged_lids_largest_angle() {
+    // The drop rig with its variable vent replaced by the hinged lid it describes.
+    let mut design = airbag_core_design("presets/drop-rig-variable-vent.ron");
+    let lid = &design.bags[0].vents[0];
+    let flap = lid
+        .hinged_like(0.1, 0.05, 0.3, 30.0)
+        .expect("the rig's vent is variable");
+    design.bags[0].vents[0] = flap;
+    let dir = std::env::temp_dir().join(format!("airbag-cli-hinged-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("rig-flap.ron");
+    std::fs::write(
+        &path,
+        airbag_core::document::io::to_string(&design, airbag_core::document::io::Format::Ron),
+    )
+    .unwrap();
+    let o = airbag(&["simulate", path.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s = stdout(&o);
+    let line = s
+        .lines()
+        .find(|l| l.contains("vent rig/lid"))
+        .unwrap_or_else(|| panic!("no vent row in\n{s}"));
+    assert!(line.contains("max lid angle "), "{line}");
+    assert!(line.contains("° at "), "{line}");
+    let json = airbag(&["simulate", path.to_str().unwrap(), "--json"]);
+    assert!(json.status.success(), "{}", stderr(&json));
+    let v: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
+    let angle = v["bags"][0]["vents"][0]["max_lid_angle_deg"]
+        .as_f64()
+        .expect("a max lid angle in the JSON");
+    assert!(angle > 0.0 && angle <= 30.0 + 1e-9, "{angle}");
+    // A fixed or variable vent's row has none.
+    let plain = airbag(&["simulate", "presets/drop-rig-variable-vent.ron"]);
+    assert!(!stdout(&plain).contains("max lid angle"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -320,11 +320,21 @@ fn draw(ui: &mut Ui, design: &Design, run: &Run, t: f64) {
             .and_then(|b| sample::at(ts, &b.gauge_pressure_pa, t))
             .unwrap_or(0.0);
         let pts = outline(&s, bh, cx, ground_y, scale);
+        let flaps = bag_flaps(design, run, i, t);
+        let wall = FlapWall {
+            ground_y,
+            top_y: ground_y - bh as f32 * scale,
+            scale,
+        };
+        let drawn = wall.place(&pts, &flaps);
         painter.add(Paint::convex_polygon(
             pts,
             pressure_color(p, p_max).gamma_multiply(0.85),
             stroke,
         ));
+        for f in drawn {
+            draw_flap(&painter, &f, visuals.text_color());
+        }
         painter.text(
             pos2(cx, ground_y + 10.0),
             Align2::CENTER_TOP,
@@ -399,6 +409,143 @@ fn draw(ui: &mut Ui, design: &Design, run: &Run, t: f64) {
     );
 }
 
+/// Colour of a hinged lid's flap in the side view.
+const FLAP_COLOR: Color32 = Color32::from_rgb(0xff, 0x9f, 0x40);
+
+/// A hinged lid of a bag at the cursor: its length (m) and opening angle (degrees).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct FlapAt {
+    length_m: f64,
+    angle_deg: f64,
+}
+
+/// The hinged lids of bag `i` at time `t`, their angles interpolated from the trace (shut
+/// where the trace has no angle, e.g. before the run).
+pub(crate) fn bag_flaps(design: &Design, run: &Run, i: usize, t: f64) -> Vec<FlapAt> {
+    let Some(bag) = design.bags.get(i) else {
+        return Vec::new();
+    };
+    let ts = &run.trace.time_s;
+    let traced = run.trace.bags.get(i);
+    bag.vents
+        .iter()
+        .enumerate()
+        .filter_map(|(j, vent)| {
+            let flap = vent.flap()?;
+            let angle_deg = traced
+                .and_then(|b| b.vents.get(j))
+                .and_then(|v| sample::at(ts, &v.lid_angle_deg, t))
+                .filter(|a| a.is_finite())
+                .unwrap_or(0.0);
+            Some(FlapAt {
+                length_m: flap.length,
+                angle_deg,
+            })
+        })
+        .collect()
+}
+
+/// A flap as drawn: its hinge, its free edge and its angle (degrees).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct DrawnFlap {
+    hinge: Pos2,
+    tip: Pos2,
+    angle_deg: f64,
+}
+
+/// Where a bag's flaps go on its drawn wall: the bag's top and the ground (screen y) and the
+/// drawing's scale (points per metre).
+pub(crate) struct FlapWall {
+    /// Screen y of the bag's bottom.
+    pub ground_y: f32,
+    /// Screen y of the bag's top.
+    pub top_y: f32,
+    /// Points per metre.
+    pub scale: f32,
+}
+
+impl FlapWall {
+    /// Shortest and longest flap drawn (points): a real flap may be a few centimetres on a
+    /// bag of metres, or longer than a squashed bag is high.
+    const LENGTH_PX: (f32, f32) = (8.0, 36.0);
+
+    /// The flaps on the bag outlined by `pts`: alternately on its right and left walls,
+    /// centred at mid-height and stacked upwards, each hinged at its top edge and swung
+    /// outwards by its angle (0° lies along the wall, 90° sticks straight out).
+    pub(crate) fn place(&self, pts: &[Pos2], flaps: &[FlapAt]) -> Vec<DrawnFlap> {
+        let mut out = Vec::new();
+        let mid = 0.5 * (self.ground_y + self.top_y);
+        for (k, f) in flaps.iter().enumerate() {
+            let (lo, hi) = Self::LENGTH_PX;
+            let len = (f.length_m as f32 * self.scale).clamp(lo, hi);
+            let right = k % 2 == 0;
+            let level = (k / 2) as f32;
+            let hinge_y = (mid - 0.5 * len - level * (len + 4.0)).min(self.ground_y - len);
+            // The wall where the orifice's middle is (the widest point at the bag's top or
+            // bottom when the bag is flatter than the flap).
+            let y = (hinge_y + 0.5 * len).clamp(self.top_y, self.ground_y);
+            let Some(x) = wall_x(pts, y, right) else {
+                continue;
+            };
+            let hinge = pos2(x, hinge_y);
+            let side = if right { 1.0 } else { -1.0 };
+            out.push(DrawnFlap {
+                hinge,
+                tip: flap_tip(hinge, len, f.angle_deg, side),
+                angle_deg: f.angle_deg,
+            });
+        }
+        out
+    }
+}
+
+/// The free edge of a flap of `len` points hinged at `hinge`, hanging down along its wall
+/// when shut and swung outwards (`side` +1 to the right, −1 to the left) by `angle_deg`.
+fn flap_tip(hinge: Pos2, len: f32, angle_deg: f64, side: f32) -> Pos2 {
+    let a = angle_deg.to_radians() as f32;
+    pos2(hinge.x + side * len * a.sin(), hinge.y + len * a.cos())
+}
+
+/// The outermost x of the closed outline `pts` at height `y`: its right wall if `right`,
+/// else its left; `None` if the outline does not reach `y`.
+fn wall_x(pts: &[Pos2], y: f32, right: bool) -> Option<f32> {
+    let n = pts.len();
+    let xs = (0..n).filter_map(|k| {
+        let (a, b) = (pts[k], pts[(k + 1) % n]);
+        let (y0, y1) = (a.y.min(b.y), a.y.max(b.y));
+        if y < y0 || y > y1 {
+            return None;
+        }
+        if (b.y - a.y).abs() < 1e-6 {
+            return Some(if right { a.x.max(b.x) } else { a.x.min(b.x) });
+        }
+        Some(a.x + (b.x - a.x) * (y - a.y) / (b.y - a.y))
+    });
+    if right {
+        xs.reduce(f32::max)
+    } else {
+        xs.reduce(f32::min)
+    }
+}
+
+/// Paints one flap: its plate, its hinge and its angle.
+pub(crate) fn draw_flap(painter: &egui::Painter, f: &DrawnFlap, text: Color32) {
+    painter.line_segment([f.hinge, f.tip], Stroke::new(3.0, FLAP_COLOR));
+    painter.circle_filled(f.hinge, 2.5, text);
+    let right = f.tip.x >= f.hinge.x;
+    painter.text(
+        f.tip + vec2(if right { 3.0 } else { -3.0 }, 0.0),
+        if right {
+            Align2::LEFT_CENTER
+        } else {
+            Align2::RIGHT_CENTER
+        },
+        format!("{:.0}°", f.angle_deg),
+        FontId::proportional(10.0),
+        text,
+    );
+}
+
 /// A round length near `x` (1, 2 or 5 × 10^k).
 fn nice_length(x: f64) -> f64 {
     if !(x.is_finite() && x > 0.0) {
@@ -435,5 +582,60 @@ mod tests {
         }
         assert_eq!(nice_length(0.55), 0.5);
         assert_eq!(nice_length(0.3), 0.2);
+    }
+
+    #[test]
+    fn a_flap_hangs_along_its_wall_when_shut_and_swings_out() {
+        let hinge = pos2(100.0, 50.0);
+        let shut = flap_tip(hinge, 20.0, 0.0, 1.0);
+        assert!((shut.x - 100.0).abs() < 1e-4 && (shut.y - 70.0).abs() < 1e-4);
+        let out = flap_tip(hinge, 20.0, 90.0, 1.0);
+        assert!((out.x - 120.0).abs() < 1e-4 && (out.y - 50.0).abs() < 1e-4);
+        let left = flap_tip(hinge, 20.0, 90.0, -1.0);
+        assert!((left.x - 80.0).abs() < 1e-4);
+    }
+
+    #[test]
+    fn flaps_sit_on_the_walls_of_the_drawn_bag() {
+        // A 2 m box, 1 m high, at 100 pt/m on a ground at y = 300 around x = 200.
+        let s = section(
+            &Shape::Box {
+                length_m: 2.0,
+                width_m: 1.0,
+                height_m: 1.0,
+            },
+            1.0,
+        );
+        let pts = outline(&s, 1.0, 200.0, 300.0, 100.0);
+        assert_eq!(wall_x(&pts, 250.0, true), Some(300.0));
+        assert_eq!(wall_x(&pts, 250.0, false), Some(100.0));
+        assert_eq!(wall_x(&pts, 100.0, true), None, "above the bag");
+        let wall = FlapWall {
+            ground_y: 300.0,
+            top_y: 200.0,
+            scale: 100.0,
+        };
+        let flap = |angle_deg| FlapAt {
+            length_m: 0.2,
+            angle_deg,
+        };
+        let drawn = wall.place(&pts, &[flap(0.0), flap(45.0)]);
+        assert_eq!(drawn.len(), 2);
+        // The first on the right wall, 20 pt long, centred at mid-height; the second on the
+        // left, swung out to the left.
+        assert_eq!(drawn[0].hinge, pos2(300.0, 240.0));
+        assert!((drawn[0].tip.y - 260.0).abs() < 1e-4);
+        assert_eq!(drawn[1].hinge.x, 100.0);
+        assert!(drawn[1].tip.x < 100.0);
+        // The stroke's end: a bag flatter than the flap still shows it, above the ground.
+        let flat = outline(&s, 0.02, 200.0, 300.0, 100.0);
+        let low = FlapWall {
+            ground_y: 300.0,
+            top_y: 298.0,
+            scale: 100.0,
+        };
+        let drawn = low.place(&flat, &[flap(10.0)]);
+        assert_eq!(drawn.len(), 1);
+        assert!(drawn[0].hinge.y <= 300.0 - 20.0 + 1e-4);
     }
 }

@@ -8,7 +8,7 @@
 //! the height of its mount above the ground there, at most its inflated height: what the strip
 //! model computes along the bag.
 
-use crate::widgets::sample;
+use crate::widgets::{animation, sample};
 use crate::widgets::units::{Unit, format_sig};
 use airbag_core::Run;
 use airbag_core::document::landing_section::{Landing, bag_length, bag_width};
@@ -188,11 +188,27 @@ fn view_ui(ui: &mut Ui, design: &Design, run: &Run, t: f64, view: View) {
             .get(i)
             .and_then(|b| sample::at(ts, &b.gauge_pressure_pa, t))
             .unwrap_or(0.0);
+        // Hinged lids on the bag's walls, at their angles.
+        let (top_y, ground_y) = pts
+            .iter()
+            .fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), q| {
+                (lo.min(q.y), hi.max(q.y))
+            });
+        let flaps = animation::bag_flaps(design, run, i, t);
+        let drawn = animation::FlapWall {
+            ground_y,
+            top_y,
+            scale,
+        }
+        .place(&pts, &flaps);
         painter.add(Paint::convex_polygon(
             pts,
             pressure_color(p, p_max).gamma_multiply(0.7),
             stroke,
         ));
+        for f in drawn {
+            animation::draw_flap(&painter, &f, visuals.text_color());
+        }
     }
     // The airframe: a fuselage (side) or the wing and fuselage section (front).
     let body_line = Stroke::new(2.0, Color32::from_gray(190));
