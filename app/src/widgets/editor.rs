@@ -713,6 +713,7 @@ fn area_law_rows(
             }
         })
         .response
+        .accessible_name(name("Area law"))
         .on_hover_text(tip::AREA_LAW);
     ui.label("");
     ui.end_row();
@@ -966,6 +967,76 @@ mod tests {
         apply(&mut d, Structure::RemoveBag(99));
         apply(&mut d, Structure::RemoveVent(0, 99));
         assert_eq!(d.bags.len(), 5);
+    }
+
+    #[test]
+    fn a_new_hinged_lid_is_the_twin_of_the_bags_variable_vent_or_a_plausible_flap() {
+        let mut d = airbag_core::document::presets::default_design();
+        apply(&mut d, Structure::AddVent(0, VentKind::Hinged));
+        let lid = d.bags[0]
+            .vents
+            .iter()
+            .find(|v| matches!(v, Vent::Variable { .. }))
+            .cloned()
+            .unwrap();
+        let flap = d.bags[0].vents.last().unwrap().clone();
+        assert_eq!(flap.name(), "flap");
+        assert_eq!(flap.max_area(), lid.max_area());
+        // Quasi-statically it is the variable vent: the same p_A-min and p_A-max.
+        let (p_min, p_max) = flap.flap().unwrap().equivalent_pressures();
+        assert!((p_min - lid.lid_close_pressure().unwrap()).abs() < 1e-6);
+        assert!((p_max - lid.lid_open_pressure().unwrap()).abs() < 1e-6);
+        d.validate().unwrap();
+        // A bag with only a fixed vent gets a flap like the default variable vent's.
+        d.bags[1].vents.retain(|v| matches!(v, Vent::Fixed { .. }));
+        apply(&mut d, Structure::AddVent(1, VentKind::Hinged));
+        apply(&mut d, Structure::AddVent(1, VentKind::Hinged));
+        let names: Vec<&str> = d.bags[1].vents.iter().map(Vent::name).collect();
+        assert_eq!(names[1..], ["flap", "flap 2"]);
+        assert_eq!(d.bags[1].vents[1].max_area(), default_variable().max_area());
+        d.validate().unwrap();
+        assert!(flap_figures(&d.bags[1].vents[1]).unwrap().contains(" Hz"));
+        assert!(flap_figures(&d.bags[1].vents[0]).is_none());
+    }
+
+    #[test]
+    fn converting_keeps_the_name_and_only_applies_to_a_variable_vent() {
+        let mut d = airbag_core::document::presets::default_design();
+        let j = d.bags[0]
+            .vents
+            .iter()
+            .position(|v| matches!(v, Vent::Variable { .. }))
+            .unwrap();
+        let name = d.bags[0].vents[j].name().to_owned();
+        apply(&mut d, Structure::ConvertToHinged(0, j));
+        assert!(matches!(d.bags[0].vents[j], Vent::Hinged { .. }));
+        assert_eq!(d.bags[0].vents[j].name(), name);
+        d.validate().unwrap();
+        // Twice, or on a fixed vent, or out of range: nothing changes.
+        let before = d.clone();
+        apply(&mut d, Structure::ConvertToHinged(0, j));
+        apply(&mut d, Structure::ConvertToHinged(0, 0));
+        apply(&mut d, Structure::ConvertToHinged(0, 99));
+        apply(&mut d, Structure::ConvertToHinged(99, 0));
+        assert_eq!(d, before);
+    }
+
+    #[test]
+    fn a_flap_without_mass_or_spring_shows_dashes_not_infinities() {
+        let lid = default_variable();
+        let mut flap = flap_like(&lid).unwrap();
+        if let Vent::Hinged {
+            mass_kg,
+            stiffness_nm_per_rad,
+            ..
+        } = &mut flap
+        {
+            *mass_kg = 0.0;
+            *stiffness_nm_per_rad = 0.0;
+        }
+        let text = flap_figures(&flap).unwrap();
+        assert!(!text.contains("inf") && !text.contains("NaN"), "{text}");
+        assert!(text.starts_with("f_n —"), "{text}");
     }
 
     #[test]

@@ -887,6 +887,42 @@ mod tests {
     }
 
     #[test]
+    fn only_runs_with_a_hinged_lid_have_lid_angles() {
+        let mut d = airbag_core::document::presets::default_design();
+        let run = airbag_core::simulate(&d).unwrap();
+        assert!(!has_lid_angles(&run));
+        assert!(columns(Curve::LidAngle, &run).is_empty());
+        assert!(lid_angle_references(&d).is_empty());
+        let flap = d.bags[0].vents[1]
+            .hinged_like(0.6, 0.8, 0.2, 30.0)
+            .unwrap();
+        d.bags[0].vents[1] = flap;
+        let run = airbag_core::simulate(&d).unwrap();
+        assert!(has_lid_angles(&run));
+        let cols = columns(Curve::LidAngle, &run);
+        assert_eq!(cols.len(), 1);
+        assert_eq!(cols[0].0, format!("{}/{}", d.bags[0].name, d.bags[0].vents[1].name()));
+        assert_eq!(cols[0].1.len(), run.trace.time_s.len());
+        // The proportional law is full open at its limit: one line, θ_max.
+        let refs = lid_angle_references(&d);
+        assert_eq!(refs.len(), 1);
+        assert!((refs[0].1 - 30.0).abs() < 1e-9);
+        // The curtain law uncovers a square orifice before a 90° limit: a dashed line too.
+        if let Vent::Hinged {
+            area_law,
+            max_angle_deg,
+            ..
+        } = &mut d.bags[0].vents[1]
+        {
+            *area_law = airbag_core::physics::hinged_lid::LidAreaLaw::Curtain;
+            *max_angle_deg = 90.0;
+        }
+        let refs = lid_angle_references(&d);
+        assert_eq!(refs.len(), 2);
+        assert!(refs[1].2 && refs[1].1 < 90.0, "{refs:?}");
+    }
+
+    #[test]
     fn a_94_ms_stroke_gets_more_than_one_time_label() {
         // The 5000 kg TL Stream: a 94 ms stroke across a 530-pixel plot showed only "0".
         assert_eq!(labels(94.0, 530.0), ["0", "20", "40", "60", "80"]);
