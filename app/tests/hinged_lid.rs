@@ -87,13 +87,17 @@ fn adding_a_hinged_lid_and_changing_its_mass_reruns_with_its_angle_plotted() {
     };
     assert_eq!(area_m2, max_area_m2);
     assert_eq!(crack_pressure_pa, min_pressure_pa);
-    h.state().design().validate().expect("the new flap is valid");
+    h.state()
+        .design()
+        .validate()
+        .expect("the new flap is valid");
 
     // The editor shows it with its kind, its rows and its derived figures.
     assert!(
-        h.query_by(|n| n.role() == Role::Label
-            && n.value().as_deref() == Some("Hinged lid (dynamic)"))
-            .is_some()
+        h.query_by(
+            |n| n.role() == Role::Label && n.value().as_deref() == Some("Hinged lid (dynamic)")
+        )
+        .is_some()
     );
     let figures = result(&h, "main/flap: flap figures").expect("the flap's figures");
     assert!(figures.contains(" Hz"), "{figures}");
@@ -117,7 +121,10 @@ fn adding_a_hinged_lid_and_changing_its_mass_reruns_with_its_angle_plotted() {
     assert_eq!(*mass_kg, 10.0);
     assert_eq!(slider_value(&h, mass), 10.0);
     let heavier = result(&h, "Max lid angle main/flap").expect("a max lid angle row");
-    assert_ne!(angle, heavier, "the max lid angle did not change with the mass");
+    assert_ne!(
+        angle, heavier,
+        "the max lid angle did not change with the mass"
+    );
     let figures_heavier = result(&h, "main/flap: flap figures").expect("the flap's figures");
     assert_ne!(figures, figures_heavier, "f_n follows the mass");
 
@@ -174,7 +181,10 @@ fn converting_a_variable_vent_is_one_undo_step_and_the_area_law_can_change() {
     // The area-law combo switches it to the curtain law (the row goes).
     let law = format!("{lid}: Area law");
     let combo = h.get_by_role_and_label(Role::ComboBox, &law);
-    assert_eq!(combo.accesskit_node().value().as_deref(), Some("Proportional"));
+    assert_eq!(
+        combo.accesskit_node().value().as_deref(),
+        Some("Proportional")
+    );
     combo.click();
     h.run();
     h.query_all_by_label("Curtain")

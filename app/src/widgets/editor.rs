@@ -2,11 +2,11 @@
 //! unit, a tooltip saying what it does, and its validation message in place.
 
 use crate::widgets::landing_editor::{LandingEditor, sync_mounts};
+use crate::widgets::param::Param;
 use crate::widgets::param::{ERROR_COLOR, entry_row, message_row};
+use crate::widgets::units::Unit;
 use airbag_core::document::catalog::{self, Entry, Scope, Slot};
 use airbag_core::physics::atmosphere::Ambient;
-use crate::widgets::param::Param;
-use crate::widgets::units::Unit;
 use airbag_core::physics::hinged_lid::LidAreaLaw;
 use airbag_core::{Bag, Design, DischargeModel, Impact, Problems, Shape, Vent};
 use egui::{CollapsingHeader, Grid, RichText, Ui};
@@ -718,12 +718,16 @@ fn area_law_rows(
     ui.label("");
     ui.end_row();
     if let LidAreaLaw::Proportional { full_open_deg } = law {
-        Param::new("Full open θ_full", format!("{vp}.area_law.full_open_deg"), 1.0..=180.0)
-            .name(name("Full-open angle"))
-            .unit("°")
-            .tooltip(tip::FULL_OPEN)
-            .decimals(1)
-            .show(ui, full_open_deg, problems);
+        Param::new(
+            "Full open θ_full",
+            format!("{vp}.area_law.full_open_deg"),
+            1.0..=180.0,
+        )
+        .name(name("Full-open angle"))
+        .unit("°")
+        .tooltip(tip::FULL_OPEN)
+        .decimals(1)
+        .show(ui, full_open_deg, problems);
     }
 }
 

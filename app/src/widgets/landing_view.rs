@@ -8,8 +8,8 @@
 //! the height of its mount above the ground there, at most its inflated height: what the strip
 //! model computes along the bag.
 
-use crate::widgets::{animation, sample};
 use crate::widgets::units::{Unit, format_sig};
+use crate::widgets::{animation, sample};
 use airbag_core::Run;
 use airbag_core::document::landing_section::{Landing, bag_length, bag_width};
 use airbag_core::run::results::EventKind;

@@ -893,15 +893,16 @@ mod tests {
         assert!(!has_lid_angles(&run));
         assert!(columns(Curve::LidAngle, &run).is_empty());
         assert!(lid_angle_references(&d).is_empty());
-        let flap = d.bags[0].vents[1]
-            .hinged_like(0.6, 0.8, 0.2, 30.0)
-            .unwrap();
+        let flap = d.bags[0].vents[1].hinged_like(0.6, 0.8, 0.2, 30.0).unwrap();
         d.bags[0].vents[1] = flap;
         let run = airbag_core::simulate(&d).unwrap();
         assert!(has_lid_angles(&run));
         let cols = columns(Curve::LidAngle, &run);
         assert_eq!(cols.len(), 1);
-        assert_eq!(cols[0].0, format!("{}/{}", d.bags[0].name, d.bags[0].vents[1].name()));
+        assert_eq!(
+            cols[0].0,
+            format!("{}/{}", d.bags[0].name, d.bags[0].vents[1].name())
+        );
         assert_eq!(cols[0].1.len(), run.trace.time_s.len());
         // The proportional law is full open at its limit: one line, θ_max.
         let refs = lid_angle_references(&d);

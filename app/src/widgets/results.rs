@@ -174,11 +174,7 @@ fn landing_ui(ui: &mut Ui, design: &Design, l: &airbag_core::run::results::Landi
 fn lid_angle_text(v: &airbag_core::run::results::VentSummary) -> Option<String> {
     let angle = v.max_lid_angle_deg?;
     Some(match v.max_lid_angle_time_s {
-        Some(t) => format!(
-            "{}° at {} ms",
-            format_sig(angle, 3),
-            format_sig(t * 1e3, 4)
-        ),
+        Some(t) => format!("{}° at {} ms", format_sig(angle, 3), format_sig(t * 1e3, 4)),
         None => format!("{}°", format_sig(angle, 3)),
     })
 }
