@@ -624,14 +624,6 @@ fn vent_ui(
             {
                 structure.push(Structure::RemoveVent(i, j));
             }
-            if matches!(vent, Vent::Variable { .. })
-                && ui
-                    .small_button("Convert to hinged lid")
-                    .on_hover_text(tip::CONVERT)
-                    .clicked()
-            {
-                structure.push(Structure::ConvertToHinged(i, j));
-            }
         });
         if let Some(pr) = problems.and_then(|pr| pr.at(&format!("{vp}.name"))) {
             ui.colored_label(ERROR_COLOR, format!("⚠ {}", pr.message));
@@ -668,6 +660,14 @@ fn vent_ui(
                 problems,
             );
         });
+        if matches!(vent, Vent::Variable { .. })
+            && ui
+                .small_button("Convert to hinged lid")
+                .on_hover_text(tip::CONVERT)
+                .clicked()
+        {
+            structure.push(Structure::ConvertToHinged(i, j));
+        }
         if let Some(text) = flap_figures(vent) {
             let response = ui
                 .label(RichText::new(&text).weak().small())
