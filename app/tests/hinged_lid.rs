@@ -211,3 +211,35 @@ fn converting_a_variable_vent_is_one_undo_step_and_the_area_law_can_change() {
     assert_eq!(*h.state().design(), before);
     assert!(h.query_by_label("Lid angle (hinged lids)").is_none());
 }
+
+#[test]
+fn a_dynamic_lid_preset_shows_its_lids_and_the_side_view_follows_the_cursor() {
+    let design = airbag_core::document::presets::preset("tl-stream-2509-dynamic-lid.ron")
+        .expect("the preset exists")
+        .expect("the preset loads");
+    let mut h = harness(WorkbenchApp::with_design(design));
+    settle(&mut h);
+    assert!(h.query_by_label("Lid angle (hinged lids)").is_some());
+    let hinged = h
+        .query_all_by(|n| {
+            n.role() == Role::Label && n.value().as_deref() == Some("Hinged lid (dynamic)")
+        })
+        .count();
+    assert!(hinged >= 3, "{hinged} hinged lids in the editor");
+    let (design, run) = h.state().current().expect("a run");
+    for (b, bag) in run.summary.bags.iter().enumerate() {
+        for (v, vent) in bag.vents.iter().enumerate() {
+            let row = result(&h, &format!("Max lid angle {}/{}", bag.name, vent.name));
+            let hinged = matches!(design.bags[b].vents[v], Vent::Hinged { .. });
+            assert_eq!(row.is_some(), hinged, "{}/{}", bag.name, vent.name);
+        }
+    }
+    let t_end = run.summary.end_time_s;
+    // Scrub through the stroke: the side view draws the flaps at every angle.
+    for k in 0..=10 {
+        let t_ms = t_end * 1e3 * f64::from(k) / 10.0;
+        h.get_by_role_and_label(Role::Slider, "Time cursor")
+            .set_value_accesskit(t_ms);
+        h.run();
+    }
+}
