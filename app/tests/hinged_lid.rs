@@ -243,3 +243,29 @@ fn a_dynamic_lid_preset_shows_its_lids_and_the_side_view_follows_the_cursor() {
         h.run();
     }
 }
+
+#[test]
+fn a_rigid_body_design_with_a_hinged_lid_draws_it_in_its_side_and_front_views() {
+    let mut design = airbag_core::document::presets::preset("tl-stream-level.ron")
+        .expect("the preset exists")
+        .expect("the preset loads");
+    let j = design.bags[0]
+        .vents
+        .iter()
+        .position(|v| matches!(v, Vent::Variable { .. }))
+        .expect("a variable vent");
+    let flap = design.bags[0].vents[j]
+        .hinged_like(0.6, 0.8, 0.2, 30.0)
+        .expect("a variable vent");
+    design.bags[0].vents[j] = flap;
+    let mut h = harness(WorkbenchApp::with_design(design));
+    settle(&mut h);
+    assert!(h.query_by_label("Lid angle (hinged lids)").is_some());
+    let t_end = h.state().current().expect("a run").1.summary.end_time_s;
+    for k in 0..=5 {
+        let t_ms = t_end * 1e3 * f64::from(k) / 5.0;
+        h.get_by_role_and_label(Role::Slider, "Time cursor")
+            .set_value_accesskit(t_ms);
+        h.run();
+    }
+}
