@@ -7,6 +7,7 @@ use crate::widgets::param::{ERROR_COLOR, entry_row, message_row};
 use crate::widgets::units::Unit;
 use airbag_core::document::catalog::{self, Entry, Scope, Slot};
 use airbag_core::physics::atmosphere::Ambient;
+use airbag_core::physics::fabric::Fabric;
 use airbag_core::physics::hinged_lid::LidAreaLaw;
 use airbag_core::{Bag, Design, DischargeModel, Impact, Problems, Shape, Vent};
 use egui::{CollapsingHeader, Grid, RichText, Ui};
@@ -60,6 +61,8 @@ mod tip {
     pub const FULL_OPEN: &str = "Proportional law: the angle at which the orifice is fully open. Converting a variable vent sets it to the flap's opening limit.";
     pub const HINGED: &str = "A hinged lid with inertia: a flap on a torsion spring whose angle is part of the simulation. It lags, overshoots and can flutter. Defaults from this bag's first variable vent if it has one (its quasi-static twin), else a plausible square flap.";
     pub const CONVERT: &str = "Replace this variable vent by the hinged lid it describes: the same orifice, cracking at p_A-min, the spring that holds it full open at p_A-max (proportional area law), a square flap of 2 kg/m², damping 0.2 of critical (one undo step).";
+    pub const FABRIC: &str = "A fabric that stretches with pressure (issue 15 item 3): the bag gains C·(p − p_atm) of volume, C = V₀·r·(5/2 − 2ν)/(E·t), as a thin closed cylinder (Roark). Off: inextensible, as in the paper. Switched on at E·t = 1e6 N/m (an assumption), ν = 0.3 and the shape's radius.";
+    pub const FABRIC_FIGURES: &str = "Derived (read only): the membrane radius used, the bag's bulk stiffness K = E·t/(r·(5/2 − 2ν)) and the share of its volume it gains per kPa of gauge pressure (1 kPa / K).";
     pub const DERIVED: &str = "Derived from the flap (read only): its undamped natural frequency √(k/I)/2π; the variable vent it becomes as its mass vanishes (p_A-min = crack pressure, p_A-max = the pressure that holds it at full open; exact for the proportional law); and the angle at which the orifice is fully uncovered.";
 }
 
@@ -376,6 +379,14 @@ fn bag_ui(
                 .id_salt(("gas", i))
                 .default_open(false)
                 .show(ui, |ui| grid(ui, "gas", |ui| bag_rows(ui, "gas.", i, bag, problems)));
+            CollapsingHeader::new(if bag.fabric.is_some() {
+                "Fabric (compliant)"
+            } else {
+                "Fabric"
+            })
+            .id_salt(("fabric", i))
+            .default_open(false)
+            .show(ui, |ui| fabric_ui(ui, i, bag, problems));
             let bag_name = bag.name.clone();
             let nv = bag.vents.len();
             for (j, vent) in bag.vents.iter_mut().enumerate() {
@@ -407,6 +418,56 @@ fn bag_ui(
                 }
             });
         });
+}
+
+/// Membrane stiffness of the fabric the "Compliant fabric" box switches on (N/m): a stiff
+/// coated fabric, an assumption (README, "Vents that move": 1e6 N/m raises the rig's peak by
+/// 1 %, 1e4 N/m by a third).
+const FABRIC_STIFFNESS: f64 = 1e6;
+
+/// The fabric the "Compliant fabric" box switches on: [`FABRIC_STIFFNESS`], ν = 0.3, the
+/// shape's own radius.
+fn default_fabric() -> Fabric {
+    Fabric {
+        membrane_stiffness_n_per_m: FABRIC_STIFFNESS,
+        poisson: 0.3,
+        radius_m: None,
+    }
+}
+
+/// A bag's fabric: inextensible (the paper's) or compliant, with its rows and derived figures.
+fn fabric_ui(ui: &mut Ui, i: usize, bag: &mut Bag, problems: Option<&Problems>) {
+    let mut on = bag.fabric.is_some();
+    if ui
+        .checkbox(&mut on, "Compliant fabric")
+        .accessible_name(format!("{}: compliant fabric", bag.name))
+        .on_hover_text(tip::FABRIC)
+        .changed()
+    {
+        bag.fabric = on.then(default_fabric);
+    }
+    grid(ui, "fabric", |ui| bag_rows(ui, "fabric.", i, bag, problems));
+    if let Some(text) = fabric_figures(bag) {
+        ui.label(RichText::new(text).weak().small())
+            .on_hover_text(tip::FABRIC_FIGURES);
+    }
+}
+
+/// The read-only figures of a compliant bag: its membrane radius, bulk stiffness `K` and the
+/// volume it gains per kPa, as a share of its inflated volume. `None` when inextensible.
+fn fabric_figures(bag: &Bag) -> Option<String> {
+    let fabric = bag.fabric.as_ref()?;
+    let Some(r) = bag.membrane_radius() else {
+        return Some("no membrane radius: give one (a table bag has no shape radius)".into());
+    };
+    let k = fabric.bulk_stiffness(r);
+    let per_kpa = 1e3 / k;
+    Some(format!(
+        "r {} · K {} · +{} % volume per kPa",
+        figure(r, |r| Unit::M.format(r)),
+        figure(k, |k| Unit::KPA.format(k)),
+        figure(100.0 * per_kpa, |x| crate::widgets::units::format_sig(x, 3)),
+    ))
 }
 
 /// A shape of `kind` that keeps what it can of `old` (its height and length); converting to a
@@ -1041,6 +1102,23 @@ mod tests {
         let text = flap_figures(&flap).unwrap();
         assert!(!text.contains("inf") && !text.contains("NaN"), "{text}");
         assert!(text.starts_with("f_n —"), "{text}");
+    }
+
+    #[test]
+    fn the_default_fabric_is_valid_and_its_figures_follow_the_shape() {
+        let mut d = airbag_core::document::presets::default_design();
+        assert!(fabric_figures(&d.bags[0]).is_none());
+        d.bags[0].fabric = Some(default_fabric());
+        d.validate().unwrap();
+        // A 1.1 m semicylinder: K = 1e6/(1.1·1.9) = 478.5 kPa, 0.209 % of volume per kPa.
+        let text = fabric_figures(&d.bags[0]).unwrap();
+        assert_eq!(text, "r 1.100 m · K 478.5 kPa · +0.209 % volume per kPa");
+        d.bags[0].shape = convert_shape(&d.bags[0].shape, 5);
+        assert!(
+            fabric_figures(&d.bags[0])
+                .unwrap()
+                .starts_with("no membrane radius")
+        );
     }
 
     #[test]
