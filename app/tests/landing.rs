@@ -64,7 +64,7 @@ fn switching_the_rigid_body_model_on_and_moving_the_drift_slider_reruns() {
     h.run();
     h.get_by_role_and_label(Role::CheckBox, "Rigid-body landing")
         .click_accesskit();
-    h.run();
+    h.run_steps(2);
     assert!(h.state().design().landing.is_some());
     settle(&mut h, Duration::from_secs(60), |h| {
         h.state()
@@ -77,7 +77,10 @@ fn switching_the_rigid_body_model_on_and_moving_the_drift_slider_reruns() {
     // The touch-down rows come from the parameter table.
     h.get_by_role_and_label(Role::Slider, "Drift speed")
         .set_value_accesskit(4.0);
-    h.run();
+    // The rerun goes to the worker thread and its spinner repaints until it is back: step
+    // the frames (settle below waits for the result) instead of `run`, which demands that the
+    // UI stop repainting within a few frames and so depends on the worker's speed.
+    h.run_steps(2);
     assert_eq!(
         h.state()
             .design()
@@ -103,7 +106,7 @@ fn switching_the_rigid_body_model_on_and_moving_the_drift_slider_reruns() {
     h.run();
     assert!(h.state().design().landing.is_none());
     h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
-    h.run();
+    h.run_steps(2);
     assert_eq!(
         h.state()
             .design()
