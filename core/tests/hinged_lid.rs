@@ -256,3 +256,29 @@ fn table_2_sets_overshoot_with_a_plausible_flap() {
     assert!((rule.peak_g / preset.peak_g - 1.0).abs() < 1e-4);
     assert!((rule.peak_pressure_pa / preset.peak_pressure_pa - 1.0).abs() < 1e-4);
 }
+
+/// The trace's CSV carries a hinged lid's angle column, one value per row.
+#[test]
+fn the_csv_has_the_lid_angle() {
+    let r = simulate_with(
+        &load("drop-rig-dynamic-lid.ron"),
+        RunOptions { trace: true },
+    )
+    .expect("runs");
+    let csv = r.trace.to_csv();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = header
+        .iter()
+        .position(|h| *h == "rig/lid lid angle [deg]")
+        .expect("a lid-angle column");
+    let mut rows = 0;
+    for line in lines {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(cells.len(), header.len());
+        let a: f64 = cells[col].parse().unwrap();
+        assert!((0.0..=90.0).contains(&a));
+        rows += 1;
+    }
+    assert_eq!(rows, r.trace.len());
+}

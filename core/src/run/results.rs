@@ -178,7 +178,8 @@ impl Trace {
     }
 
     /// The trace as CSV: a header row of `name [unit]` columns, then one row per point.
-    /// Regimes are coded 0 closed, 1 no flow, 2 subsonic, 3 choked.
+    /// Regimes are coded 0 closed, 1 no flow, 2 subsonic, 3 choked; a hinged lid adds its
+    /// angle.
     pub fn to_csv(&self) -> String {
         self.to_csv_rows(0..self.len())
     }
@@ -219,6 +220,9 @@ impl Trace {
                     s,
                     ",{n}/{vn} area [m^2],{n}/{vn} mass flow [kg/s],{n}/{vn} regime [0 closed|1 no flow|2 subsonic|3 choked]"
                 );
+                if !v.lid_angle_deg.is_empty() {
+                    let _ = write!(s, ",{n}/{vn} lid angle [deg]");
+                }
             }
         }
         s.push('\n');
@@ -250,6 +254,9 @@ impl Trace {
                         v.mass_flow_kgps[k],
                         v.regime[k].code()
                     );
+                    if let Some(angle) = v.lid_angle_deg.get(k) {
+                        let _ = write!(s, ",{angle}");
+                    }
                 }
             }
             s.push('\n');
