@@ -73,6 +73,9 @@ fn switching_the_rigid_body_model_on_and_moving_the_drift_slider_reruns() {
     });
     let pitch = result(&h, "Max pitch").expect("the landing summary is shown");
     assert!(pitch.contains('°'), "{pitch}");
+    // The default seat's row carries its DRI from the traced seat acceleration.
+    let seat = result(&h, "Seat pilot").expect("the seat row");
+    assert!(seat.contains(" g at ") && seat.contains("DRI "), "{seat}");
     let slide = result(&h, "Slide").unwrap();
     // The touch-down rows come from the parameter table.
     h.get_by_role_and_label(Role::Slider, "Drift speed")

@@ -88,8 +88,15 @@ fn published_ui(ui: &mut Ui, design: &Design, s: &airbag_core::Summary) {
 
 /// The landing summary of a rigid-body run: attitude extremes, strike, slide, tip-over and
 /// seat loads, each coloured against its criterion when the design sets one.
-fn landing_ui(ui: &mut Ui, design: &Design, l: &airbag_core::run::results::LandingSummary) {
+fn landing_ui(
+    ui: &mut Ui,
+    design: &Design,
+    l: &airbag_core::run::results::LandingSummary,
+    trace: &airbag_core::run::results::Trace,
+) {
     let k = &design.criteria;
+    // The seats' DRI from the traced seat accelerations (empty without a trace).
+    let dri = airbag_core::run::landing_watch::seat_dri(trace);
     let verdict = |ok: bool| Some(if ok { PASS } else { ERROR_COLOR });
     let ms = |t: f64| format!("{} ms", format_sig(t * 1e3, 4));
     ui.add_space(6.0);
@@ -150,13 +157,21 @@ fn landing_ui(ui: &mut Ui, design: &Design, l: &airbag_core::run::results::Landi
             k.max_seat_g.and_then(|m| verdict(l.seat_peak_g <= m)),
             "The largest peak acceleration over the crew seats, along the seat's spine axis (the CG's peak when there is no seat).",
         );
-        for seat in &l.seats {
+        for (i, seat) in l.seats.iter().enumerate() {
+            let dri_text = dri
+                .get(i)
+                .filter(|d| d.is_finite())
+                .map_or(String::new(), |d| format!(", DRI {}", format_sig(*d, 3)));
             row(
                 ui,
                 &format!("Seat {}", seat.name),
-                format!("{} g at {}", format_sig(seat.peak_g, 4), ms(seat.peak_time_s)),
+                format!(
+                    "{} g at {}{dri_text}",
+                    format_sig(seat.peak_g, 4),
+                    ms(seat.peak_time_s)
+                ),
                 k.max_seat_g.and_then(|m| verdict(seat.peak_g <= m)),
-                "This seat's peak acceleration along its spine axis.",
+                "This seat's peak acceleration along its spine axis, and its Dynamic Response Index (the spinal model of the crew-tolerance view, on the traced seat acceleration).",
             );
         }
         row(
@@ -261,7 +276,7 @@ pub fn ui(ui: &mut Ui, input: &ResultsInput<'_>, baselines: &mut [Baseline]) -> 
         }
     });
     if let Some(l) = &s.landing {
-        landing_ui(ui, design, l);
+        landing_ui(ui, design, l, &run.trace);
     }
     published_ui(ui, design, s);
     ui.add_space(6.0);
