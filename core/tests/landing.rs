@@ -240,3 +240,43 @@ fn e_a_box_tips_over_its_edge_only_above_the_critical_rate() {
         }
     }
 }
+
+/// Seats and airframe points are parameter paths (`landing.seats[S].x_m`,
+/// `landing.points[P].z_m`): by name or index, they move the point and so its result; a
+/// vertical design has none.
+#[test]
+fn seats_and_airframe_points_are_parameter_paths() {
+    use airbag_core::document::param::{ParamPath, Split, set};
+    let d = load("tl-stream-drift.ron");
+    let base = simulate(&d).unwrap().summary;
+    let seat = ParamPath::parse("landing.seats[0].x_m").unwrap();
+    assert!(seat.is_landing());
+    let mut moved = d.clone();
+    assert_eq!(set(&mut moved, &seat, 1.0, Split::Each), 1);
+    assert_eq!(moved.landing.as_ref().unwrap().seats[0].x_m, 1.0);
+    let front = simulate(&moved).unwrap().summary;
+    let peak = |s: &airbag_core::run::results::Summary| s.landing.as_ref().unwrap().seats[0].peak_g;
+    assert!(peak(&front) != peak(&base));
+    // By name; `*` selects every point.
+    let name = d.landing.as_ref().unwrap().points[1].name.clone();
+    let one = ParamPath::parse(&format!("landing.points[{name}].z_m")).unwrap();
+    let all = ParamPath::parse("landing.points[*].z_m").unwrap();
+    let mut raised = d.clone();
+    assert_eq!(set(&mut raised, &one, 2.0, Split::Each), 1);
+    assert_eq!(raised.landing.as_ref().unwrap().points[1].z_m, 2.0);
+    let n = d.landing.as_ref().unwrap().points.len();
+    assert_eq!(set(&mut raised, &all, 3.0, Split::Each), n);
+    // High above the ground, nothing strikes.
+    assert!(
+        simulate(&raised)
+            .unwrap()
+            .summary
+            .landing
+            .unwrap()
+            .strike
+            .is_none()
+    );
+    let mut vertical = load("tl-stream.ron");
+    assert_eq!(set(&mut vertical, &all, 3.0, Split::Each), 0);
+    assert!(ParamPath::parse("landing.seats[0].w_m").is_err());
+}

@@ -10,7 +10,7 @@
 //! field is the one that applies.
 
 use crate::document::design::{Criteria, Design};
-use crate::document::landing_section::{Landing, Mount};
+use crate::document::landing_section::{BodyPoint, Landing, Mount};
 use crate::physics::atmosphere::Ambient;
 use crate::physics::bag::Bag;
 use crate::physics::discharge::DischargeModel;
@@ -32,6 +32,12 @@ pub enum Scope {
     /// Once per bag mount of a rigid-body design: `landing.mounts[B].FIELD`, `B` the mount's
     /// index in `landing.mounts`, its bag's name or `*`.
     Mount,
+    /// Once per crew seat of a rigid-body design: `landing.seats[S].FIELD`, `S` the seat's
+    /// index, its name or `*`.
+    Seat,
+    /// Once per airframe point of a rigid-body design: `landing.points[P].FIELD`, `P` the
+    /// point's index, its name or `*`.
+    Point,
 }
 
 /// How the editor's slider moves over the range.
@@ -99,6 +105,10 @@ pub enum Access {
     LandingCriteria(for<'a> fn(&'a mut Criteria) -> Option<Slot<'a>>),
     /// A field of each bag mount of the landing section.
     Mount(for<'a> fn(&'a mut Mount) -> Option<Slot<'a>>),
+    /// A field of a crew seat.
+    Seat(for<'a> fn(&'a mut BodyPoint) -> Option<Slot<'a>>),
+    /// A field of an airframe point.
+    Point(for<'a> fn(&'a mut BodyPoint) -> Option<Slot<'a>>),
 }
 
 impl std::fmt::Debug for Access {
@@ -110,6 +120,8 @@ impl std::fmt::Debug for Access {
             Access::Vent(_) => "Vent(..)",
             Access::LandingCriteria(_) => "LandingCriteria(..)",
             Access::Mount(_) => "Mount(..)",
+            Access::Seat(_) => "Seat(..)",
+            Access::Point(_) => "Point(..)",
         })
     }
 }
@@ -203,14 +215,18 @@ impl Entry {
             Access::Bag(_) => Scope::Bag,
             Access::Vent(_) => Scope::Vent,
             Access::Mount(_) => Scope::Mount,
+            Access::Seat(_) => Scope::Seat,
+            Access::Point(_) => Scope::Point,
         }
     }
 
     /// True for the entries of the rigid-body landing model: they reach nothing in a design
     /// without a landing section.
     pub fn landing_only(&self) -> bool {
-        matches!(self.access, Access::LandingCriteria(_) | Access::Mount(_))
-            || self.field.starts_with("landing.")
+        matches!(
+            self.access,
+            Access::LandingCriteria(_) | Access::Mount(_) | Access::Seat(_) | Access::Point(_)
+        ) || self.field.starts_with("landing.")
     }
 
     /// The field of a global entry in `d`.
@@ -222,7 +238,11 @@ impl Entry {
                 Some(_) => f(&mut d.criteria),
                 None => None,
             },
-            Access::Bag(_) | Access::Vent(_) | Access::Mount(_) => None,
+            Access::Bag(_)
+            | Access::Vent(_)
+            | Access::Mount(_)
+            | Access::Seat(_)
+            | Access::Point(_) => None,
         }
     }
 
@@ -258,6 +278,14 @@ impl Entry {
         }
     }
 
+    /// The field of a seat or airframe-point entry in `p`.
+    pub fn point_slot<'a>(&self, p: &'a mut BodyPoint) -> Option<Slot<'a>> {
+        match self.access {
+            Access::Seat(f) | Access::Point(f) => f(p),
+            _ => None,
+        }
+    }
+
     /// The path of this field under `prefix` (`""`, `bags[0]`, `bags[0].vents[1]` or
     /// `landing.mounts[0]`).
     pub fn path_in(&self, prefix: &str) -> String {
@@ -275,6 +303,8 @@ impl Entry {
             Scope::Bag => self.path_in("bags[B]"),
             Scope::Vent => self.path_in("bags[B].vents[V]"),
             Scope::Mount => self.path_in("landing.mounts[B]"),
+            Scope::Seat => self.path_in("landing.seats[S]"),
+            Scope::Point => self.path_in("landing.points[P]"),
         }
     }
 }
@@ -465,6 +495,18 @@ entries! {
     HINGE_RESTITUTION "restitution" => variant!(Vent, |v| v, Vent::Hinged { restitution, .. } => restitution);
     /// A vent's constant discharge coefficient.
     DISCHARGE "discharge" => Access::Vent(constant_discharge);
+    /// A crew seat's forward position.
+    SEAT_X "x_m" => Access::Seat(|p| Some(Slot::Value(&mut p.x_m)));
+    /// A crew seat's leftward position.
+    SEAT_Y "y_m" => Access::Seat(|p| Some(Slot::Value(&mut p.y_m)));
+    /// A crew seat's height above the CG.
+    SEAT_Z "z_m" => Access::Seat(|p| Some(Slot::Value(&mut p.z_m)));
+    /// An airframe point's forward position.
+    POINT_X "x_m" => Access::Point(|p| Some(Slot::Value(&mut p.x_m)));
+    /// An airframe point's leftward position.
+    POINT_Y "y_m" => Access::Point(|p| Some(Slot::Value(&mut p.y_m)));
+    /// An airframe point's height above the CG.
+    POINT_Z "z_m" => Access::Point(|p| Some(Slot::Value(&mut p.z_m)));
     /// A bag mount's forward position.
     MOUNT_X "x_m" => Access::Mount(|m| Some(Slot::Value(&mut m.x_m)));
     /// A bag mount's leftward position.
@@ -600,6 +642,14 @@ mod tests {
             .collect();
         let mut landing = Landing::for_design(&d);
         landing.mounts.iter_mut().for_each(|m| m.x_m = 0.1);
+        landing
+            .points
+            .push(crate::document::landing_section::BodyPoint {
+                name: "tail".into(),
+                x_m: -4.0,
+                z_m: 0.3,
+                ..Default::default()
+            });
         d.landing = Some(landing);
         d
     }
@@ -625,6 +675,8 @@ mod tests {
                 Scope::Bag => "bags[*]",
                 Scope::Vent => "bags[*].vents[*]",
                 Scope::Mount => "landing.mounts[*]",
+                Scope::Seat => "landing.seats[*]",
+                Scope::Point => "landing.points[*]",
             };
             let path = ParamPath::parse(&e.path_in(prefix))
                 .unwrap_or_else(|err| panic!("{}: {err}", e.field));
@@ -663,6 +715,16 @@ mod tests {
                         .iter_mut()
                         .flat_map(|l| l.mounts.iter_mut())
                         .any(|m| e.mount_slot(m).is_some()),
+                    Scope::Seat => d
+                        .landing
+                        .iter_mut()
+                        .flat_map(|l| l.seats.iter_mut())
+                        .any(|p| e.point_slot(p).is_some()),
+                    Scope::Point => d
+                        .landing
+                        .iter_mut()
+                        .flat_map(|l| l.points.iter_mut())
+                        .any(|p| e.point_slot(p).is_some()),
                 }
             });
             assert!(own, "{}'s accessor reaches nothing", e.key);
@@ -739,6 +801,10 @@ mod tests {
                 Scope::Mount => {
                     let l = rigid.landing.as_mut().unwrap();
                     assert!(e.mount_slot(&mut l.mounts[0]).is_some(), "{}", e.key);
+                }
+                Scope::Seat | Scope::Point => {
+                    let l = rigid.landing.as_mut().unwrap();
+                    assert!(e.point_slot(&mut l.seats[0]).is_some(), "{}", e.key);
                 }
                 _ => panic!("{} is landing-only in another scope", e.key),
             }

@@ -95,6 +95,20 @@ pub enum ParamPath {
         /// The mount field.
         field: String,
     },
+    /// `landing.seats[S].FIELD`: a crew seat of the landing section.
+    Seat {
+        /// Which seats (by index or name).
+        seat: Selector,
+        /// The seat field.
+        field: String,
+    },
+    /// `landing.points[P].FIELD`: an airframe point of the landing section.
+    Point {
+        /// Which points (by index or name).
+        point: Selector,
+        /// The point field.
+        field: String,
+    },
 }
 
 /// Splits `name[sel]` into `(name, Some(sel))`.
@@ -146,6 +160,19 @@ impl ParamPath {
                     _ => return Err(err("expected landing.mounts[M].F")),
                 }
             }
+            ["landing", p, rest @ ..] if p.starts_with("seats[") || p.starts_with("points[") => {
+                let (list, sel) = indexed(p)
+                    .ok_or_else(|| err("expected seats[SELECTOR] or points[SELECTOR]"))?;
+                let [field] = rest else {
+                    return Err(err("expected landing.seats[S].F or landing.points[P].F"));
+                };
+                let (sel, field) = (Selector::parse(sel), (*field).to_owned());
+                if list == "seats" {
+                    ParamPath::Seat { seat: sel, field }
+                } else {
+                    ParamPath::Point { point: sel, field }
+                }
+            }
             _ => ParamPath::Global(path.to_owned()),
         };
         let known = catalog::fields(match &parsed {
@@ -153,12 +180,16 @@ impl ParamPath {
             ParamPath::Bag { .. } => Scope::Bag,
             ParamPath::Vent { .. } => Scope::Vent,
             ParamPath::Mount { .. } => Scope::Mount,
+            ParamPath::Seat { .. } => Scope::Seat,
+            ParamPath::Point { .. } => Scope::Point,
         });
         let name = match &parsed {
             ParamPath::Global(f)
             | ParamPath::Bag { field: f, .. }
             | ParamPath::Vent { field: f, .. }
-            | ParamPath::Mount { field: f, .. } => f,
+            | ParamPath::Mount { field: f, .. }
+            | ParamPath::Seat { field: f, .. }
+            | ParamPath::Point { field: f, .. } => f,
         };
         if !known.contains(&name.as_str()) {
             return Err(err(&format!(
@@ -223,6 +254,20 @@ impl ParamPath {
                 .filter(|(i, m)| mount.matches(*i, &m.bag))
                 .filter_map(|(_, m)| first_reaching(Scope::Mount, field, m, |e, m| e.mount_slot(m)))
                 .collect(),
+            ParamPath::Seat { seat, field } => d
+                .landing
+                .iter_mut()
+                .flat_map(|l| l.seats.iter_mut().enumerate())
+                .filter(|(i, p)| seat.matches(*i, &p.name))
+                .filter_map(|(_, p)| first_reaching(Scope::Seat, field, p, |e, p| e.point_slot(p)))
+                .collect(),
+            ParamPath::Point { point, field } => d
+                .landing
+                .iter_mut()
+                .flat_map(|l| l.points.iter_mut().enumerate())
+                .filter(|(i, p)| point.matches(*i, &p.name))
+                .filter_map(|(_, p)| first_reaching(Scope::Point, field, p, |e, p| e.point_slot(p)))
+                .collect(),
         }
     }
 
@@ -230,7 +275,7 @@ impl ParamPath {
     /// or its criteria), which a design without a landing section does not have.
     pub fn is_landing(&self) -> bool {
         match self {
-            ParamPath::Mount { .. } => true,
+            ParamPath::Mount { .. } | ParamPath::Seat { .. } | ParamPath::Point { .. } => true,
             ParamPath::Global(f) => catalog::of_scope(Scope::Global, f)
                 .any(|e| e.field == f.as_str() && e.landing_only()),
             _ => false,
