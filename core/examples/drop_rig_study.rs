@@ -4,29 +4,16 @@
 //! drop_rig_study`.
 use airbag_core::document::presets::preset;
 use airbag_core::physics::discharge::DischargeModel;
-use airbag_core::physics::hinged_lid::{Flap, LidAreaLaw};
 use airbag_core::physics::shape::Shape;
 use airbag_core::physics::vent::Vent;
 use airbag_core::run::simulation::simulate;
 
 fn flap(area: f64, mass: f64, crack: f64, span: f64, membrane: f64, zeta: f64) -> Vent {
-    let l = area.sqrt();
-    let probe = Flap::new(area, l, 1.0, 1.0, 0.0, 0.0, 90.0, 0.0, LidAreaLaw::Curtain);
-    let full = probe.full_open_angle();
-    Vent::Hinged {
-        name: "lid".into(),
-        area_m2: area,
-        length_m: l,
-        mass_kg: mass,
-        stiffness_nm_per_rad: Flap::matching_stiffness(area, l, crack, crack + span, full),
-        crack_pressure_pa: crack,
-        open_pressure_pa: membrane,
-        damping_ratio: zeta,
-        max_angle_deg: 90.0,
-        restitution: 0.0,
-        area_law: LidAreaLaw::Curtain,
-        discharge: DischargeModel::PaperEq10,
+    let mut v = Vent::square_flap("lid", area, mass, crack, crack + span, membrane, zeta);
+    if let Vent::Hinged { discharge, .. } = &mut v {
+        *discharge = DischargeModel::PaperEq10;
     }
+    v
 }
 
 /// A semicylinder of radius r, length l pressed by a plate of area a_plate: dV/dh = min(l(rk − 2h), a_plate).

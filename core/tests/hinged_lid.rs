@@ -4,7 +4,6 @@
 use airbag_core::document::design::Design;
 use airbag_core::document::presets::preset;
 use airbag_core::physics::discharge::DischargeModel;
-use airbag_core::physics::hinged_lid::{Flap, LidAreaLaw};
 use airbag_core::physics::vent::Vent;
 use airbag_core::run::results::EventKind;
 use airbag_core::run::simulation::RunOptions;
@@ -28,31 +27,14 @@ fn hinged(d: &Design, mass_kg: f64, zeta: f64) -> Design {
     h
 }
 
-/// A square curtain-law flap over the orifice of area `area`, of mass `mass`, cracking at
-/// `crack` and holding the orifice fully uncovered at `crack + span` (Pa).
+/// [`Vent::square_flap`] over the orifice of area `area`, of mass `mass`, cracking at `crack`
+/// and holding the orifice fully uncovered at `crack + span` (Pa), with Eq. (10)'s `c_D`.
 fn curtain_flap(area: f64, mass: f64, crack: f64, span: f64, membrane: f64, zeta: f64) -> Vent {
-    let l = area.sqrt();
-    let probe = Flap::new(area, l, 1.0, 1.0, 0.0, 0.0, 90.0, 0.0, LidAreaLaw::Curtain);
-    Vent::Hinged {
-        name: "lid".into(),
-        area_m2: area,
-        length_m: l,
-        mass_kg: mass,
-        stiffness_nm_per_rad: Flap::matching_stiffness(
-            area,
-            l,
-            crack,
-            crack + span,
-            probe.full_open_angle(),
-        ),
-        crack_pressure_pa: crack,
-        open_pressure_pa: membrane,
-        damping_ratio: zeta,
-        max_angle_deg: 90.0,
-        restitution: 0.0,
-        area_law: LidAreaLaw::Curtain,
-        discharge: DischargeModel::PaperEq10,
+    let mut v = Vent::square_flap("lid", area, mass, crack, crack + span, membrane, zeta);
+    if let Vent::Hinged { discharge, .. } = &mut v {
+        *discharge = DischargeModel::PaperEq10;
     }
+    v
 }
 
 /// Item 1: with a vanishing inertia (1e-10 kg, critically damped) the proportional-law flap

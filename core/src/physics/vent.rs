@@ -269,6 +269,55 @@ impl Vent {
 }
 
 impl Vent {
+    /// A square hinged flap (`L = √A`) with the curtain area law over an orifice of area
+    /// `area_m2`: mass `mass_kg`, cracking at `crack_pressure_pa`, on the spring that holds
+    /// the orifice just uncovered (29.45° for a square flap) at `full_open_pressure_pa`
+    /// ([`Flap::matching_stiffness`]), behind a membrane bursting at `open_pressure_pa`,
+    /// damped at `damping_ratio` of critical, limited at 90°, dead stops, Perry's `c_D`. The
+    /// rule of the dynamic-lid presets (README, "Vents that move").
+    pub fn square_flap(
+        name: &str,
+        area_m2: f64,
+        mass_kg: f64,
+        crack_pressure_pa: f64,
+        full_open_pressure_pa: f64,
+        open_pressure_pa: f64,
+        damping_ratio: f64,
+    ) -> Vent {
+        let l = area_m2.sqrt();
+        let shape = Flap::new(
+            area_m2,
+            l,
+            1.0,
+            1.0,
+            0.0,
+            0.0,
+            90.0,
+            0.0,
+            LidAreaLaw::Curtain,
+        );
+        Vent::Hinged {
+            name: name.into(),
+            area_m2,
+            length_m: l,
+            mass_kg,
+            stiffness_nm_per_rad: Flap::matching_stiffness(
+                area_m2,
+                l,
+                crack_pressure_pa,
+                full_open_pressure_pa,
+                shape.full_open_angle(),
+            ),
+            crack_pressure_pa,
+            open_pressure_pa,
+            damping_ratio,
+            max_angle_deg: 90.0,
+            restitution: 0.0,
+            area_law: LidAreaLaw::Curtain,
+            discharge: DischargeModel::default(),
+        }
+    }
+
     /// The hinged lid that a variable vent describes: a flap of length `length_m` and mass
     /// `mass_kg` over the same orifice, with the proportional area law full open at
     /// `full_open_deg` (also its limit), cracking at `p_A-min` on the spring that holds it at
