@@ -246,7 +246,7 @@ fn dragging_a_bag_in_the_top_view_moves_its_mount_and_undo_restores_it() {
 #[test]
 fn a_landing_path_in_the_sweep_picker() {
     // The sweep's candidates come from the parameter table: a rigid-body design offers its
-    // drift and mounts, a vertical one does not.
+    // drift, mounts, seats and airframe points, a vertical one does not.
     let rigid = preset("tl-stream-drift.ron").unwrap().unwrap();
     let paths: Vec<String> = airbag_workbench::tools::sweep_candidates(&rigid)
         .into_iter()
@@ -256,6 +256,8 @@ fn a_landing_path_in_the_sweep_picker() {
         "landing.touchdown.drift_direction_deg",
         "landing.mounts[main].x_m",
         "landing.mounts[*].z_m",
+        "landing.seats[pilot (front)].x_m",
+        "landing.points[propeller tip].z_m",
         "criteria.max_pitch_deg",
     ] {
         assert!(paths.iter().any(|x| x == p), "{p} not in {paths:?}");

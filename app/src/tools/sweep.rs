@@ -263,6 +263,19 @@ pub fn candidates(design: &Design) -> Vec<Candidate> {
                 paths.push(format!("landing.mounts[{m}].{f}"));
             }
         }
+        // Crew seats and airframe points, each by its name.
+        for (list, scope, points) in [
+            ("seats", Scope::Seat, &l.seats),
+            ("points", Scope::Point, &l.points),
+        ] {
+            let fields = catalog::fields(scope);
+            for (i, p) in points.iter().enumerate() {
+                let sel = selector(&p.name, i);
+                for f in &fields {
+                    paths.push(format!("landing.{list}[{sel}].{f}"));
+                }
+            }
+        }
     }
     let mut out: Vec<Candidate> = Vec::new();
     for path in paths {
