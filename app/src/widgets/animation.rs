@@ -195,8 +195,8 @@ fn max_width(shape: &Shape) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// Pressure colour: blue at ambient to red at `p_max`.
-fn pressure_color(p: f64, p_max: f64) -> Color32 {
+/// Pressure colour: blue at ambient to red at `p_max` (also the landing views').
+pub(crate) fn pressure_color(p: f64, p_max: f64) -> Color32 {
     let x = if p_max > 0.0 {
         (p / p_max).clamp(0.0, 1.0) as f32
     } else {

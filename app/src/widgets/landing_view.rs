@@ -56,17 +56,6 @@ fn pose_at(run: &Run, t: f64) -> Option<Pose> {
     })
 }
 
-/// Pressure colour: blue at ambient to red at `p_max`.
-fn pressure_color(p: f64, p_max: f64) -> Color32 {
-    let x = if p_max > 0.0 {
-        (p / p_max).clamp(0.0, 1.0) as f32
-    } else {
-        0.0
-    };
-    let lerp = |a: f32, b: f32| (a + (b - a) * x) as u8;
-    Color32::from_rgb(lerp(60.0, 235.0), lerp(110.0, 70.0), lerp(200.0, 50.0))
-}
-
 /// Which view: the side (x–z, nose to the right) or the front (y–z, seen from ahead: the left
 /// wing on the right).
 #[derive(Clone, Copy, PartialEq)]
@@ -203,7 +192,7 @@ fn view_ui(ui: &mut Ui, design: &Design, run: &Run, t: f64, view: View) {
         .place(&pts, &flaps);
         painter.add(Paint::convex_polygon(
             pts,
-            pressure_color(p, p_max).gamma_multiply(0.7),
+            animation::pressure_color(p, p_max).gamma_multiply(0.7),
             stroke,
         ));
         for f in drawn {
