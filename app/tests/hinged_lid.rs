@@ -8,39 +8,9 @@ use airbag_workbench::WorkbenchApp;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
-use std::time::{Duration, Instant};
 
-fn harness(app: WorkbenchApp) -> Harness<'static, WorkbenchApp> {
-    let mut h = Harness::builder()
-        .with_size([1600.0, 3200.0])
-        .build_ui_state(|ui, app: &mut WorkbenchApp| app.ui(ui), app);
-    h.run();
-    h
-}
-
-/// The text shown for a results row (its accessible value), if the row is there.
-fn result(h: &Harness<'_, WorkbenchApp>, name: &str) -> Option<String> {
-    h.query_by(|n| n.role() == Role::Label && n.label().as_deref() == Some(name))
-        .map(|n| n.accesskit_node().value().unwrap_or_default())
-}
-
-/// Steps the app until the run on screen is of the design being edited, for at most 20 s.
-fn settle(h: &mut Harness<'_, WorkbenchApp>) {
-    let start = Instant::now();
-    loop {
-        let done = {
-            let app = h.state();
-            app.current().is_some_and(|(d, _)| d == app.design())
-        };
-        if done {
-            break;
-        }
-        assert!(start.elapsed() < Duration::from_secs(20), "timed out");
-        std::thread::sleep(Duration::from_millis(20));
-        h.step();
-    }
-    h.run();
-}
+mod common;
+use common::{harness, result, settle};
 
 fn slider_value(h: &Harness<'_, WorkbenchApp>, name: &str) -> f64 {
     h.get_by_role_and_label(Role::Slider, name)

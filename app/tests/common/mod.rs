@@ -1,0 +1,40 @@
+//! Helpers shared by the workbench's kittest files (`mod common;` in each).
+
+use airbag_workbench::WorkbenchApp;
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
+use std::time::{Duration, Instant};
+
+/// The whole app in a tall headless window, run until it settles.
+pub fn harness(app: WorkbenchApp) -> Harness<'static, WorkbenchApp> {
+    let mut h = Harness::builder()
+        .with_size([1600.0, 3200.0])
+        .build_ui_state(|ui, app: &mut WorkbenchApp| app.ui(ui), app);
+    h.run();
+    h
+}
+
+/// The text shown for a results row (its accessible value), if the row is there.
+pub fn result(h: &Harness<'_, WorkbenchApp>, name: &str) -> Option<String> {
+    h.query_by(|n| n.role() == Role::Label && n.label().as_deref() == Some(name))
+        .map(|n| n.accesskit_node().value().unwrap_or_default())
+}
+
+/// Steps the app until the run on screen is of the design being edited, for at most 20 s.
+pub fn settle(h: &mut Harness<'_, WorkbenchApp>) {
+    let start = Instant::now();
+    loop {
+        let done = {
+            let app = h.state();
+            app.current().is_some_and(|(d, _)| d == app.design())
+        };
+        if done {
+            break;
+        }
+        assert!(start.elapsed() < Duration::from_secs(20), "timed out");
+        std::thread::sleep(Duration::from_millis(20));
+        h.step();
+    }
+    h.run();
+}
