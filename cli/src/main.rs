@@ -386,11 +386,31 @@ fn print_table(design: &Design, run: &Run) {
                 ),
             );
         }
+        if let Some(c) = &l.canopy {
+            row(
+                "canopy pull",
+                format!(
+                    "peak {:.0} N at {:.4} s, work on the body {:.0} J, {}",
+                    c.peak_force_n,
+                    c.peak_force_time_s,
+                    c.work_j,
+                    c.released_time_s
+                        .map_or("not released".to_owned(), |t| format!(
+                            "released at {t:.3} s"
+                        ))
+                ),
+            );
+        }
         let e = &l.landing_energy;
+        let canopy = if l.canopy.is_some() {
+            format!(" − {:.0} canopy", e.canopy_work_j)
+        } else {
+            String::new()
+        };
         row(
             "landing energy",
             format!(
-                "{:.0} J = {:.0} left + {:.0} gas + {:.0} contact + {:.0} friction (residual {:.1e})",
+                "{:.0} J = {:.0} left + {:.0} gas + {:.0} contact + {:.0} friction{canopy} (residual {:.1e})",
                 e.initial_j, e.final_j, e.gas_work_j, e.contact_work_j, e.friction_j, e.residual
             ),
         );

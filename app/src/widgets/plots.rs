@@ -779,6 +779,10 @@ impl Plots {
                                     EventKind::Strike(_) => {
                                         (Color32::from_rgb(0xff, 0x50, 0x50), LineStyle::Solid)
                                     }
+                                    EventKind::CanopyReleased => (
+                                        Color32::from_rgb(0xc0, 0x8a, 0xff),
+                                        LineStyle::dashed_dense(),
+                                    ),
                                     EventKind::EndOfRebound | EventKind::EndOfLanding => (
                                         Color32::from_rgb(0xa0, 0xa0, 0xa0),
                                         LineStyle::dashed_loose(),

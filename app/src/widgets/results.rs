@@ -397,6 +397,7 @@ pub fn ui(ui: &mut Ui, input: &ResultsInput<'_>, baselines: &mut [Baseline]) -> 
                             .map_or("an airframe point", |p| p.name.as_str())
                     ),
                     EventKind::EndOfLanding => "end of landing".to_owned(),
+                    EventKind::CanopyReleased => "canopy released".to_owned(),
                 };
                 if ui
                     .link(format!("{} ms  {what}", format_sig(e.t * 1e3, 4)))

@@ -331,6 +331,18 @@ macro_rules! landing {
     };
 }
 
+/// An entry of the landing section's canopy (rigid-body designs with a canopy pull).
+macro_rules! canopy {
+    (|$c:ident| $slot:expr) => {
+        Access::Design(|d| {
+            d.landing
+                .as_mut()
+                .and_then(|l| l.canopy.as_mut())
+                .map(|$c: &mut crate::document::landing_section::CanopyPull| $slot)
+        })
+    };
+}
+
 /// Defines each entry as a `pub static` named by its key, and [`TABLE`] listing them in order.
 macro_rules! entries {
     ($($(#[$doc:meta])* $key:ident $field:literal => $access:expr;)+) => {
@@ -431,6 +443,22 @@ entries! {
     STRIPS "landing.strips" => Access::Design(|d| d.landing.as_mut().map(|l| Slot::Count(&mut l.strips)));
     /// How long the landing is followed after the stroke.
     SETTLE_TIME "landing.settle_time_s" => landing!(|l| l.settle_time_s);
+    /// The canopy's drag area after touch-down.
+    CANOPY_DRAG_AREA "landing.canopy.drag_area_m2" => canopy!(|c| Slot::Value(&mut c.drag_area_m2));
+    /// The ground wind pulling the canopy, when not the drift's speed.
+    CANOPY_WIND_SPEED "landing.canopy.wind_speed_mps" => canopy!(|c| Slot::Optional(&mut c.wind_speed_mps));
+    /// The ground wind's direction, when not the drift's.
+    CANOPY_WIND_DIRECTION "landing.canopy.wind_direction_deg" => canopy!(|c| Slot::Optional(&mut c.wind_direction_deg));
+    /// Forward position of the riser attachment.
+    CANOPY_RISER_X "landing.canopy.riser_x_m" => canopy!(|c| Slot::Value(&mut c.riser_x_m));
+    /// Leftward position of the riser attachment.
+    CANOPY_RISER_Y "landing.canopy.riser_y_m" => canopy!(|c| Slot::Value(&mut c.riser_y_m));
+    /// Height of the riser attachment above the CG.
+    CANOPY_RISER_Z "landing.canopy.riser_z_m" => canopy!(|c| Slot::Value(&mut c.riser_z_m));
+    /// Time constant of the canopy's collapse.
+    CANOPY_COLLAPSE "landing.canopy.collapse_time_s" => canopy!(|c| Slot::Value(&mut c.collapse_time_s));
+    /// Time of the riser release, when one fires.
+    CANOPY_RELEASE "landing.canopy.release_time_s" => canopy!(|c| Slot::Optional(&mut c.release_time_s));
     /// A box's footprint length.
     BOX_LENGTH "shape.length_m" => variant!(Bag, |b| &mut b.shape, Shape::Box { length_m, .. } => length_m);
     /// A box's footprint width.
@@ -642,6 +670,7 @@ mod tests {
             .collect();
         let mut landing = Landing::for_design(&d);
         landing.mounts.iter_mut().for_each(|m| m.x_m = 0.1);
+        landing.canopy = Some(Default::default());
         landing
             .points
             .push(crate::document::landing_section::BodyPoint {
@@ -791,7 +820,10 @@ mod tests {
     fn landing_entries_reach_nothing_without_a_landing_section() {
         let mut vertical = default_design();
         let mut rigid = vertical.clone();
-        rigid.landing = Some(Landing::for_design(&rigid));
+        rigid.landing = Some(Landing {
+            canopy: Some(Default::default()),
+            ..Landing::for_design(&rigid)
+        });
         for e in TABLE.iter().filter(|e| e.landing_only()) {
             match e.scope() {
                 Scope::Global => {

@@ -44,6 +44,10 @@ pub struct Landing {
     /// earlier once the body has come to rest (CG under 1 cm/s and rotation under 0.6°/s for
     /// 50 ms) or tipped past 90°. Default 1.5.
     pub settle_time_s: f64,
+    /// The rescue canopy still pulling after touch-down. Default `None`: the canopy is
+    /// assumed gone at the first touch (collapsed or released), as the vertical model has it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub canopy: Option<CanopyPull>,
 }
 
 impl Default for Landing {
@@ -58,7 +62,72 @@ impl Default for Landing {
             points: Vec::new(),
             strips: 16,
             settle_time_s: 1.5,
+            canopy: None,
         }
+    }
+}
+
+/// The rescue canopy after touch-down: still inflated in the wind, it drags the aircraft by
+/// its risers until it collapses or a riser release cuts it away. `run::landing` applies it
+/// as the quasi-steady drag of the wind relative to the riser attachment, horizontal only,
+/// `F = ½·ρ·(C_D·S)·φ·|w − v_p|·(w − v_p)`, with the canopy's share of its drag area
+/// `φ = exp(−t/τ)` after touch-down (0 after a release).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct CanopyPull {
+    /// Drag area `C_D·S` of the inflated canopy against the horizontal wind (m²). Default 196:
+    /// the rescue section's default canopy (245 m² at `C_D0` = 0.8, a 7.0 m/s descent at
+    /// 600 kg), taking the descent's drag coefficient for the sideways wind (an assumption;
+    /// a round canopy blown over on its side presents less).
+    pub drag_area_m2: f64,
+    /// Wind speed over the ground (m/s). Default `None`: the touch-down drift speed (the
+    /// canopy drifted with the wind, so the aircraft touches down at the wind's speed).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wind_speed_mps: Option<f64>,
+    /// Direction the wind blows towards, from the heading towards the left (degrees), the
+    /// drift's convention. Default `None`: the drift's direction.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wind_direction_deg: Option<f64>,
+    /// Forward position of the riser attachment from the CG (m). Default 0 (an assumption:
+    /// rescue systems are fixed to the cabin's main frame, close above the CG).
+    pub riser_x_m: f64,
+    /// Leftward position of the riser attachment (m). Default 0.
+    pub riser_y_m: f64,
+    /// Height of the riser attachment above the CG (m). Default 0.6 (an assumption: the top
+    /// of the fuselage behind the cabin).
+    pub riser_z_m: f64,
+    /// Time constant `τ` of the canopy's collapse after touch-down (s). Default 3 (an
+    /// assumption: a round canopy that settles over a few seconds once the load is off it;
+    /// in a strong wind it keeps flying, so make it long).
+    pub collapse_time_s: f64,
+    /// Time after touch-down at which a riser release cuts the canopy away (s). Default
+    /// `None`: no release.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub release_time_s: Option<f64>,
+}
+
+impl Default for CanopyPull {
+    fn default() -> Self {
+        Self {
+            drag_area_m2: 196.0,
+            wind_speed_mps: None,
+            wind_direction_deg: None,
+            riser_x_m: 0.0,
+            riser_y_m: 0.0,
+            riser_z_m: 0.6,
+            collapse_time_s: 3.0,
+            release_time_s: None,
+        }
+    }
+}
+
+impl CanopyPull {
+    /// The wind over the ground `(speed, direction)` (m/s, degrees) for the touch-down `t`.
+    pub fn wind(&self, t: &Touchdown) -> (f64, f64) {
+        (
+            self.wind_speed_mps.unwrap_or(t.drift_speed_mps),
+            self.wind_direction_deg.unwrap_or(t.drift_direction_deg),
+        )
     }
 }
 
@@ -454,6 +523,31 @@ pub fn validate_landing(d: &Design, out: &mut Vec<Problem>) {
         );
     }
     c.positive_max("landing.settle_time_s", l.settle_time_s, 60.0, "s");
+    if let Some(cp) = &l.canopy {
+        c.non_negative_max("landing.canopy.drag_area_m2", cp.drag_area_m2, 1e4, "m²");
+        if let Some(w) = cp.wind_speed_mps {
+            c.non_negative_max("landing.canopy.wind_speed_mps", w, 100.0, "m/s");
+        }
+        if let Some(a) = cp.wind_direction_deg {
+            c.range("landing.canopy.wind_direction_deg", a, -360.0, 360.0, "°");
+        }
+        for (name, v) in [
+            ("riser_x_m", cp.riser_x_m),
+            ("riser_y_m", cp.riser_y_m),
+            ("riser_z_m", cp.riser_z_m),
+        ] {
+            c.range(("landing.canopy", name), v, -MAX_SIZE_M, MAX_SIZE_M, "m");
+        }
+        c.positive_max(
+            "landing.canopy.collapse_time_s",
+            cp.collapse_time_s,
+            1e6,
+            "s",
+        );
+        if let Some(t) = cp.release_time_s {
+            c.non_negative_max("landing.canopy.release_time_s", t, 1e4, "s");
+        }
+    }
     let k = &d.criteria;
     for (name, v) in [
         ("max_pitch_deg", k.max_pitch_deg),

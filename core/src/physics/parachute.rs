@@ -89,3 +89,13 @@ pub fn descent_speed(
 ) -> f64 {
     (2.0 * m * g / (rho * (canopy_drag_area_m2 + aircraft_drag_area_m2))).sqrt()
 }
+
+/// Horizontal pull of a canopy still inflated after touch-down (N, ground frame): the
+/// quasi-steady drag of the wind relative to the riser attachment, `F = k·φ·|u|·u` with
+/// `k = ½·ρ·C_D·S` (kg/m), `φ` the share of the drag area not yet collapsed (–) and
+/// `u = w − v_p` the ground wind less the attachment's horizontal velocity (m/s) (the drag
+/// equation, Knacke p. 5-1, with the canopy trailing in the relative wind on taut risers: its
+/// own mass, the risers' stretch and its swing round the aircraft are left out).
+pub fn canopy_pull(k: f64, phi: f64, u: nalgebra::Vector2<f64>) -> nalgebra::Vector2<f64> {
+    u * (k * phi * u.norm())
+}

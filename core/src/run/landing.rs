@@ -32,6 +32,7 @@
 
 use crate::document::design::Design;
 use crate::document::landing_section::{Landing, bag_length, bag_width};
+use crate::physics::parachute::canopy_pull;
 use crate::physics::rigid_body::{
     NOISE_SPEED, angular_acceleration, attitude, contact, friction, quaternion_rate, rotation,
 };
@@ -39,9 +40,26 @@ use crate::run::model::{H, Model, V};
 use nalgebra::{Matrix3, Vector2, Vector3};
 
 /// Number of rigid-body states after the vertical model's core: `v_x, v_y`, the quaternion
-/// and the body rates. The position `x, y` is a quadrature (nothing depends on it on a plane)
-/// and sits with the others at the end, out of the stiff solver's Jacobian.
+/// and the body rates (a design with a canopy pull adds its drag-area share `φ`, see
+/// [`BodyModel::extra`]). The position `x, y` is a quadrature (nothing depends on it on a
+/// plane) and sits with the others at the end, out of the stiff solver's Jacobian.
 pub const EXTRA: usize = 9;
+
+/// The rescue canopy's pull after touch-down, compiled from `landing.canopy`
+/// ([`crate::physics::parachute::canopy_pull`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct CanopyModel {
+    /// `½·ρ·C_D·S` (kg/m), `ρ` the ambient air's density.
+    pub k: f64,
+    /// Ground wind, ground frame (m/s).
+    pub wind: Vector2<f64>,
+    /// Riser attachment, body frame (m).
+    pub riser: Vector3<f64>,
+    /// `1/τ` of the collapse `φ̇ = −φ/τ` (1/s).
+    pub inv_tau: f64,
+    /// Time of the riser release (s).
+    pub release: Option<f64>,
+}
 
 /// Height spread of a bag's strips (relative to its height) below which the bag counts as
 /// level and its strips collapse into one (`Model::level_bag_loads`): rounding level.
@@ -114,6 +132,8 @@ pub struct BodyModel {
     /// and pushes no more (the law is singular at zero volume); the flat fabric bears as a
     /// contact instead.
     pub h_flat: f64,
+    /// The canopy's pull after touch-down, when the design has one.
+    pub canopy: Option<CanopyModel>,
 }
 
 impl BodyModel {
@@ -222,7 +242,24 @@ impl BodyModel {
             ),
             settle_time: l.settle_time_s,
             h_flat: crate::run::simulation::BOTTOM_MARGIN * h0,
+            canopy: l.canopy.as_ref().map(|c| {
+                let (speed, dir) = c.wind(t);
+                let dir = dir.to_radians();
+                CanopyModel {
+                    k: 0.5 * d.environment.ambient.density_kg_m3() * c.drag_area_m2,
+                    wind: Vector2::new(speed * dir.cos(), speed * dir.sin()),
+                    riser: Vector3::new(c.riser_x_m, c.riser_y_m, c.riser_z_m),
+                    inv_tau: 1.0 / c.collapse_time_s,
+                    release: c.release_time_s,
+                }
+            }),
         }
+    }
+
+    /// Rigid-body states after the vertical model's core: [`EXTRA`], plus the canopy's
+    /// drag-area share `φ` when the design has a canopy pull.
+    pub fn extra(&self) -> usize {
+        EXTRA + usize::from(self.canopy.is_some())
     }
 }
 
@@ -279,6 +316,10 @@ pub struct Loads {
     pub contact_power: f64,
     /// Power of friction (W, ≤ 0).
     pub friction_power: f64,
+    /// Power of the canopy's pull (W).
+    pub canopy_power: f64,
+    /// The canopy's pull, ground frame (N).
+    pub canopy_force: Vector2<f64>,
 }
 
 impl Model {
@@ -288,14 +329,30 @@ impl Model {
         2 + self.bags.len()
     }
 
+    /// Index of the horizontal position `x` (then `y`), the first of the rigid body's
+    /// quadratures (rigid-body designs).
+    pub fn position_index(&self) -> usize {
+        3 + 2 * self.bags.len() + self.open.len() + self.extra()
+    }
+
     /// Index of the contact-work quadrature (rigid-body designs).
     pub fn contact_work_index(&self) -> usize {
-        self.dim_total() - 2
+        self.position_index() + 2
     }
 
     /// Index of the friction-dissipation quadrature (rigid-body designs).
     pub fn friction_work_index(&self) -> usize {
-        self.dim_total() - 1
+        self.position_index() + 3
+    }
+
+    /// Index of the canopy's drag-area share `φ` (rigid-body designs with a canopy pull).
+    pub fn canopy_index(&self) -> usize {
+        self.body_index() + EXTRA
+    }
+
+    /// Index of the canopy-work quadrature (rigid-body designs with a canopy pull).
+    pub fn canopy_work_index(&self) -> usize {
+        self.position_index() + 4
     }
 
     /// The body's pose at state `y` (rigid-body designs).
@@ -304,10 +361,10 @@ impl Model {
         let e = self.body_index();
         let r = rotation(y[e + 2], y[e + 3], y[e + 4], y[e + 5]);
         let w_body = Vector3::new(y[e + 6], y[e + 7], y[e + 8]);
-        let n = y.len();
+        let x = self.position_index();
         Pose {
             r,
-            pos: Vector3::new(y[n - 4], y[n - 3], y[H] + body.c_ref),
+            pos: Vector3::new(y[x], y[x + 1], y[H] + body.c_ref),
             vel: Vector3::new(y[e], y[e + 1], y[V]),
             w_body,
             w: r * w_body,
@@ -508,7 +565,41 @@ impl Model {
             let z = pose.pos.z + d.z;
             self.add_contact(body, &pose, &d, -z, 1.0, &mut l);
         }
+        if let Some((d, vp, f2)) = self.canopy_load(body, &pose, y) {
+            let f = Vector3::new(f2.x, f2.y, 0.0);
+            l.force += f;
+            l.torque += d.cross(&f);
+            l.canopy_power += f2.dot(&vp);
+            l.canopy_force = f2;
+        }
         l
+    }
+
+    /// The canopy's pull at state `y` with the body at `pose`: the riser attachment's offset
+    /// from the CG (ground frame, m), its horizontal velocity (m/s) and the pull (N); `None`
+    /// without a canopy or once it has collapsed or been released.
+    #[inline]
+    fn canopy_load(
+        &self,
+        body: &BodyModel,
+        pose: &Pose,
+        y: &[f64],
+    ) -> Option<(Vector3<f64>, Vector2<f64>, Vector2<f64>)> {
+        let c = body.canopy.as_ref()?;
+        let phi = y[self.canopy_index()];
+        if phi <= 0.0 {
+            return None;
+        }
+        let d = pose.offset(&c.riser);
+        let vp = pose.velocity_at(&d).xy();
+        Some((d, vp, canopy_pull(c.k, phi, c.wind - vp)))
+    }
+
+    /// The canopy's horizontal pull at state `y` (N, ground frame); zero without one.
+    pub fn canopy_force(&self, body: &BodyModel, y: &[f64]) -> Vector2<f64> {
+        let pose = self.pose(body, y);
+        self.canopy_load(body, &pose, y)
+            .map_or(Vector2::zeros(), |(_, _, f)| f)
     }
 
     /// [`Self::body_loads`] for bag `i` when it lies level: its strips' heights differ by
@@ -659,9 +750,9 @@ impl Model {
         let a = l.force / self.mass + body.gravity;
         dy[H] = y[V];
         dy[V] = a.z;
-        let n = self.dim_total();
-        dy[n - 4] = y[e];
-        dy[n - 3] = y[e + 1];
+        let x = self.position_index();
+        dy[x] = y[e];
+        dy[x + 1] = y[e + 1];
         dy[e] = a.x;
         dy[e + 1] = a.y;
         let qd = quaternion_rate([y[e + 2], y[e + 3], y[e + 4], y[e + 5]], &pose.w_body);
@@ -674,6 +765,11 @@ impl Model {
         dy[wi] = -l.gas_power;
         dy[self.contact_work_index()] = -l.contact_power;
         dy[self.friction_work_index()] = -l.friction_power;
+        if let Some(c) = &body.canopy {
+            let k = self.canopy_index();
+            dy[k] = -c.inv_tau * y[k];
+            dy[self.canopy_work_index()] = l.canopy_power;
+        }
     }
 
     /// [`Self::body_loads`] with the bag states kept on the stack (up to 16 bags).

@@ -15,7 +15,8 @@ use crate::physics::spine::{SpineModel, dri_response};
 use crate::run::landing::BodyModel;
 use crate::run::model::Model;
 use crate::run::results::{
-    LandingEnergy, LandingSummary, LandingTrace, NamedSeries, SeatSummary, Strike, Trace,
+    CanopySummary, LandingEnergy, LandingSummary, LandingTrace, NamedSeries, SeatSummary, Strike,
+    Trace,
 };
 use crate::run::simulation::Peak;
 use nalgebra::Vector2;
@@ -42,6 +43,10 @@ pub(crate) struct Watch {
     /// Since when the body has been at rest (s), if it is.
     rest_since: Option<f64>,
     last_t: f64,
+    /// The canopy's largest pull (N), for designs with a canopy pull.
+    pub(crate) canopy_peak: Option<Peak>,
+    /// When the riser release fired (s).
+    pub(crate) released: Option<f64>,
 }
 
 /// The body counts as at rest below this CG speed (m/s)...
@@ -74,6 +79,11 @@ impl Watch {
             hull: Vec::new(),
             rest_since: None,
             last_t: 0.0,
+            canopy_peak: body
+                .canopy
+                .as_ref()
+                .map(|_| Peak::new(0.0, model.canopy_force(body, y0).norm())),
+            released: None,
         };
         w.observe(model, body, 0.0, y0);
         w
@@ -181,6 +191,11 @@ impl Watch {
         let gas = y_end[model.work_index()];
         let contact = y_end[model.contact_work_index()];
         let friction = y_end[model.friction_work_index()];
+        let canopy_work = if body.canopy.is_some() {
+            y_end[model.canopy_work_index()]
+        } else {
+            0.0
+        };
         LandingSummary {
             max_pitch_deg: self.max_pitch.0.to_degrees(),
             max_pitch_time_s: self.max_pitch.1,
@@ -203,8 +218,16 @@ impl Watch {
                 gas_work_j: gas,
                 contact_work_j: contact,
                 friction_j: friction,
-                residual: (e0 - (final_j + gas + contact + friction)) / e0.abs().max(1e-300),
+                canopy_work_j: canopy_work,
+                residual: (e0 + canopy_work - (final_j + gas + contact + friction))
+                    / e0.abs().max(1e-300),
             },
+            canopy: self.canopy_peak.as_ref().map(|p| CanopySummary {
+                peak_force_n: p.best,
+                peak_force_time_s: p.t_best,
+                work_j: canopy_work,
+                released_time_s: self.released,
+            }),
         }
     }
 }
@@ -248,6 +271,9 @@ pub(crate) fn record(model: &Model, body: &BodyModel, y: &[f64], tr: &mut Landin
     }
     for (s, (_, r)) in tr.clearance_m.iter_mut().zip(&body.points) {
         s.values.push(pose.pos.z + pose.offset(r).z);
+    }
+    if body.canopy.is_some() {
+        tr.canopy_force_n.push(model.canopy_force(body, y).norm());
     }
     for (i, s) in tr.bag_stroke_m.iter_mut().enumerate() {
         let b = &model.bags[i];

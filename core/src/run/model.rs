@@ -440,17 +440,13 @@ impl Model {
     /// Number of rigid-body states after the gas masses: 0 for the vertical model.
     #[inline]
     fn body_extra(&self) -> usize {
-        if self.body.is_some() {
-            crate::run::landing::EXTRA
-        } else {
-            0
-        }
+        self.body.as_ref().map_or(0, |b| b.extra())
     }
 
     /// Number of states between the gas masses and the quadratures: the rigid body's and
     /// two per hinged lid.
     #[inline]
-    fn extra(&self) -> usize {
+    pub(crate) fn extra(&self) -> usize {
         self.body_extra() + 2 * self.hinges.len()
     }
 
@@ -488,10 +484,10 @@ impl Model {
     /// Length of the state vector.
     pub fn dim_total(&self) -> usize {
         let vertical = 3 + 2 * self.bags.len() + self.open.len() + 2 * self.hinges.len();
-        if self.body.is_some() {
-            vertical + crate::run::landing::EXTRA + 4
-        } else {
-            vertical
+        match &self.body {
+            // The body's states, then x, y, contact work, friction (and canopy work).
+            Some(b) => vertical + b.extra() + 4 + usize::from(b.canopy.is_some()),
+            None => vertical,
         }
     }
 
@@ -546,6 +542,9 @@ impl Model {
             y[e + 6] = body.w0.x;
             y[e + 7] = body.w0.y;
             y[e + 8] = body.w0.z;
+            if body.canopy.is_some() {
+                y[self.canopy_index()] = 1.0;
+            }
         }
     }
 
@@ -589,11 +588,15 @@ impl Model {
             s[e + 2..e + 6].fill(1.0);
             // Rates: the speed over the height, the scale of a tip-over.
             s[e + 6..e + 9].fill(v / self.h0.max(1e-3));
-            let n = s.len();
-            s[n - 4] = self.h0;
-            s[n - 3] = self.h0;
-            s[n - 2] = e0.max(1e-9);
-            s[n - 1] = e0.max(1e-9);
+            let x = self.position_index();
+            s[x] = self.h0;
+            s[x + 1] = self.h0;
+            s[x + 2] = e0.max(1e-9);
+            s[x + 3] = e0.max(1e-9);
+            if body.canopy.is_some() {
+                s[self.canopy_index()] = 1.0;
+                s[self.canopy_work_index()] = e0.max(1e-9);
+            }
         }
     }
 

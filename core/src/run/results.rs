@@ -58,6 +58,8 @@ pub enum EventKind {
     Strike(usize),
     /// The landing of a rigid-body design ended (settling time over, or tipped over).
     EndOfLanding,
+    /// The riser release of a rigid-body design's canopy fired.
+    CanopyReleased,
 }
 
 /// One event of a run.
@@ -164,6 +166,9 @@ pub struct LandingTrace {
     pub clearance_m: Vec<NamedSeries>,
     /// Each bag's mean stroke, `h0 − mean of the strips' heights` over its strips (m).
     pub bag_stroke_m: Vec<NamedSeries>,
+    /// The canopy's horizontal pull at the risers (N); empty without a canopy.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub canopy_force_n: Vec<f64>,
 }
 
 impl Trace {
@@ -427,7 +432,7 @@ pub struct SeatSummary {
 }
 
 /// Energy bookkeeping of the whole landing (J): with exact integration
-/// `kinetic + potential + gas work + contact work + friction = initial`.
+/// `kinetic + potential + gas work + contact work + friction = initial + canopy work`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct LandingEnergy {
     /// Kinetic plus potential energy at touch-down (J).
@@ -440,7 +445,11 @@ pub struct LandingEnergy {
     pub contact_work_j: f64,
     /// Energy dissipated by friction (J, ≥ 0).
     pub friction_j: f64,
-    /// `initial − (final + gas + contact + friction)`, relative to `initial` (–).
+    /// Work done on the body by the canopy's pull after touch-down (J, either sign; 0
+    /// without a canopy).
+    #[serde(default)]
+    pub canopy_work_j: f64,
+    /// `initial + canopy − (final + gas + contact + friction)`, relative to `initial` (–).
     pub residual: f64,
 }
 
@@ -475,6 +484,22 @@ pub struct LandingSummary {
     pub landing_end_time_s: f64,
     /// Energy bookkeeping.
     pub landing_energy: LandingEnergy,
+    /// The canopy's pull after touch-down, for designs with `landing.canopy`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub canopy: Option<CanopySummary>,
+}
+
+/// The rescue canopy's pull on the body after touch-down.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct CanopySummary {
+    /// Largest horizontal pull at the risers (N).
+    pub peak_force_n: f64,
+    /// When (s).
+    pub peak_force_time_s: f64,
+    /// Work done on the body by the pull (J, either sign).
+    pub work_j: f64,
+    /// When the riser release fired (s); `None`: it did not (none set, or after the end).
+    pub released_time_s: Option<f64>,
 }
 
 impl Summary {
@@ -543,6 +568,14 @@ impl Summary {
             }
             if let Some(s) = &l.strike {
                 out.push(("strike.time_s".into(), s.time_s));
+            }
+            if let Some(c) = &l.canopy {
+                out.push(("canopy.peak_force_n".into(), c.peak_force_n));
+                out.push(("canopy.peak_force_time_s".into(), c.peak_force_time_s));
+                out.push(("canopy.work_j".into(), c.work_j));
+                if let Some(t) = c.released_time_s {
+                    out.push(("canopy.released_time_s".into(), t));
+                }
             }
             for (i, s) in l.seats.iter().enumerate() {
                 out.push((format!("seats[{i}].peak_g"), s.peak_g));

@@ -173,6 +173,8 @@ enum Cut {
     /// Hinged lid `l` (in `Model::hinges` order) lifts off its seat, reaches its seat or its
     /// limit, or leaves its limit.
     Lid(usize),
+    /// The riser release cuts the canopy away.
+    Release,
 }
 
 /// Relative margin within which two bags' peak pressures count as the same peak.
@@ -631,6 +633,13 @@ impl<'a> Simulation<'a> {
                     // Other lids at an edge at the same instant (identical bags).
                     self.settle_lids(l, t1, &mut y1);
                 }
+                Some(Cut::Release) => {
+                    y1[self.model.canopy_index()] = 0.0;
+                    if let Some(w) = &mut self.landing {
+                        w.released = Some(t1);
+                    }
+                    self.push_event(t1, EventKind::CanopyReleased, None, None);
+                }
                 Some(Cut::Strike(k)) => {
                     if let Some(w) = &mut self.landing {
                         w.strike(k, t1);
@@ -848,6 +857,15 @@ impl<'a> Simulation<'a> {
                 let clear = |y: &[f64]| -model.point_height(body, y, r);
                 consider(&mut best, clear(y0), clear(y1), &clear, Cut::Strike(k));
             }
+            // The riser release, at its time.
+            if let Some(tr) = body.canopy.as_ref().and_then(|c| c.release)
+                && w.released.is_none()
+                && t0 < tr
+                && tr <= t1
+                && best.is_none_or(|(tb, _)| tr < tb)
+            {
+                best = Some((tr, Cut::Release));
+            }
         }
         match self.phase {
             Phase::Landing => {}
@@ -921,6 +939,10 @@ impl<'a> Simulation<'a> {
                 let f = |y: &[f64]| model.point_accel_g(body, y, r);
                 let q = f(y1);
                 refine(&mut w.seat_peaks[k], q, &f);
+            }
+            if let Some(peak) = &mut w.canopy_peak {
+                let f = |y: &[f64]| model.canopy_force(body, y).norm();
+                refine(peak, f(y1), &f);
             }
             w.observe(model, body, t1, y1);
         }
@@ -1435,6 +1457,11 @@ impl<'a> Simulation<'a> {
                             - model.body_energy(body, y_end)
                             - y_end[model.contact_work_index()]
                             - y_end[model.friction_work_index()]
+                            + if body.canopy.is_some() {
+                                y_end[model.canopy_work_index()]
+                            } else {
+                                0.0
+                            }
                     }
                     _ => 0.5 * m * (model.v1 * model.v1 - v_end * v_end) + m * g * stroke,
                 },
