@@ -548,8 +548,21 @@ fn rigid_design() -> impl Strategy<Value = Design> {
             prop_oneof![3 => Just(0.0), 1 => 0.0f64..10.0],
             1usize..12,
         ),
+        // A canopy still pulling after touch-down in one design of three: any drag area, wind
+        // and riser height, collapse time and release.
+        prop_oneof![
+            2 => Just(None),
+            1 => (
+                0.0f64..300.0,
+                prop::option::of((0.0f64..12.0, -180.0f64..180.0)),
+                -1.0f64..2.0,
+                log_uniform(0.1, 20.0),
+                prop::option::of(0.0f64..1.0),
+            )
+                .prop_map(Some),
+        ],
     )
-        .prop_map(|(mut d, (kx, ky, kz), mounts, drift, rates, ground)| {
+        .prop_map(|(mut d, (kx, ky, kz), mounts, drift, rates, ground, canopy)| {
             let mut l = airbag_core::document::landing_section::Landing::for_design(&d);
             // Inertia as a box of the payload's mass: m·(a² + b²)/12 for random extents.
             let m = d.payload.mass_kg;
@@ -572,6 +585,17 @@ fn rigid_design() -> impl Strategy<Value = Design> {
             (t.pitch_rate_dps, t.roll_rate_dps, t.yaw_rate_dps) = rates;
             (l.ground.friction, l.ground.slope_deg, l.strips) = ground;
             l.settle_time_s = 0.5;
+            l.canopy = canopy.map(|(area, wind, z, tau, release)| {
+                airbag_core::document::landing_section::CanopyPull {
+                    drag_area_m2: area,
+                    wind_speed_mps: wind.map(|w| w.0),
+                    wind_direction_deg: wind.map(|w| w.1),
+                    riser_z_m: z,
+                    collapse_time_s: tau,
+                    release_time_s: release,
+                    ..Default::default()
+                }
+            });
             d.landing = Some(l);
             d
         })

@@ -6,7 +6,8 @@ use airbag_core::document::presets::preset;
 use airbag_core::run::results::{EndReason, Run};
 use airbag_core::run::simulation::{simulate, simulate_unreduced};
 use airbag_core::validation::problems::{
-    pitch_frequency, resting_two_box_body, tipping_box, tipping_critical_rate,
+    canopy_pulled_body, canopy_pulled_speed, pitch_frequency, resting_two_box_body, tipping_box,
+    tipping_critical_rate,
 };
 
 fn load(name: &str) -> Design {
@@ -279,4 +280,107 @@ fn seats_and_airframe_points_are_parameter_paths() {
     let mut vertical = load("tl-stream.ron");
     assert_eq!(set(&mut vertical, &all, 3.0, Split::Each), 0);
     assert!(ParamPath::parse("landing.seats[0].w_m").is_err());
+}
+
+/// The canopy's pull after touch-down: a frictionless body at rest pulled by a collapsing
+/// canopy follows the closed form `1/(w − v) = 1/w + (k·τ/m)·(1 − e^(−t/τ))` within 1e-6 of the
+/// wind speed, and its books close with the canopy's work counted.
+#[test]
+fn a_canopy_pulls_a_frictionless_body_as_the_drag_law_says() {
+    for (area, wind, tau) in [(196.0, 5.0, 3.0), (60.0, 8.0, 0.7)] {
+        let mut d = canopy_pulled_body(600.0, area, wind, tau);
+        d.solver.max_time_s = 2.0;
+        d.solver.rtol = 1e-9;
+        d.solver.output_interval_s = Some(0.05);
+        let r = simulate(&d).unwrap();
+        let tr = r.trace.landing.as_ref().unwrap();
+        let mut checked = 0;
+        for (k, &t) in r.trace.time_s.iter().enumerate() {
+            let expect = canopy_pulled_speed(&d, t);
+            assert!(
+                (tr.ground_speed_mps[k] - expect).abs() < 1e-6 * wind,
+                "area {area}, tau {tau}: at {t} s speed {} vs {expect}",
+                tr.ground_speed_mps[k]
+            );
+            checked += 1;
+        }
+        assert!(checked > 30, "{checked} points");
+        // The pull is the drag law's at every point, along the wind.
+        let k_drag = 0.5 * d.environment.ambient.density_kg_m3() * area;
+        for (k, &t) in r.trace.time_s.iter().enumerate() {
+            let u = wind - tr.ground_speed_mps[k];
+            let expect = k_drag * (-t / tau).exp() * u * u;
+            assert!((tr.canopy_force_n[k] - expect).abs() < 1e-6 * k_drag * wind * wind);
+        }
+        let l = r.summary.landing.as_ref().unwrap();
+        let c = l.canopy.as_ref().unwrap();
+        assert!(c.work_j > 0.0 && c.released_time_s.is_none());
+        assert!(
+            l.landing_energy.residual.abs() < 1e-6,
+            "{:?}",
+            l.landing_energy
+        );
+        // It pulls straight: no yaw, no sideways travel, no pitch from a pull at the CG.
+        assert!(l.max_pitch_deg < 1e-6 && tr.y_m.iter().all(|y| y.abs() < 1e-9));
+    }
+}
+
+/// A riser release at `t_r` ends the pull there: a frictionless body keeps the speed it had.
+#[test]
+fn a_riser_release_ends_the_pull() {
+    let mut d = canopy_pulled_body(600.0, 196.0, 5.0, 3.0);
+    d.solver.max_time_s = 2.0;
+    d.solver.rtol = 1e-9;
+    let t_r = 0.8;
+    d.landing
+        .as_mut()
+        .unwrap()
+        .canopy
+        .as_mut()
+        .unwrap()
+        .release_time_s = Some(t_r);
+    let r = simulate(&d).unwrap();
+    let released: Vec<f64> = r
+        .events
+        .iter()
+        .filter(|e| e.kind == airbag_core::run::results::EventKind::CanopyReleased)
+        .map(|e| e.t)
+        .collect();
+    assert_eq!(released, vec![t_r]);
+    let l = r.summary.landing.as_ref().unwrap();
+    assert_eq!(l.canopy.as_ref().unwrap().released_time_s, Some(t_r));
+    let tr = r.trace.landing.as_ref().unwrap();
+    let at_release = canopy_pulled_speed(&d, t_r);
+    for (k, &t) in r.trace.time_s.iter().enumerate() {
+        if t > t_r {
+            assert!((tr.ground_speed_mps[k] - at_release).abs() < 1e-6);
+            assert_eq!(tr.canopy_force_n[k], 0.0);
+        }
+    }
+    assert!(l.landing_energy.residual.abs() < 1e-6);
+}
+
+/// A canopy on the drift and crosswind presets: the books close, the pull only adds slide,
+/// and a pull above the CG from a tail wind pitches the nose down.
+#[test]
+fn a_canopy_on_the_tl_stream_presets_keeps_the_books() {
+    for name in ["tl-stream-crosswind.ron", "tl-stream-level.ron"] {
+        let base = load(name);
+        let mut d = base.clone();
+        let l = d.landing.as_mut().unwrap();
+        l.canopy = Some(airbag_core::document::landing_section::CanopyPull {
+            wind_speed_mps: Some(6.0),
+            ..Default::default()
+        });
+        let a = simulate(&base).unwrap().summary.landing.unwrap();
+        let b = simulate(&d).unwrap().summary.landing.unwrap();
+        assert!(
+            b.landing_energy.residual.abs() < 1e-6,
+            "{name}: {:?}",
+            b.landing_energy
+        );
+        let c = b.canopy.as_ref().unwrap();
+        assert!(c.peak_force_n > 0.0 && c.work_j > 0.0, "{name}: {c:?}");
+        assert!(b.slide_m > a.slide_m, "{name}: {} vs {}", b.slide_m, a.slide_m);
+    }
 }

@@ -218,3 +218,40 @@ pub fn tipping_critical_rate(d: &Design) -> f64 {
     let dh = (b * b + c * c).sqrt() - c;
     (2.0 * m * g * dh / ie).sqrt()
 }
+
+/// Rigid-body test problem (canopy pull after touch-down): [`resting_two_box_body`] without
+/// friction, at rest, with a canopy of `drag_area_m2` in a ground wind of `wind_mps` along `x`,
+/// its risers at the CG (no moment) and collapse time `tau_s`. The bags are sealed and
+/// frictionless, so the pull alone moves the body: `m·v̇ = k·e^(−t/τ)·(w − v)²`,
+/// `k = ½·ρ·C_D·S` ([`canopy_pulled_speed`]).
+pub fn canopy_pulled_body(mass_kg: f64, drag_area_m2: f64, wind_mps: f64, tau_s: f64) -> Design {
+    use crate::document::landing_section::CanopyPull;
+    let mut d = resting_two_box_body(mass_kg, 1.0, 0.6, 0.3, 670.0, 0.0);
+    d.name = "canopy-pulled body".into();
+    let l = d.landing.as_mut().expect("a landing section");
+    l.canopy = Some(CanopyPull {
+        drag_area_m2,
+        wind_speed_mps: Some(wind_mps),
+        wind_direction_deg: Some(0.0),
+        riser_x_m: 0.0,
+        riser_y_m: 0.0,
+        riser_z_m: 0.0,
+        collapse_time_s: tau_s,
+        release_time_s: None,
+    });
+    d
+}
+
+/// Closed-form ground speed (m/s) at time `t_s` of [`canopy_pulled_body`] `d`, from rest:
+/// with `u = w − v`, `u̇ = −(k/m)·e^(−t/τ)·u²` integrates to
+/// `1/u = 1/w + (k·τ/m)·(1 − e^(−t/τ))`.
+pub fn canopy_pulled_speed(d: &Design, t_s: f64) -> f64 {
+    let l = d.landing.as_ref().expect("a landing section");
+    let c = l.canopy.as_ref().expect("a canopy");
+    let (w, _) = c.wind(&l.touchdown);
+    let k = 0.5 * d.environment.ambient.density_kg_m3() * c.drag_area_m2;
+    let tau = c.collapse_time_s;
+    let m = d.payload.mass_kg;
+    let u = 1.0 / (1.0 / w + k * tau / m * (1.0 - (-t_s / tau).exp()));
+    w - u
+}
