@@ -471,7 +471,18 @@ impl Model {
     /// `a × Σ F + u × Σ ξ·F`, the power linear in them too. Only friction, whose direction
     /// follows each strip's slip, is summed strip by strip.
     pub fn body_loads(&self, body: &BodyModel, y: &[f64], bags: &mut [(f64, f64)]) -> Loads {
-        let pose = self.pose(body, y);
+        self.body_loads_at(body, &self.pose(body, y), y, bags)
+    }
+
+    /// [`Self::body_loads`] with the body's `pose` at `y` already at hand.
+    #[inline]
+    fn body_loads_at(
+        &self,
+        body: &BodyModel,
+        pose: &Pose,
+        y: &[f64],
+        bags: &mut [(f64, f64)],
+    ) -> Loads {
         let h = y[H];
         let (v, w) = (pose.vel, pose.w);
         let zc = pose.pos.z;
@@ -480,8 +491,7 @@ impl Model {
         for (i, b) in self.bags.iter().enumerate() {
             let a = pose.r * body.mounts[i];
             let u = pose.r * body.axes[i];
-            if body.collapse_level && self.level_bag_loads(body, &pose, y, i, &a, &u, bags, &mut l)
-            {
+            if body.collapse_level && self.level_bag_loads(body, pose, y, i, &a, &u, bags, &mut l) {
                 continue;
             }
             // First pass: each strip's height and volume law (kept for the second when the
@@ -563,9 +573,9 @@ impl Model {
         for (_, r) in &body.points {
             let d = pose.offset(r);
             let z = pose.pos.z + d.z;
-            self.add_contact(body, &pose, &d, -z, 1.0, &mut l);
+            self.add_contact(body, pose, &d, -z, 1.0, &mut l);
         }
-        if let Some((d, vp, f2)) = self.canopy_load(body, &pose, y) {
+        if let Some((d, vp, f2)) = self.canopy_load(body, pose, y) {
             let f = Vector3::new(f2.x, f2.y, 0.0);
             l.force += f;
             l.torque += d.cross(&f);
@@ -714,9 +724,9 @@ impl Model {
 
     /// [`Self::rhs_body`] with a buffer for the bags' states.
     fn rhs_body_with(&self, body: &BodyModel, y: &[f64], dy: &mut [f64], st: &mut [(f64, f64)]) {
-        let l = self.body_loads(body, y, st);
-        let e = self.body_index();
         let pose = self.pose(body, y);
+        let l = self.body_loads_at(body, &pose, y, st);
+        let e = self.body_index();
         // Gas: the vertical model's flows at each bag's pressure.
         let wi = self.work_index();
         for (i, b) in self.bags.iter().enumerate() {
@@ -780,8 +790,8 @@ impl Model {
     /// Acceleration of the CG (ground frame, m/s²) and angular acceleration (ground frame,
     /// rad/s²) at state `y`.
     pub fn body_accelerations(&self, body: &BodyModel, y: &[f64]) -> (Vector3<f64>, Vector3<f64>) {
-        let l = self.body_loads_only(body, y);
         let pose = self.pose(body, y);
+        let l = with_bag_states(self.bags.len(), |st| self.body_loads_at(body, &pose, y, st));
         let a = l.force / self.mass + body.gravity;
         let tau = pose.r.transpose() * l.torque;
         let wd = angular_acceleration(&body.inertia, &body.inverse, &pose.w_body, &tau);
@@ -792,8 +802,18 @@ impl Model {
     /// axis, up positive like the CG's `accel_g`): `a_p = a + α × d + ω × (ω × d)`,
     /// `d = R·r_body`.
     pub fn point_accel_g(&self, body: &BodyModel, y: &[f64], r_body: &Vector3<f64>) -> f64 {
-        let (a, alpha) = self.body_accelerations(body, y);
-        let pose = self.pose(body, y);
+        let acc = self.body_accelerations(body, y);
+        self.point_accel_g_at(&self.pose(body, y), acc, r_body)
+    }
+
+    /// [`Self::point_accel_g`] from the body's `pose` and its accelerations `(a, α)` of
+    /// [`Self::body_accelerations`] at one state, for several points at the cost of one.
+    pub fn point_accel_g_at(
+        &self,
+        pose: &Pose,
+        (a, alpha): (Vector3<f64>, Vector3<f64>),
+        r_body: &Vector3<f64>,
+    ) -> f64 {
         let d = pose.offset(r_body);
         let ap = a + alpha.cross(&d) + pose.w.cross(&pose.w.cross(&d));
         let up = pose.r.column(2);

@@ -266,8 +266,11 @@ pub(crate) fn record(model: &Model, body: &BodyModel, y: &[f64], tr: &mut Landin
     tr.y_m.push(pose.pos.y);
     tr.z_m.push(pose.pos.z);
     tr.ground_speed_mps.push(pose.vel.xy().norm());
-    for (s, (_, r)) in tr.seat_g.iter_mut().zip(&body.seats) {
-        s.values.push(model.point_accel_g(body, y, r));
+    if !body.seats.is_empty() {
+        let acc = model.body_accelerations(body, y);
+        for (s, (_, r)) in tr.seat_g.iter_mut().zip(&body.seats) {
+            s.values.push(model.point_accel_g_at(&pose, acc, r));
+        }
     }
     for (s, (_, r)) in tr.clearance_m.iter_mut().zip(&body.points) {
         s.values.push(pose.pos.z + pose.offset(r).z);

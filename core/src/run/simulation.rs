@@ -935,10 +935,15 @@ impl<'a> Simulation<'a> {
             }
         };
         if let (Some(w), Some(body)) = (&mut self.landing, &model.body) {
-            for (k, (_, r)) in body.seats.iter().enumerate() {
-                let f = |y: &[f64]| model.point_accel_g(body, y, r);
-                let q = f(y1);
-                refine(&mut w.seat_peaks[k], q, &f);
+            if !body.seats.is_empty() {
+                // The body's accelerations at the step's end serve every seat.
+                let pose = model.pose(body, y1);
+                let acc = model.body_accelerations(body, y1);
+                for (k, (_, r)) in body.seats.iter().enumerate() {
+                    let f = |y: &[f64]| model.point_accel_g(body, y, r);
+                    let q = model.point_accel_g_at(&pose, acc, r);
+                    refine(&mut w.seat_peaks[k], q, &f);
+                }
             }
             if let Some(peak) = &mut w.canopy_peak {
                 let f = |y: &[f64]| model.canopy_force(body, y).norm();
