@@ -562,43 +562,45 @@ fn rigid_design() -> impl Strategy<Value = Design> {
                 .prop_map(Some),
         ],
     )
-        .prop_map(|(mut d, (kx, ky, kz), mounts, drift, rates, ground, canopy)| {
-            let mut l = airbag_core::document::landing_section::Landing::for_design(&d);
-            // Inertia as a box of the payload's mass: m·(a² + b²)/12 for random extents.
-            let m = d.payload.mass_kg;
-            l.body.ixx_kg_m2 = m * (ky * ky + kz * kz) / 12.0;
-            l.body.iyy_kg_m2 = m * (kx * kx + kz * kz) / 12.0;
-            l.body.izz_kg_m2 = m * (kx * kx + ky * ky) / 12.0;
-            for (mount, (x, y, z, a)) in l.mounts.iter_mut().zip(mounts) {
-                mount.x_m = x;
-                mount.y_m = y;
-                mount.z_m = z;
-                mount.axis_deg = a;
-            }
-            let t = &mut l.touchdown;
-            (
-                t.drift_speed_mps,
-                t.drift_direction_deg,
-                t.pitch_deg,
-                t.roll_deg,
-            ) = drift;
-            (t.pitch_rate_dps, t.roll_rate_dps, t.yaw_rate_dps) = rates;
-            (l.ground.friction, l.ground.slope_deg, l.strips) = ground;
-            l.settle_time_s = 0.5;
-            l.canopy = canopy.map(|(area, wind, z, tau, release)| {
-                airbag_core::document::landing_section::CanopyPull {
-                    drag_area_m2: area,
-                    wind_speed_mps: wind.map(|w| w.0),
-                    wind_direction_deg: wind.map(|w| w.1),
-                    riser_z_m: z,
-                    collapse_time_s: tau,
-                    release_time_s: release,
-                    ..Default::default()
+        .prop_map(
+            |(mut d, (kx, ky, kz), mounts, drift, rates, ground, canopy)| {
+                let mut l = airbag_core::document::landing_section::Landing::for_design(&d);
+                // Inertia as a box of the payload's mass: m·(a² + b²)/12 for random extents.
+                let m = d.payload.mass_kg;
+                l.body.ixx_kg_m2 = m * (ky * ky + kz * kz) / 12.0;
+                l.body.iyy_kg_m2 = m * (kx * kx + kz * kz) / 12.0;
+                l.body.izz_kg_m2 = m * (kx * kx + ky * ky) / 12.0;
+                for (mount, (x, y, z, a)) in l.mounts.iter_mut().zip(mounts) {
+                    mount.x_m = x;
+                    mount.y_m = y;
+                    mount.z_m = z;
+                    mount.axis_deg = a;
                 }
-            });
-            d.landing = Some(l);
-            d
-        })
+                let t = &mut l.touchdown;
+                (
+                    t.drift_speed_mps,
+                    t.drift_direction_deg,
+                    t.pitch_deg,
+                    t.roll_deg,
+                ) = drift;
+                (t.pitch_rate_dps, t.roll_rate_dps, t.yaw_rate_dps) = rates;
+                (l.ground.friction, l.ground.slope_deg, l.strips) = ground;
+                l.settle_time_s = 0.5;
+                l.canopy = canopy.map(|(area, wind, z, tau, release)| {
+                    airbag_core::document::landing_section::CanopyPull {
+                        drag_area_m2: area,
+                        wind_speed_mps: wind.map(|w| w.0),
+                        wind_direction_deg: wind.map(|w| w.1),
+                        riser_z_m: z,
+                        collapse_time_s: tau,
+                        release_time_s: release,
+                        ..Default::default()
+                    }
+                });
+                d.landing = Some(l);
+                d
+            },
+        )
 }
 
 /// A box bag with one fixed vent open from the start.

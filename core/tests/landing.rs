@@ -381,6 +381,11 @@ fn a_canopy_on_the_tl_stream_presets_keeps_the_books() {
         );
         let c = b.canopy.as_ref().unwrap();
         assert!(c.peak_force_n > 0.0 && c.work_j > 0.0, "{name}: {c:?}");
-        assert!(b.slide_m > a.slide_m, "{name}: {} vs {}", b.slide_m, a.slide_m);
+        assert!(
+            b.slide_m > a.slide_m,
+            "{name}: {} vs {}",
+            b.slide_m,
+            a.slide_m
+        );
     }
 }
