@@ -42,6 +42,10 @@ pub const PRESETS: &[(&str, &str)] = &[
         include_str!("../../../presets/tl-stream-crosswind.ron"),
     ),
     (
+        "tl-stream-canopy-drag.ron",
+        include_str!("../../../presets/tl-stream-canopy-drag.ron"),
+    ),
+    (
         "lee-1991-box.ron",
         include_str!("../../../presets/lee-1991-box.ron"),
     ),
