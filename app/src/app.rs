@@ -181,7 +181,7 @@ impl WorkbenchApp {
             editor: Editor::default(),
             plots: Plots::default(),
             animation: Animation::default(),
-            view: session.view,
+            view: session.view.upgraded(),
             baselines,
             next_color,
             recent: session.recent,

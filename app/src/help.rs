@@ -34,6 +34,10 @@ const NOTES: &[(&str, &str)] = &[
         "• Impact speed: 12 m/s (section 1.10 and Table 2), not the Discussion's 15; m = 600 kg, initial height 1.1 m; W is the work the airbags did on the payload.\n• Table 1's row labels are rotated; the optimum sets of Table 2 lie on the grid only when they are read as p_A-open, p_fix-open, p_A-max, p_A-min, A_Amax, A_fix.\n• 'ID 2542' in section 2.4 is 2524.",
     ),
     (
+        "Canopy after touch-down",
+        "In a rigid-body landing the rescue canopy may still be inflated when the bags touch (Editor > Landing attitude and wind > Canopy after touch-down). It then drags the aircraft by its risers with the quasi-steady drag of the ground wind w relative to the riser attachment's velocity v, horizontal only: F = ½·ρ·C_D·S·φ·|w − v|·(w − v), with the canopy's share of its drag area φ = exp(−t/τ) as it collapses, and 0 after a riser release. The wind is the touch-down drift unless given: the aircraft drifted with it, so the pull starts at nothing and grows as friction slows the body. Riser high above the CG: a pull from behind tips the nose up. The editor shows the full pull at rest, ½·ρ·C_D·S·w², against the weight; the run gives the Canopy pull plot, the peak pull, the work it did on the body (in the energy books) and the release. The canopy's own mass, the risers' stretch and its swing round the aircraft are left out.",
+    ),
+    (
         "Using the workbench",
         "Every edit reruns the simulation; hover any parameter for what it does. Pin a run as a baseline to compare changes against it. Click or drag in a plot to move the time cursor; the side view follows. Box-zoom with the right mouse button, Ctrl+scroll to zoom, double-click to reset. Undo with Ctrl+Z, redo with Ctrl+Shift+Z or Ctrl+Y.\n\nHelp > Lessons has guided demonstrations for a class (View > Presentation mode makes everything large). File > Copy share link puts the design into a link; File > Open link… opens one.",
     ),

@@ -31,11 +31,13 @@ pub enum Curve {
     SeatG,
     /// Height of each airframe point above the ground in a rigid-body landing.
     Clearance,
+    /// The rescue canopy's pull after touch-down (N), shown only for runs with a canopy pull.
+    CanopyPull,
 }
 
 impl Curve {
     /// Every plot, in stacking order.
-    pub const ALL: [Curve; 13] = [
+    pub const ALL: [Curve; 14] = [
         Curve::Height,
         Curve::Velocity,
         Curve::Acceleration,
@@ -49,11 +51,15 @@ impl Curve {
         Curve::Attitude,
         Curve::SeatG,
         Curve::Clearance,
+        Curve::CanopyPull,
     ];
 
     /// True for the plots of the rigid-body landing model, shown only for its runs.
     pub fn landing_only(self) -> bool {
-        matches!(self, Curve::Attitude | Curve::SeatG | Curve::Clearance)
+        matches!(
+            self,
+            Curve::Attitude | Curve::SeatG | Curve::Clearance | Curve::CanopyPull
+        )
     }
 
     /// The plot's title.
@@ -72,6 +78,7 @@ impl Curve {
             Curve::Attitude => "Pitch and roll (rigid body)",
             Curve::SeatG => "Seat acceleration (rigid body)",
             Curve::Clearance => "Airframe clearance (rigid body)",
+            Curve::CanopyPull => "Canopy pull (rigid body)",
         }
     }
 
@@ -91,6 +98,7 @@ impl Curve {
             Curve::Attitude => "attitude",
             Curve::SeatG => "seat n",
             Curve::Clearance => "clearance",
+            Curve::CanopyPull => "pull F_c",
         }
     }
 
@@ -108,8 +116,31 @@ impl Curve {
                 | Curve::Attitude
                 | Curve::SeatG
                 | Curve::Clearance
+                | Curve::CanopyPull
         )
     }
+}
+
+/// The plots of the View menu before the canopy-pull plot came: the plots a session saved
+/// without [`ViewSettings::offered`] chose its shown plots from.
+const BEFORE_CANOPY: [Curve; 13] = [
+    Curve::Height,
+    Curve::Velocity,
+    Curve::Acceleration,
+    Curve::Pressure,
+    Curve::VentArea,
+    Curve::MassFlow,
+    Curve::LidAngle,
+    Curve::Force,
+    Curve::Volume,
+    Curve::Temperature,
+    Curve::Attitude,
+    Curve::SeatG,
+    Curve::Clearance,
+];
+
+fn before_canopy() -> Vec<Curve> {
+    BEFORE_CANOPY.to_vec()
 }
 
 /// Panels, plots and plot options.
@@ -136,6 +167,11 @@ pub struct ViewSettings {
     pub dark: bool,
     /// Presentation mode: everything zoomed for a projector.
     pub presentation: bool,
+    /// The plots `curves` was chosen from: a plot the app has gained since is not in it, and
+    /// [`Self::upgraded`] shows it if it is shown by default. Default for a session saved
+    /// before this list was kept: the plots before the canopy pull.
+    #[serde(default = "before_canopy")]
+    pub offered: Vec<Curve>,
 }
 
 impl Default for ViewSettings {
@@ -154,6 +190,7 @@ impl Default for ViewSettings {
             legend: true,
             dark: true,
             presentation: false,
+            offered: Curve::ALL.to_vec(),
         }
     }
 }
@@ -164,6 +201,18 @@ impl ViewSettings {
         self.curves.contains(&curve)
     }
 
+    /// The settings with every plot added to the app since they were saved (not in
+    /// [`Self::offered`]) shown if it is by default, and every plot offered.
+    pub fn upgraded(mut self) -> Self {
+        for c in Curve::ALL {
+            if !self.offered.contains(&c) && c.default_visible() {
+                self.set_shown(c, true);
+            }
+        }
+        self.offered = Curve::ALL.to_vec();
+        self
+    }
+
     /// Shows or hides a plot, keeping the stacking order.
     pub fn set_shown(&mut self, curve: Curve, on: bool) {
         self.curves.retain(|c| *c != curve);
@@ -172,5 +221,38 @@ impl ViewSettings {
             self.curves
                 .sort_by_key(|c| Curve::ALL.iter().position(|a| a == c).unwrap_or(usize::MAX));
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_session_saved_before_the_canopy_plot_loads_and_gains_it() {
+        // The view of an older session: no `offered`, the canopy pull not among its plots,
+        // the clearance plot hidden by the user.
+        let old =
+            "(editor: true, results: false, curves: [Height, Acceleration, SeatG], dark: false)";
+        let v: ViewSettings = ron::from_str(old).expect("an old view loads");
+        assert!(!v.results && !v.dark && v.animation);
+        assert!(!v.shows(Curve::CanopyPull));
+        let v = v.upgraded();
+        assert_eq!(
+            v.curves,
+            [
+                Curve::Height,
+                Curve::Acceleration,
+                Curve::SeatG,
+                Curve::CanopyPull
+            ],
+            "the new plot is shown, the ones hidden stay hidden"
+        );
+        // Saved again, it keeps the user's choice: hiding the canopy plot sticks.
+        let mut v = v;
+        v.set_shown(Curve::CanopyPull, false);
+        let again: ViewSettings = ron::from_str(&ron::to_string(&v).unwrap()).unwrap();
+        assert_eq!(again.clone().upgraded(), v);
+        assert_eq!(ViewSettings::default().upgraded(), ViewSettings::default());
     }
 }

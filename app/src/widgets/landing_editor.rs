@@ -1,12 +1,13 @@
 //! The editor's "Landing attitude and wind" section: the rigid-body landing model on or off,
 //! the top view of the bags under the airframe, the touch-down state, inertia, ground and
-//! model rows from the parameter table, each bag's mount, the seats and airframe points, and
-//! moving the CG.
+//! model rows from the parameter table, each bag's mount, the seats and airframe points, the
+//! rescue canopy still pulling after touch-down, and moving the CG.
 
 use crate::widgets::param::{ERROR_COLOR, entry_row};
 use crate::widgets::top_view::{MoveMount, TopView};
+use crate::widgets::units::format_sig;
 use airbag_core::document::catalog::{self, Scope};
-use airbag_core::document::landing_section::{BodyPoint, Landing, Mount, bag_width};
+use airbag_core::document::landing_section::{BodyPoint, CanopyPull, Landing, Mount, bag_width};
 use airbag_core::{Design, Problems};
 use egui::{CollapsingHeader, Grid, RichText, Ui};
 
@@ -20,6 +21,8 @@ mod tip {
         "Let an airframe point touch the ground without failing the design (it is still reported).";
     pub const ALLOW_TIP: &str =
         "Let the body tip over without failing the design (it is still reported).";
+    pub const CANOPY: &str = "The rescue canopy still inflated after touch-down: it drags the aircraft by its risers with the quasi-steady drag of the ground wind relative to the riser attachment, ½·ρ·C_D·S·φ·|w − v|·(w − v), horizontal only, until it collapses (φ = exp(−t/τ)) or a riser release cuts it away. Off: the canopy is gone at the first touch, as in the vertical model. Switched on at the rescue section's default canopy (C_D·S 196 m²), the drift's wind, risers 0.6 m above the CG, τ = 3 s, no release (assumptions: edit them to your rescue system).";
+    pub const CANOPY_FIGURES: &str = "Derived (read only): the pull of the fully inflated canopy on a body at rest in the ground wind, ½·ρ·C_D·S·w² (ρ from the design's ambient, w the ground wind: the drift speed unless given), in N and as a share of the aircraft's weight m·g. The run's pull is smaller as the body moves with the wind and the canopy collapses.";
 }
 
 /// A change to the lists, applied after the rows are drawn.
@@ -29,6 +32,8 @@ enum ListEdit {
     AddPoint,
     RemovePoint(usize),
     MoveCg([f64; 3]),
+    /// Adds the canopy pull (at [`CanopyPull::default`]) or removes it.
+    Canopy(bool),
 }
 
 /// The section's state that is not part of the design: the top view's drag and the pending
@@ -275,6 +280,15 @@ impl LandingEditor {
                     edits.push(ListEdit::AddPoint);
                 }
             });
+        let pulling = design.landing.as_ref().is_some_and(|l| l.canopy.is_some());
+        CollapsingHeader::new(if pulling {
+            "Canopy after touch-down (pulling)"
+        } else {
+            "Canopy after touch-down"
+        })
+        .id_salt("landing_canopy")
+        .default_open(false)
+        .show(ui, |ui| canopy_ui(ui, design, problems, &mut edits));
         CollapsingHeader::new("Model and verdicts")
             .default_open(false)
             .show(ui, |ui| {
@@ -300,6 +314,79 @@ impl LandingEditor {
             }
         }
     }
+}
+
+/// The canopy pull after touch-down: a box that adds or removes it (applied after the rows,
+/// through `edits`), its rows from the parameter table and its derived full pull.
+fn canopy_ui(
+    ui: &mut Ui,
+    design: &mut Design,
+    problems: Option<&Problems>,
+    edits: &mut Vec<ListEdit>,
+) {
+    let mut on = design.landing.as_ref().is_some_and(|l| l.canopy.is_some());
+    if ui
+        .checkbox(&mut on, "Canopy pulls after touch-down")
+        .on_hover_text(tip::CANOPY)
+        .changed()
+    {
+        edits.push(ListEdit::Canopy(on));
+    }
+    if !on {
+        ui.label(
+            RichText::new("The canopy is gone at the first touch (collapsed or released).")
+                .weak()
+                .small(),
+        );
+        return;
+    }
+    rows(
+        ui,
+        "landing_canopy_rows",
+        "landing.canopy.",
+        design,
+        problems,
+    );
+    if let Some(text) = canopy_figures(design) {
+        let response = ui
+            .label(RichText::new(&text).weak().small())
+            .on_hover_text(tip::CANOPY_FIGURES);
+        ui.ctx().accesskit_node_builder(response.id, |node| {
+            node.set_label("Canopy figures");
+            node.set_value(text);
+        });
+    }
+}
+
+/// The pull of the fully inflated canopy on a body at rest in the ground wind,
+/// `½·ρ·C_D·S·w²` (N), and that as a share of the weight `m·g` (–). `None` without a canopy.
+pub fn full_canopy_pull(design: &Design) -> Option<(f64, f64)> {
+    let l = design.landing.as_ref()?;
+    let c = l.canopy.as_ref()?;
+    let (w, _) = c.wind(&l.touchdown);
+    let rho = design.environment.ambient.density_kg_m3();
+    let pull = 0.5 * rho * c.drag_area_m2 * w * w;
+    let weight = design.payload.mass_kg * design.environment.gravity_mps2;
+    Some((pull, pull / weight))
+}
+
+/// The canopy's derived figures for people: its full pull in the ground wind and that as a
+/// share of the weight. `None` without a canopy.
+fn canopy_figures(design: &Design) -> Option<String> {
+    let (pull, share) = full_canopy_pull(design)?;
+    let l = design.landing.as_ref()?;
+    let (w, dir) = l.canopy.as_ref()?.wind(&l.touchdown);
+    let share = if share.is_finite() {
+        format!("{} × the weight", format_sig(share, 3))
+    } else {
+        "—".to_owned()
+    };
+    Some(format!(
+        "Ground wind {} m/s towards {}° · full pull at rest ½·ρ·C_D·S·w² {} N ({share})",
+        format_sig(w, 3),
+        format_sig(dir, 3),
+        format_sig(pull, 4),
+    ))
 }
 
 /// Each mount's rows (from the parameter table), by bag.
@@ -355,6 +442,7 @@ fn apply(l: &mut Landing, e: ListEdit) {
             l.points.remove(i);
         }
         ListEdit::MoveCg(d) => move_cg(l, d),
+        ListEdit::Canopy(on) => l.canopy = on.then(CanopyPull::default),
         _ => {}
     }
 }
@@ -393,6 +481,38 @@ mod tests {
         sync_mounts(&mut d, &[]);
         landing_ok(&d);
         assert_eq!(d.landing.as_ref().unwrap().mounts.len(), 3);
+    }
+
+    #[test]
+    fn the_full_canopy_pull_is_the_drag_of_the_ground_wind() {
+        let mut d = airbag_core::document::presets::preset("tl-stream-crosswind.ron")
+            .unwrap()
+            .unwrap();
+        assert!(full_canopy_pull(&d).is_none());
+        assert!(canopy_figures(&d).is_none());
+        let l = d.landing.as_mut().unwrap();
+        apply(l, ListEdit::Canopy(true));
+        assert_eq!(l.canopy, Some(CanopyPull::default()));
+        // The drift's 5 m/s: ½·ρ·196 m²·25 m²/s².
+        let rho = d.environment.ambient.density_kg_m3();
+        let (pull, share) = full_canopy_pull(&d).unwrap();
+        assert!((pull - 0.5 * rho * 196.0 * 25.0).abs() < 1e-9, "{pull}");
+        let weight = d.payload.mass_kg * d.environment.gravity_mps2;
+        assert!((share - pull / weight).abs() < 1e-12);
+        let text = canopy_figures(&d).unwrap();
+        assert!(
+            text.starts_with("Ground wind 5.00 m/s towards 90.0°"),
+            "{text}"
+        );
+        // A given wind replaces the drift's.
+        let c = d.landing.as_mut().unwrap().canopy.as_mut().unwrap();
+        c.wind_speed_mps = Some(10.0);
+        assert!((full_canopy_pull(&d).unwrap().0 - 4.0 * pull).abs() < 1e-6);
+        apply(d.landing.as_mut().unwrap(), ListEdit::Canopy(false));
+        assert!(full_canopy_pull(&d).is_none());
+        d.validate().unwrap_or_else(|e| {
+            assert!(!e.0.iter().any(|p| p.path.starts_with("landing")), "{e}");
+        });
     }
 
     #[test]

@@ -1,7 +1,8 @@
 //! The side and front views of a rigid-body landing at the time cursor: the airframe drawn at
 //! its height, rotated by its pitch (side view) and roll (front view), each bag from its mount
 //! down to the ground, squashed where the body is low and coloured by its pressure, the seats,
-//! and the airframe points — red once they have struck.
+//! and the airframe points — red once they have struck — and, for a design with a canopy pull,
+//! the riser attachment with an arrow for the canopy's pull.
 //!
 //! The body's pose is the trace's pitch, roll and CG height; its yaw and ground travel are not
 //! drawn (the ground's hatching scrolls with the travel). A bag's drawn height at each end is
@@ -22,6 +23,10 @@ const STRUCK: Color32 = Color32::from_rgb(0xff, 0x40, 0x40);
 const CLEAR: Color32 = Color32::from_rgb(0xff, 0x9f, 0x40);
 /// Colour of the seats.
 const SEAT: Color32 = Color32::from_rgb(0x5c, 0xd6, 0x7a);
+/// Colour of the riser attachment and the canopy's pull (the plots' release marker's).
+const CANOPY: Color32 = Color32::from_rgb(0xc0, 0x8a, 0xff);
+/// Length of the pull arrow at the run's peak pull (px).
+const PULL_ARROW_PX: f64 = 40.0;
 
 /// The body's pose at one time: CG height (m), pitch and roll (rad), ground travel (m).
 #[derive(Clone, Copy, Debug)]
@@ -54,6 +59,47 @@ fn pose_at(run: &Run, t: f64) -> Option<Pose> {
         roll: at(&l.roll_deg)?.to_radians(),
         travel: [at(&l.x_m).unwrap_or(0.0), at(&l.y_m).unwrap_or(0.0)],
     })
+}
+
+/// The slope of the piecewise-linear series `ys` over `ts` at `t`: the segment's that holds
+/// `t` (0 outside the series).
+fn slope(ts: &[f64], ys: &[f64], t: f64) -> f64 {
+    let n = ts.len().min(ys.len());
+    if n < 2 || t < ts[0] || t > ts[n - 1] {
+        return 0.0;
+    }
+    let k = ts[..n].partition_point(|&x| x <= t).clamp(1, n - 1);
+    let dt = ts[k] - ts[k - 1];
+    if dt > 0.0 {
+        (ys[k] - ys[k - 1]) / dt
+    } else {
+        0.0
+    }
+}
+
+/// The canopy's pull at `t`: its size (N, the trace's) and its direction over the ground (a
+/// unit vector, ground frame). The trace keeps only the size; the direction is the wind's
+/// relative to the CG's ground velocity (the pull's is relative to the risers', which differs
+/// by the body's rotation), the wind's own when the two are equal. `None` without a canopy.
+fn canopy_pull_at(design: &Design, run: &Run, t: f64) -> Option<(f64, [f64; 2])> {
+    let l = design.landing.as_ref()?;
+    let c = l.canopy.as_ref()?;
+    let tr = run.trace.landing.as_ref()?;
+    let ts = &run.trace.time_s;
+    let force = sample::at(ts, &tr.canopy_force_n, t)?;
+    let (speed, dir) = c.wind(&l.touchdown);
+    let (s, co) = dir.to_radians().sin_cos();
+    let u = [
+        speed * co - slope(ts, &tr.x_m, t),
+        speed * s - slope(ts, &tr.y_m, t),
+    ];
+    let norm = u[0].hypot(u[1]);
+    let unit = if norm > 1e-6 {
+        [u[0] / norm, u[1] / norm]
+    } else {
+        [co, s]
+    };
+    Some((force, unit))
 }
 
 /// Which view: the side (x–z, nose to the right) or the front (y–z, seen from ahead: the left
@@ -272,6 +318,29 @@ fn view_ui(ui: &mut Ui, design: &Design, run: &Run, t: f64, view: View) {
             );
         }
     }
+    // The riser attachment and the canopy's pull: a horizontal arrow, its part across this view,
+    // PULL_ARROW_PX long at the run's peak pull; its size below the view's attitude and CG.
+    let mut canopy_label = None;
+    if let (Some(c), Some((force, unit))) = (l.canopy.as_ref(), canopy_pull_at(design, run, t)) {
+        let riser = screen(pose.world([c.riser_x_m, c.riser_y_m, c.riser_z_m]));
+        painter.circle(riser, 3.5, CANOPY, Stroke::new(1.0, Color32::BLACK));
+        let peak = run
+            .summary
+            .landing
+            .as_ref()
+            .and_then(|s| s.canopy.as_ref())
+            .map_or(force, |s| s.peak_force_n)
+            .max(1.0);
+        let across = match view {
+            View::Side => unit[0],
+            View::Front => unit[1],
+        };
+        let length = (PULL_ARROW_PX * force / peak * across) as f32;
+        if length.abs() > 1.0 {
+            painter.arrow(riser, vec2(length, 0.0), Stroke::new(2.0, CANOPY));
+        }
+        canopy_label = Some(format!("canopy {}", Unit::N.format(force)));
+    }
     let cg = screen(pose.world([0.0, 0.0, 0.0]));
     painter.circle(cg, 4.0, Color32::WHITE, Stroke::new(1.0, Color32::BLACK));
     let (title, angle) = match view {
@@ -291,13 +360,22 @@ fn view_ui(ui: &mut Ui, design: &Design, run: &Run, t: f64, view: View) {
         FontId::proportional(10.0),
         visuals.weak_text_color(),
     );
-    painter.text(
+    let figures = painter.text(
         rect.right_top() + vec2(-6.0, 4.0),
         Align2::RIGHT_TOP,
         format!("{angle}\nCG {}", Unit::M.format(pose.z)),
         FontId::monospace(11.0),
         visuals.text_color(),
     );
+    if let Some(label) = canopy_label {
+        painter.text(
+            figures.right_bottom(),
+            Align2::RIGHT_TOP,
+            label,
+            FontId::monospace(11.0),
+            CANOPY,
+        );
+    }
 }
 
 /// The side and front views of `run` at `t` (s), one above the other, with a line of the
@@ -335,6 +413,36 @@ pub fn draw(ui: &mut Ui, design: &Design, run: &Run, t: f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_pull_points_along_the_wind_relative_to_the_body() {
+        let ts = [0.0, 1.0, 2.0];
+        assert_eq!(slope(&ts, &[0.0, 2.0, 2.0], 0.5), 2.0);
+        assert_eq!(slope(&ts, &[0.0, 2.0, 2.0], 1.5), 0.0);
+        assert_eq!(slope(&ts, &[0.0, 2.0, 2.0], 3.0), 0.0);
+        let mut d = airbag_core::document::presets::preset("tl-stream-crosswind.ron")
+            .unwrap()
+            .unwrap();
+        let run = airbag_core::simulate(&d).unwrap();
+        assert!(canopy_pull_at(&d, &run, 0.1).is_none());
+        d.landing.as_mut().unwrap().canopy = Some(Default::default());
+        let run = airbag_core::simulate(&d).unwrap();
+        let t = run
+            .summary
+            .landing
+            .as_ref()
+            .unwrap()
+            .canopy
+            .as_ref()
+            .unwrap()
+            .peak_force_time_s;
+        let (force, unit) = canopy_pull_at(&d, &run, t).unwrap();
+        assert!(force > 0.0);
+        // The crosswind drifts to the left (90°): the pull is to the left, the side view's
+        // part of it small.
+        assert!(unit[1] > 0.9, "{unit:?}");
+        assert!((unit[0].hypot(unit[1]) - 1.0).abs() < 1e-9);
+    }
 
     #[test]
     fn nose_up_raises_the_nose_and_right_wing_down_lowers_the_right_wing() {

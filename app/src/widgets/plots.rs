@@ -1,6 +1,7 @@
 //! The stacked plots: one per quantity, sharing a linked time axis and cursor, with limit
 //! lines, vent opening pressures, event markers, baselines and a hover readout. A rigid-body
-//! run adds its pitch and roll, seat accelerations and airframe clearances.
+//! run adds its pitch and roll, seat accelerations and airframe clearances, and the canopy's
+//! pull when its design has one.
 
 use crate::state::Command;
 use crate::state::baselines::Baseline;
@@ -229,6 +230,7 @@ fn unit_of(curve: Curve) -> Unit {
         Curve::Attitude => Unit::DEG,
         Curve::SeatG => Unit::G,
         Curve::Clearance => Unit::M,
+        Curve::CanopyPull => Unit::N,
     }
 }
 
@@ -301,6 +303,13 @@ fn columns(curve: Curve, run: &Run) -> Vec<(String, &[f64])> {
                 .map(|s| (s.name.clone(), &s.values[..]))
                 .collect()
         }),
+        Curve::CanopyPull => tr
+            .landing
+            .as_ref()
+            .filter(|l| !l.canopy_force_n.is_empty())
+            .map_or_else(Vec::new, |l| {
+                vec![("canopy pull".into(), &l.canopy_force_n[..])]
+            }),
     }
 }
 
@@ -554,14 +563,16 @@ impl Plots {
         readout(ui, run, input.cursor_s, input.stale);
         // The rigid body's plots only for its runs.
         let rigid = run.trace.landing.is_some();
-        // The lid-angle plot only for runs with a hinged lid.
+        // The lid-angle plot only for runs with a hinged lid, the canopy's for runs with one.
         let hinged = has_lid_angles(run);
+        let canopy = has_canopy_pull(run);
         let curves: Vec<Curve> = view
             .curves
             .iter()
             .copied()
             .filter(|c| rigid || !c.landing_only())
             .filter(|&c| hinged || c != Curve::LidAngle)
+            .filter(|&c| canopy || c != Curve::CanopyPull)
             .collect();
         let curves = &curves;
         if curves.is_empty() {
@@ -700,6 +711,7 @@ impl Plots {
                             | Curve::Pressure
                             | Curve::Clearance
                             | Curve::LidAngle
+                            | Curve::CanopyPull
                     ) {
                         plot = plot.include_y(0.0);
                     }
@@ -833,6 +845,14 @@ fn has_lid_angles(run: &Run) -> bool {
         .any(|b| b.vents.iter().any(|v| !v.lid_angle_deg.is_empty()))
 }
 
+/// True when `run` traced a canopy's pull after touch-down.
+fn has_canopy_pull(run: &Run) -> bool {
+    run.trace
+        .landing
+        .as_ref()
+        .is_some_and(|l| !l.canopy_force_n.is_empty())
+}
+
 /// The values at the time cursor, one line above the plots.
 fn readout(ui: &mut Ui, run: &Run, t: f64, stale: bool) {
     let tr = &run.trace;
@@ -861,12 +881,15 @@ fn readout(ui: &mut Ui, run: &Run, t: f64, stale: bool) {
             ));
         }
     }
+    if let Some(l) = tr.landing.as_ref().filter(|l| !l.canopy_force_n.is_empty()) {
+        parts.push(format!("canopy {}", Unit::N.format(at(&l.canopy_force_n))));
+    }
     ui.horizontal_wrapped(|ui| {
         if stale {
             ui.label(RichText::new("last valid run").color(crate::widgets::param::ERROR_COLOR).small());
         }
         ui.label(RichText::new(format!("Cursor  {}", parts.join("  ·  "))).monospace().small())
-            .on_hover_text("Values at the time cursor. Click or drag in a plot to move it; the animation follows. Hover a curve for its value; box-zoom with the right mouse button, Ctrl+scroll to zoom, double-click to reset.\n\nMarkers: yellow dotted = a vent opened, cyan = a lid shut or reopened, white dashed = end of stroke. Red lines: limits (solid) and vent pressures.");
+            .on_hover_text("Values at the time cursor. Click or drag in a plot to move it; the animation follows. Hover a curve for its value; box-zoom with the right mouse button, Ctrl+scroll to zoom, double-click to reset.\n\nMarkers: yellow dotted = a vent opened, cyan = a lid shut or reopened, white dashed = end of stroke, violet dashed = the canopy released. Red lines: limits (solid) and vent pressures.");
     });
 }
 
@@ -925,6 +948,24 @@ mod tests {
         let refs = lid_angle_references(&d);
         assert_eq!(refs.len(), 2);
         assert!(refs[1].2 && refs[1].1 < 90.0, "{refs:?}");
+    }
+
+    #[test]
+    fn only_runs_with_a_canopy_pull_have_its_plot() {
+        let mut d = airbag_core::document::presets::preset("tl-stream-crosswind.ron")
+            .unwrap()
+            .unwrap();
+        let run = airbag_core::simulate(&d).unwrap();
+        assert!(!has_canopy_pull(&run));
+        assert!(columns(Curve::CanopyPull, &run).is_empty());
+        d.landing.as_mut().unwrap().canopy = Some(Default::default());
+        let run = airbag_core::simulate(&d).unwrap();
+        assert!(has_canopy_pull(&run));
+        let cols = columns(Curve::CanopyPull, &run);
+        assert_eq!(cols.len(), 1);
+        assert_eq!(cols[0].1.len(), run.trace.time_s.len());
+        assert!(cols[0].1.iter().any(|f| *f > 0.0));
+        assert_eq!(unit_of(Curve::CanopyPull), Unit::N);
     }
 
     #[test]

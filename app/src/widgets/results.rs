@@ -5,7 +5,7 @@ use crate::state::Command;
 use crate::state::baselines::Baseline;
 use crate::widgets::param::ERROR_COLOR;
 use crate::widgets::units::{Unit, format_sig};
-use airbag_core::run::results::EventKind;
+use airbag_core::run::results::{CanopySummary, EventKind};
 use airbag_core::validation::reference::{self, RowReport, fmt_num};
 use airbag_core::{Design, Run, SimError};
 use egui::{Color32, Grid, RichText, Ui};
@@ -86,8 +86,8 @@ fn published_ui(ui: &mut Ui, design: &Design, s: &airbag_core::Summary) {
     }
 }
 
-/// The landing summary of a rigid-body run: attitude extremes, strike, slide, tip-over and
-/// seat loads, each coloured against its criterion when the design sets one.
+/// The landing summary of a rigid-body run: attitude extremes, strike, slide, tip-over, seat
+/// loads and the canopy's pull, each coloured against its criterion when the design sets one.
 fn landing_ui(
     ui: &mut Ui,
     design: &Design,
@@ -174,6 +174,9 @@ fn landing_ui(
                 "This seat's peak acceleration along its spine axis, and its Dynamic Response Index (the spinal model of the crew-tolerance view, on the traced seat acceleration).",
             );
         }
+        if let Some(c) = &l.canopy {
+            canopy_rows(ui, design, c);
+        }
         row(
             ui,
             "Landing end",
@@ -182,6 +185,45 @@ fn landing_ui(
             "End of the landing: the stroke's end plus the settling time, or the tip-over.",
         );
     });
+}
+
+/// The canopy's rows of a rigid-body run with a canopy pull: its peak pull (and as a share of
+/// the weight), the work it did on the body and when it was released.
+fn canopy_rows(ui: &mut Ui, design: &Design, c: &CanopySummary) {
+    let ms = |t: f64| format!("{} ms", format_sig(t * 1e3, 4));
+    let weight = design.payload.mass_kg * design.environment.gravity_mps2;
+    let share = c.peak_force_n / weight;
+    let share = if share.is_finite() {
+        format!(" ({} × the weight)", format_sig(share, 3))
+    } else {
+        String::new()
+    };
+    row(
+        ui,
+        "Canopy peak pull",
+        format!(
+            "{}{share} at {}",
+            Unit::N.format(c.peak_force_n),
+            ms(c.peak_force_time_s)
+        ),
+        None,
+        "The largest horizontal pull of the rescue canopy at the risers after touch-down, and when (the Canopy pull plot shows it over time).",
+    );
+    row(
+        ui,
+        "Canopy work",
+        format!("{} J", format_sig(c.work_j, 4)),
+        None,
+        "Work the canopy's pull did on the body over the landing: positive when it dragged the body along, negative when it held back a body sliding faster than the wind.",
+    );
+    row(
+        ui,
+        "Canopy release",
+        c.released_time_s
+            .map_or_else(|| "not released".to_owned(), |t| format!("at {}", ms(t))),
+        None,
+        "When the riser release cut the canopy away; not released: none set, or set after the end of the landing.",
+    );
 }
 
 /// A hinged lid's widest angle and when, for people: `23.4° at 12.30 ms`; `None` for the

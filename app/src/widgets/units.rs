@@ -27,6 +27,8 @@ impl Unit {
     pub const M3: Self = Self::si("m³");
     /// Kilograms per second.
     pub const KGPS: Self = Self::si("kg/s");
+    /// Newtons.
+    pub const N: Self = Self::si("N");
     /// Kilonewtons (from N).
     pub const KN: Self = Self {
         symbol: "kN",

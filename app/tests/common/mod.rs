@@ -21,7 +21,9 @@ pub fn result(h: &Harness<'_, WorkbenchApp>, name: &str) -> Option<String> {
         .map(|n| n.accesskit_node().value().unwrap_or_default())
 }
 
-/// Steps the app until the run on screen is of the design being edited, for at most 20 s.
+/// Steps the app until the run on screen is of the design being edited, for at most 60 s (a
+/// rigid-body run on the worker thread of a loaded 2-core machine). Each wait steps one frame,
+/// so a worker's repaints cannot make it fail; the final `run` comes when the worker is idle.
 pub fn settle(h: &mut Harness<'_, WorkbenchApp>) {
     let start = Instant::now();
     loop {
@@ -32,7 +34,7 @@ pub fn settle(h: &mut Harness<'_, WorkbenchApp>) {
         if done {
             break;
         }
-        assert!(start.elapsed() < Duration::from_secs(20), "timed out");
+        assert!(start.elapsed() < Duration::from_secs(60), "timed out");
         std::thread::sleep(Duration::from_millis(20));
         h.step();
     }
