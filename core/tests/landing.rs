@@ -311,6 +311,8 @@ fn a_canopy_pulls_a_frictionless_body_as_the_drag_law_says() {
             let u = wind - tr.ground_speed_mps[k];
             let expect = k_drag * (-t / tau).exp() * u * u;
             assert!((tr.canopy_force_n[k] - expect).abs() < 1e-6 * k_drag * wind * wind);
+            assert!((tr.canopy_force_x_n[k] - expect).abs() < 1e-6 * k_drag * wind * wind);
+            assert!(tr.canopy_force_y_n[k].abs() < 1e-9 * k_drag * wind * wind);
         }
         let l = r.summary.landing.as_ref().unwrap();
         let c = l.canopy.as_ref().unwrap();

@@ -61,42 +61,22 @@ fn pose_at(run: &Run, t: f64) -> Option<Pose> {
     })
 }
 
-/// The slope of the piecewise-linear series `ys` over `ts` at `t`: the segment's that holds
-/// `t` (0 outside the series).
-fn slope(ts: &[f64], ys: &[f64], t: f64) -> f64 {
-    let n = ts.len().min(ys.len());
-    if n < 2 || t < ts[0] || t > ts[n - 1] {
-        return 0.0;
-    }
-    let k = ts[..n].partition_point(|&x| x <= t).clamp(1, n - 1);
-    let dt = ts[k] - ts[k - 1];
-    if dt > 0.0 {
-        (ys[k] - ys[k - 1]) / dt
-    } else {
-        0.0
-    }
-}
-
-/// The canopy's pull at `t`: its size (N, the trace's) and its direction over the ground (a
-/// unit vector, ground frame). The trace keeps only the size; the direction is the wind's
-/// relative to the CG's ground velocity (the pull's is relative to the risers', which differs
-/// by the body's rotation), the wind's own when the two are equal. `None` without a canopy.
+/// The canopy's pull at `t`: its size (N) and its direction over the ground (a unit vector,
+/// ground frame), from the trace's components; the wind's direction while it pulls nothing.
+/// `None` without a canopy.
 fn canopy_pull_at(design: &Design, run: &Run, t: f64) -> Option<(f64, [f64; 2])> {
     let l = design.landing.as_ref()?;
     let c = l.canopy.as_ref()?;
     let tr = run.trace.landing.as_ref()?;
     let ts = &run.trace.time_s;
     let force = sample::at(ts, &tr.canopy_force_n, t)?;
-    let (speed, dir) = c.wind(&l.touchdown);
-    let (s, co) = dir.to_radians().sin_cos();
-    let u = [
-        speed * co - slope(ts, &tr.x_m, t),
-        speed * s - slope(ts, &tr.y_m, t),
-    ];
-    let norm = u[0].hypot(u[1]);
-    let unit = if norm > 1e-6 {
-        [u[0] / norm, u[1] / norm]
+    let fx = sample::at(ts, &tr.canopy_force_x_n, t)?;
+    let fy = sample::at(ts, &tr.canopy_force_y_n, t)?;
+    let norm = fx.hypot(fy);
+    let unit = if norm > 1e-9 * force.max(1.0) {
+        [fx / norm, fy / norm]
     } else {
+        let (s, co) = c.wind(&l.touchdown).1.to_radians().sin_cos();
         [co, s]
     };
     Some((force, unit))
@@ -416,10 +396,6 @@ mod tests {
 
     #[test]
     fn the_pull_points_along_the_wind_relative_to_the_body() {
-        let ts = [0.0, 1.0, 2.0];
-        assert_eq!(slope(&ts, &[0.0, 2.0, 2.0], 0.5), 2.0);
-        assert_eq!(slope(&ts, &[0.0, 2.0, 2.0], 1.5), 0.0);
-        assert_eq!(slope(&ts, &[0.0, 2.0, 2.0], 3.0), 0.0);
         let mut d = airbag_core::document::presets::preset("tl-stream-crosswind.ron")
             .unwrap()
             .unwrap();

@@ -276,7 +276,10 @@ pub(crate) fn record(model: &Model, body: &BodyModel, y: &[f64], tr: &mut Landin
         s.values.push(pose.pos.z + pose.offset(r).z);
     }
     if body.canopy.is_some() {
-        tr.canopy_force_n.push(model.canopy_force(body, y).norm());
+        let f = model.canopy_force(body, y);
+        tr.canopy_force_n.push(f.norm());
+        tr.canopy_force_x_n.push(f.x);
+        tr.canopy_force_y_n.push(f.y);
     }
     for (i, s) in tr.bag_stroke_m.iter_mut().enumerate() {
         let b = &model.bags[i];

@@ -169,6 +169,13 @@ pub struct LandingTrace {
     /// The canopy's horizontal pull at the risers (N); empty without a canopy.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub canopy_force_n: Vec<f64>,
+    /// Its component along the ground frame's `x` (the heading at touch-down) (N); empty
+    /// without a canopy.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub canopy_force_x_n: Vec<f64>,
+    /// Its component along the ground frame's `y` (to the left of that heading) (N).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub canopy_force_y_n: Vec<f64>,
 }
 
 impl Trace {
