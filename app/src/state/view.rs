@@ -123,21 +123,7 @@ impl Curve {
 
 /// The plots of the View menu before the canopy-pull plot came: the plots a session saved
 /// without [`ViewSettings::offered`] chose its shown plots from.
-const BEFORE_CANOPY: [Curve; 13] = [
-    Curve::Height,
-    Curve::Velocity,
-    Curve::Acceleration,
-    Curve::Pressure,
-    Curve::VentArea,
-    Curve::MassFlow,
-    Curve::LidAngle,
-    Curve::Force,
-    Curve::Volume,
-    Curve::Temperature,
-    Curve::Attitude,
-    Curve::SeatG,
-    Curve::Clearance,
-];
+const BEFORE_CANOPY: &[Curve] = Curve::ALL.split_at(13).0;
 
 fn before_canopy() -> Vec<Curve> {
     BEFORE_CANOPY.to_vec()
