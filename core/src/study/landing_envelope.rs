@@ -10,6 +10,10 @@
 //! failure: a pass window above a failure is not reported. Directions are independent and run
 //! in parallel on the rayon pool; every run is a summary-only simulation with early exit
 //! ([`Simulator::set_early_exit`]), which changes no passing run.
+//!
+//! Where there are no threads (the browser), [`LandingEnvelopeSteps`] runs the same search one
+//! simulation at a time on the caller's thread, directions in order ([`DirectionSearch`] is
+//! one direction's search as a state machine, shared by both): the same envelope.
 
 use crate::document::design::Design;
 use crate::run::results::Summary;
@@ -207,82 +211,195 @@ pub fn failed_criteria(design: &Design, s: &Summary) -> Vec<String> {
     out
 }
 
+/// Where a [`DirectionSearch`] is.
+#[derive(Clone, Debug)]
+enum Phase {
+    /// The zero-drift run is next.
+    Zero,
+    /// The coarse scan: step `k` (from 1) is next.
+    Scan(f64),
+    /// Bisecting between the last passing speed and the first failing one.
+    Bisect { hi: f64, limiting: Vec<String> },
+    /// Finished.
+    Done(DirectionLimit),
+}
+
+/// The search of one direction, one simulation at a time: [`DirectionSearch::next_speed`]
+/// names the drift speed to run next, [`DirectionSearch::record`] takes in the criteria that
+/// run failed, until the search is finished. The same speeds, in the same order, as the
+/// one-shot [`run_landing_envelope`].
+#[derive(Clone, Debug)]
+pub struct DirectionSearch {
+    direction_deg: f64,
+    max_speed_mps: f64,
+    scan_step_mps: f64,
+    tolerance_mps: f64,
+    /// The largest speed found to pass so far.
+    pass: f64,
+    runs: usize,
+    phase: Phase,
+}
+
+impl DirectionSearch {
+    /// A search of `direction_deg` under `spec` (checked by the caller).
+    pub fn new(direction_deg: f64, spec: &LandingEnvelopeSpec) -> Self {
+        Self {
+            direction_deg,
+            max_speed_mps: spec.max_speed_mps,
+            scan_step_mps: spec.scan_step_mps,
+            tolerance_mps: spec.tolerance_mps,
+            pass: 0.0,
+            runs: 0,
+            phase: Phase::Zero,
+        }
+    }
+
+    /// The drift direction searched (degrees).
+    pub fn direction_deg(&self) -> f64 {
+        self.direction_deg
+    }
+
+    /// The drift speed to run next (m/s); `None` once the search is finished.
+    pub fn next_speed(&self) -> Option<f64> {
+        match &self.phase {
+            Phase::Zero => Some(0.0),
+            Phase::Scan(k) => Some((k * self.scan_step_mps).min(self.max_speed_mps)),
+            Phase::Bisect { hi, .. } => Some(0.5 * (self.pass + hi)),
+            Phase::Done(_) => None,
+        }
+    }
+
+    /// Takes in the criteria failed at [`DirectionSearch::next_speed`] (empty: it passed).
+    /// Does nothing once the search is finished.
+    pub fn record(&mut self, failed: Vec<String>) {
+        let Some(v) = self.next_speed() else { return };
+        self.runs += 1;
+        let direction_deg = self.direction_deg;
+        let done = |max_speed_mps, failing_speed_mps, limiting, runs| {
+            Phase::Done(DirectionLimit {
+                direction_deg,
+                max_speed_mps,
+                failing_speed_mps,
+                limiting,
+                runs,
+            })
+        };
+        let phase = std::mem::replace(&mut self.phase, Phase::Zero);
+        self.phase = match phase {
+            Phase::Zero if !failed.is_empty() => done(None, Some(0.0), failed, self.runs),
+            Phase::Zero => Phase::Scan(1.0),
+            Phase::Scan(k) if failed.is_empty() => {
+                self.pass = v;
+                if self.pass < self.max_speed_mps {
+                    Phase::Scan(k + 1.0)
+                } else {
+                    done(Some(self.max_speed_mps), None, Vec::new(), self.runs)
+                }
+            }
+            Phase::Scan(_) => self.bisect(v, failed),
+            Phase::Bisect { hi, limiting } => {
+                if failed.is_empty() {
+                    self.pass = v;
+                    self.bisect(hi, limiting)
+                } else {
+                    self.bisect(v, failed)
+                }
+            }
+            Phase::Done(d) => Phase::Done(d),
+        };
+    }
+
+    /// Bisects between the passing speed and `hi` (failing `limiting`), or ends the search
+    /// once the bracket is within the tolerance.
+    fn bisect(&self, hi: f64, limiting: Vec<String>) -> Phase {
+        if hi - self.pass > self.tolerance_mps {
+            Phase::Bisect { hi, limiting }
+        } else {
+            Phase::Done(DirectionLimit {
+                direction_deg: self.direction_deg,
+                max_speed_mps: Some(self.pass),
+                failing_speed_mps: Some(hi),
+                limiting,
+                runs: self.runs,
+            })
+        }
+    }
+
+    /// The direction's limit, once the search is finished.
+    pub fn result(&self) -> Option<&DirectionLimit> {
+        match &self.phase {
+            Phase::Done(d) => Some(d),
+            _ => None,
+        }
+    }
+}
+
+/// The criteria `zero` (the checked zero-drift design) fails drifting at `speed_mps` towards
+/// `direction_deg`: one summary-only simulation (`run_failed` when it does not run).
+fn failed_at(
+    sim: &mut Simulator,
+    zero: &Design,
+    direction_deg: f64,
+    speed_mps: f64,
+) -> Vec<String> {
+    let mut design = zero.clone();
+    if let Some(l) = &mut design.landing {
+        l.touchdown.drift_speed_mps = speed_mps;
+        l.touchdown.drift_direction_deg = direction_deg;
+    }
+    match sim.run(&design, RunOptions { trace: false }) {
+        Ok(run) => failed_criteria(&design, &run.summary),
+        Err(_) => vec!["run_failed".into()],
+    }
+}
+
 /// One direction's search; `None` when cancelled.
 fn search(
     sim: &mut Simulator,
-    base: &Design,
+    zero: &Design,
     direction_deg: f64,
     spec: &LandingEnvelopeSpec,
     control: &EnvelopeControl,
 ) -> Option<DirectionLimit> {
-    let mut design = base.clone();
-    let mut runs = 0;
-    // The failed criteria at drift speed `v` (empty: it passes).
-    let mut eval = |v: f64| -> Option<Vec<String>> {
+    let mut s = DirectionSearch::new(direction_deg, spec);
+    while let Some(v) = s.next_speed() {
         if control.cancel.load(Ordering::Relaxed) {
             return None;
         }
-        if let Some(l) = &mut design.landing {
-            l.touchdown.drift_speed_mps = v;
-            l.touchdown.drift_direction_deg = direction_deg;
-        }
-        runs += 1;
         control.runs.fetch_add(1, Ordering::Relaxed);
-        Some(match sim.run(&design, RunOptions { trace: false }) {
-            Ok(run) => failed_criteria(&design, &run.summary),
-            Err(_) => vec!["run_failed".into()],
-        })
-    };
-    let at_zero = eval(0.0)?;
-    if !at_zero.is_empty() {
-        return Some(DirectionLimit {
-            direction_deg,
-            max_speed_mps: None,
-            failing_speed_mps: Some(0.0),
-            limiting: at_zero,
-            runs,
-        });
+        s.record(failed_at(sim, zero, direction_deg, v));
     }
-    let v_max = spec.max_speed_mps;
-    let mut pass = 0.0;
-    let mut fail: Option<(f64, Vec<String>)> = None;
-    let mut k = 1.0;
-    while fail.is_none() && pass < v_max {
-        let v = (k * spec.scan_step_mps).min(v_max);
-        let failed = eval(v)?;
-        if failed.is_empty() {
-            pass = v;
-        } else {
-            fail = Some((v, failed));
-        }
-        k += 1.0;
+    s.result().cloned()
+}
+
+/// Checks `base` and `spec` and gives the design at zero drift that every run starts from.
+fn zero_drift(base: &Design, spec: &LandingEnvelopeSpec) -> Result<Design, LandingEnvelopeError> {
+    if base.landing.is_none() {
+        return Err(LandingEnvelopeError::NoLanding);
     }
-    let Some((mut hi, mut limiting)) = fail else {
-        return Some(DirectionLimit {
-            direction_deg,
-            max_speed_mps: Some(v_max),
-            failing_speed_mps: None,
-            limiting: Vec::new(),
-            runs,
-        });
-    };
-    while hi - pass > spec.tolerance_mps {
-        let mid = 0.5 * (pass + hi);
-        let failed = eval(mid)?;
-        if failed.is_empty() {
-            pass = mid;
-        } else {
-            hi = mid;
-            limiting = failed;
-        }
+    check_spec(spec)?;
+    let mut zero = base.clone();
+    if let Some(l) = &mut zero.landing {
+        l.touchdown.drift_speed_mps = 0.0;
     }
-    Some(DirectionLimit {
-        direction_deg,
-        max_speed_mps: Some(pass),
-        failing_speed_mps: Some(hi),
-        limiting,
-        runs,
-    })
+    zero.validate().map_err(SimError::from)?;
+    Ok(zero)
+}
+
+/// The envelope of the directions found (in the spec's order), `cancelled` when some are
+/// missing.
+fn envelope(
+    directions: Vec<DirectionLimit>,
+    spec: &LandingEnvelopeSpec,
+    cancelled: bool,
+) -> LandingEnvelope {
+    LandingEnvelope {
+        runs: directions.iter().map(|d| d.runs).sum(),
+        directions,
+        max_speed_mps: spec.max_speed_mps,
+        tolerance_mps: spec.tolerance_mps,
+        cancelled,
+    }
 }
 
 /// Computes the landing envelope of `base` (its drift speed and direction are replaced).
@@ -294,15 +411,7 @@ pub fn run_landing_envelope(
     control: &EnvelopeControl,
     on_direction: impl Fn(&DirectionLimit) + Sync,
 ) -> Result<LandingEnvelope, LandingEnvelopeError> {
-    if base.landing.is_none() {
-        return Err(LandingEnvelopeError::NoLanding);
-    }
-    check_spec(spec)?;
-    let mut zero = base.clone();
-    if let Some(l) = &mut zero.landing {
-        l.touchdown.drift_speed_mps = 0.0;
-    }
-    zero.validate().map_err(SimError::from)?;
+    let zero = zero_drift(base, spec)?;
     let found: Vec<Option<DirectionLimit>> = spec
         .directions_deg
         .par_iter()
@@ -317,14 +426,69 @@ pub fn run_landing_envelope(
         })
         .collect();
     let cancelled = found.iter().any(Option::is_none);
-    let directions: Vec<DirectionLimit> = found.into_iter().flatten().collect();
-    Ok(LandingEnvelope {
-        runs: directions.iter().map(|d| d.runs).sum(),
-        directions,
-        max_speed_mps: spec.max_speed_mps,
-        tolerance_mps: spec.tolerance_mps,
+    Ok(envelope(
+        found.into_iter().flatten().collect(),
+        spec,
         cancelled,
-    })
+    ))
+}
+
+/// The landing envelope one simulation at a time on the caller's thread, directions in the
+/// spec's order (for the browser, which has no threads: a frame runs a few steps). The same
+/// envelope as [`run_landing_envelope`] for the same inputs.
+pub struct LandingEnvelopeSteps {
+    zero: Design,
+    spec: LandingEnvelopeSpec,
+    sim: Simulator,
+    /// The direction under way (`None` once every direction is finished).
+    search: Option<DirectionSearch>,
+    directions: Vec<DirectionLimit>,
+}
+
+impl LandingEnvelopeSteps {
+    /// Checks `base` and `spec` (the errors of [`run_landing_envelope`]) and gets ready to
+    /// step.
+    pub fn new(base: &Design, spec: &LandingEnvelopeSpec) -> Result<Self, LandingEnvelopeError> {
+        let zero = zero_drift(base, spec)?;
+        let mut sim = Simulator::new();
+        sim.set_early_exit(true);
+        Ok(Self {
+            search: Some(DirectionSearch::new(spec.directions_deg[0], spec)),
+            zero,
+            spec: spec.clone(),
+            sim,
+            directions: Vec::new(),
+        })
+    }
+
+    /// True once every direction is finished.
+    pub fn finished(&self) -> bool {
+        self.search.is_none()
+    }
+
+    /// Runs the next simulation, counting it (and a finished direction) in `control`;
+    /// gives the direction it finished, if it did. Does nothing once finished (cancel is
+    /// the caller's: stop stepping and take [`LandingEnvelopeSteps::envelope`]).
+    pub fn step(&mut self, control: &EnvelopeControl) -> Option<DirectionLimit> {
+        let s = self.search.as_mut()?;
+        let v = s.next_speed()?;
+        control.runs.fetch_add(1, Ordering::Relaxed);
+        s.record(failed_at(&mut self.sim, &self.zero, s.direction_deg(), v));
+        let done = s.result()?.clone();
+        self.directions.push(done.clone());
+        control.done.fetch_add(1, Ordering::Relaxed);
+        self.search = self
+            .spec
+            .directions_deg
+            .get(self.directions.len())
+            .map(|&dir| DirectionSearch::new(dir, &self.spec));
+        Some(done)
+    }
+
+    /// The envelope of the directions finished so far (cancelled when some are not).
+    pub fn envelope(&self) -> LandingEnvelope {
+        envelope(self.directions.clone(), &self.spec, !self.finished())
+    }
 }
 
 #[cfg(test)]
@@ -465,6 +629,68 @@ mod tests {
         assert!(env.cancelled);
         assert!(env.directions.is_empty());
         assert_eq!(c.runs.load(Ordering::Relaxed), 0);
+    }
+
+    /// Steps `base` through `spec` to the end, as the browser does.
+    fn stepped(base: &Design, spec: &LandingEnvelopeSpec, c: &EnvelopeControl) -> LandingEnvelope {
+        let mut steps = LandingEnvelopeSteps::new(base, spec).unwrap();
+        let mut finished = Vec::new();
+        while !steps.finished() {
+            finished.extend(steps.step(c));
+        }
+        assert!(steps.step(c).is_none());
+        let env = steps.envelope();
+        assert_eq!(finished, env.directions);
+        env
+    }
+
+    #[test]
+    fn stepping_gives_the_envelope_of_the_one_shot_run() {
+        // The level design strikes nose first and a tight pitch limit stops more directions (both
+        // bisected); a tight g limit fails them all at zero.
+        let mut tight = level();
+        tight.criteria.max_pitch_deg = Some(4.0);
+        let mut failing = level();
+        failing.criteria.max_g = Some(1.0);
+        let spec = quick(&[0.0, 45.0, 90.0, 180.0, 300.0]);
+        let mut bisected = false;
+        for d in [level(), tight, failing] {
+            let (a, b) = (EnvelopeControl::default(), EnvelopeControl::default());
+            let one_shot = run_landing_envelope(&d, &spec, &a, |_| {}).unwrap();
+            let steps = stepped(&d, &spec, &b);
+            assert_eq!(one_shot, steps);
+            assert!(!steps.cancelled);
+            assert_eq!(b.runs.load(Ordering::Relaxed), steps.runs);
+            assert_eq!(b.done.load(Ordering::Relaxed), 5);
+            assert_eq!(
+                a.runs.load(Ordering::Relaxed),
+                b.runs.load(Ordering::Relaxed)
+            );
+            bisected |= steps
+                .directions
+                .iter()
+                .any(|r| r.max_speed_mps.is_some() && r.failing_speed_mps.is_some());
+        }
+        assert!(bisected, "some direction is bisected to a criterion");
+        // Stopped part-way, the finished directions make a cancelled envelope.
+        let c = EnvelopeControl::default();
+        let mut steps = LandingEnvelopeSteps::new(&level(), &spec).unwrap();
+        while c.done.load(Ordering::Relaxed) < 2 {
+            steps.step(&c);
+        }
+        let part = steps.envelope();
+        assert!(part.cancelled);
+        assert_eq!(part.directions.len(), 2);
+        // The checks are those of the one-shot run.
+        let vertical = preset("tl-stream.ron").unwrap().unwrap();
+        assert!(matches!(
+            LandingEnvelopeSteps::new(&vertical, &spec),
+            Err(LandingEnvelopeError::NoLanding)
+        ));
+        assert!(matches!(
+            LandingEnvelopeSteps::new(&level(), &quick(&[])),
+            Err(LandingEnvelopeError::Spec(_))
+        ));
     }
 
     #[test]
