@@ -6,6 +6,7 @@
 //! milliseconds per frame) and the slices' parts are joined with `dispersion::merge`, as a
 //! cluster's shards are, with the same progress and cancel.
 
+use crate::state::job::{self, Inbox};
 use airbag_core::Design;
 use airbag_core::study::dispersion::{
     DispersionError, DispersionPart, DispersionReport, DispersionSpec, Study, analyse, merge,
@@ -14,7 +15,6 @@ use airbag_core::study::dispersion::{
 use airbag_core::study::sweep::SweepControl;
 use std::sync::Arc;
 use std::sync::atomic::Ordering;
-use std::sync::mpsc::{Receiver, channel};
 use web_time::{Duration, Instant};
 
 /// A finished study: the checked study (to redraw inputs and rebuild samples as designs), the
@@ -28,13 +28,13 @@ pub struct DispersionResult {
     pub report: DispersionReport,
 }
 
-/// Samples per slice in the browser (a slice is repeated until the poll's time is spent).
+/// Samples per slice in the browser (a slice is repeated until [`job::SLICE_TIME`] is spent).
 const SLICE_SAMPLES: u64 = 8;
 
 /// Where a study runs.
 enum Engine {
     /// On its own thread, sending the result.
-    Thread(Receiver<Result<DispersionResult, DispersionError>>),
+    Thread(Inbox<(), Result<DispersionResult, String>>),
     /// In slices at each poll, on the caller's thread.
     Slices(Box<Slices>),
 }
@@ -70,34 +70,23 @@ impl DispersionJob {
         let study = Study::new(base, spec).map_err(|e| e.to_string())?;
         let total = study.len();
         let control = Arc::new(SweepControl::default());
-        let (tx, result) = channel();
         let thread_control = Arc::clone(&control);
-        std::thread::Builder::new()
-            .name("airbag-dispersion".into())
-            .spawn(move || {
-                let mut last_repaint = Instant::now();
-                let part = run_range(&study, 0..study.len(), &thread_control, |_| {
-                    if let Some(ctx) = &ctx
-                        && last_repaint.elapsed() > Duration::from_millis(50)
-                    {
-                        last_repaint = Instant::now();
-                        ctx.request_repaint();
-                    }
-                });
-                let out = analyse(&part).map(|report| DispersionResult {
+        let inbox = job::spawn("airbag-dispersion", ctx, move |out| {
+            let part = run_range(&study, 0..study.len(), &thread_control, |_| {
+                out.repaint_now_and_then();
+            });
+            analyse(&part)
+                .map(|report| DispersionResult {
                     study,
                     part,
                     report,
-                });
-                let _ = tx.send(out);
-                if let Some(ctx) = &ctx {
-                    ctx.request_repaint();
-                }
-            })
-            .map_err(|e| format!("cannot start the dispersion thread: {e}"))?;
+                })
+                .map_err(|e| e.to_string())
+        })
+        .map_err(|e| format!("cannot start the dispersion thread: {e}"))?;
         Ok(Self {
             control,
-            engine: Engine::Thread(result),
+            engine: Engine::Thread(inbox),
             total,
             started: Instant::now(),
         })
@@ -142,42 +131,31 @@ impl DispersionJob {
 
     /// Estimated time left, from the rate so far.
     pub fn eta(&self) -> Option<Duration> {
-        let done = self.done();
-        if done == 0 {
-            return None;
-        }
-        let per = self.started.elapsed().as_secs_f64() / done as f64;
-        Some(Duration::from_secs_f64(
-            per * self.total.saturating_sub(done) as f64,
-        ))
+        job::eta(
+            self.started.elapsed(),
+            self.done() as usize,
+            self.total as usize,
+        )
     }
 
     /// The result, once the study has ended (in slices: runs the next slices first).
     pub fn poll(&mut self) -> Option<Result<DispersionResult, String>> {
-        let result = match &mut self.engine {
-            Engine::Thread(result) => result,
-            Engine::Slices(slices) => {
-                return slices
-                    .run(&self.control)
-                    .map(|r| r.map_err(|e| e.to_string()));
+        match &mut self.engine {
+            Engine::Thread(inbox) => {
+                inbox.drain(|()| {}, || Err("the dispersion thread stopped".into()))
             }
-        };
-        match result.try_recv() {
-            Ok(r) => Some(r.map_err(|e| e.to_string())),
-            Err(std::sync::mpsc::TryRecvError::Empty) => None,
-            Err(std::sync::mpsc::TryRecvError::Disconnected) => {
-                Some(Err("the dispersion thread stopped".into()))
-            }
+            Engine::Slices(slices) => slices
+                .run(&self.control)
+                .map(|r| r.map_err(|e| e.to_string())),
         }
     }
 }
 
 impl Slices {
-    /// Runs slices for the sweep's slice time (at least one), or ends the study.
+    /// Runs slices for [`job::SLICE_TIME`] (at least one), or ends the study.
     fn run(&mut self, control: &SweepControl) -> Option<Result<DispersionResult, DispersionError>> {
-        let started = Instant::now();
         let total = self.study.len();
-        loop {
+        job::run_slices(self.ctx.as_ref(), || {
             let cancel = control.cancel.load(Ordering::Relaxed);
             if cancel || self.next >= total {
                 let mut part = match self.part.take() {
@@ -208,14 +186,8 @@ impl Slices {
             });
             self.next = end;
             control.done.store(end as usize, Ordering::Relaxed);
-            if started.elapsed() >= crate::state::sweep_worker::SLICE_TIME {
-                break;
-            }
-        }
-        if let Some(ctx) = &self.ctx {
-            ctx.request_repaint();
-        }
-        None
+            None
+        })
     }
 }
 

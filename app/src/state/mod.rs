@@ -1,8 +1,9 @@
 //! The app's state machinery, with no drawing of its own beyond small dialogs: the commands UI
 //! code returns, the open document with its undo history, the session saved between starts,
-//! crash recovery, the simulation runner and the sweep and dispersion workers (off the UI thread,
-//! or in slices across frames in the browser), file dialogs, baselines, view settings, exports,
-//! the lessons' data and what differs in the browser (`platform`).
+//! crash recovery, the simulation runner and the sweep, dispersion and landing-envelope workers
+//! (off the UI thread, or in slices across frames in the browser: the shared `job`), file
+//! dialogs, baselines, view settings, exports, the lessons' data and what differs in the
+//! browser (`platform`).
 //!
 //! The bottom layer of the app: uses `airbag_core` only.
 
@@ -12,6 +13,7 @@ pub mod dispersion_worker;
 pub mod document;
 pub mod export;
 pub mod files;
+pub mod job;
 pub mod landing_worker;
 pub mod lessons;
 pub mod platform;

@@ -6,6 +6,7 @@
 //! (`sweep_shard::merge_sweep_reports`, which gives exactly the whole sweep's report), with the
 //! same progress, rows and cancel.
 
+use crate::state::job::{self, Inbox};
 use airbag_core::Design;
 use airbag_core::study::sweep::{
     SweepControl, SweepError, SweepReport, SweepRow, SweepSpec, run_sweep, run_sweep_range,
@@ -13,28 +14,19 @@ use airbag_core::study::sweep::{
 use airbag_core::study::sweep_shard::merge_sweep_reports;
 use std::sync::Arc;
 use std::sync::atomic::Ordering;
-use std::sync::mpsc::{Receiver, channel};
 use web_time::{Duration, Instant};
 
 /// Most rows kept for the table; a bigger grid keeps only the report's best rows.
 pub const MAX_ROWS: usize = 100_000;
 
-/// What the worker sends back.
-enum Message {
-    Rows(Vec<SweepRow>),
-    Done(Result<SweepReport, SweepError>),
-}
-
-/// Grid points per slice in the browser (a slice is repeated until [`SLICE_TIME`] is spent).
+/// Grid points per slice in the browser (a slice is repeated until [`job::SLICE_TIME`] is
+/// spent).
 const SLICE_POINTS: usize = 8;
-
-/// Time spent on slices per poll in the browser, so that the window keeps painting.
-pub const SLICE_TIME: Duration = Duration::from_millis(25);
 
 /// Where a sweep runs.
 enum Engine {
-    /// On its own thread, sending messages.
-    Thread(Receiver<Message>),
+    /// On its own thread, sending rows.
+    Thread(Inbox<Vec<SweepRow>, Result<SweepReport, SweepError>>),
     /// In slices at each poll, on the caller's thread.
     Slices(Box<Slices>),
 }
@@ -81,33 +73,20 @@ impl SweepJob {
             return Ok(Self::start_sliced(base, spec, total, ctx));
         }
         let control = Arc::new(SweepControl::default());
-        let (tx, results) = channel();
         let keep_rows = total <= MAX_ROWS;
         let (base, spec, thread_control) = (base.clone(), spec.clone(), Arc::clone(&control));
-        std::thread::Builder::new()
-            .name("airbag-sweep".into())
-            .spawn(move || {
-                let mut last_repaint = Instant::now();
-                let report = run_sweep(&base, &spec, &thread_control, |rows| {
-                    if keep_rows {
-                        let _ = tx.send(Message::Rows(rows.to_vec()));
-                    }
-                    if let Some(ctx) = &ctx
-                        && last_repaint.elapsed() > Duration::from_millis(50)
-                    {
-                        last_repaint = Instant::now();
-                        ctx.request_repaint();
-                    }
-                });
-                let _ = tx.send(Message::Done(report));
-                if let Some(ctx) = &ctx {
-                    ctx.request_repaint();
+        let inbox = job::spawn("airbag-sweep", ctx, move |out| {
+            run_sweep(&base, &spec, &thread_control, |rows| {
+                if keep_rows {
+                    out.send(rows.to_vec());
                 }
+                out.repaint_now_and_then();
             })
-            .map_err(|e| format!("cannot start the sweep thread: {e}"))?;
+        })
+        .map_err(|e| format!("cannot start the sweep thread: {e}"))?;
         Ok(Self {
             control,
-            engine: Engine::Thread(results),
+            engine: Engine::Thread(inbox),
             total,
             started: Instant::now(),
             keep_rows,
@@ -159,66 +138,46 @@ impl SweepJob {
 
     /// Estimated time left, from the rate so far.
     pub fn eta(&self) -> Option<Duration> {
-        let done = self.done();
-        if done == 0 {
-            return None;
-        }
-        let per = self.elapsed().as_secs_f64() / done as f64;
-        Some(Duration::from_secs_f64(
-            per * self.total.saturating_sub(done) as f64,
-        ))
+        job::eta(self.elapsed(), self.done(), self.total)
     }
 
     /// Takes in what the worker sent (in slices: runs the next slices first).
     pub fn poll(&mut self) -> Polled {
         let mut out = Polled::default();
-        let results = match &mut self.engine {
-            Engine::Thread(results) => results,
-            Engine::Slices(slices) => {
-                slices.run(&self.control, self.keep_rows, &mut out);
-                return out;
-            }
+        out.done = match &mut self.engine {
+            Engine::Thread(inbox) => inbox.drain(
+                |rows| out.rows.extend(rows),
+                || Err(SweepError::Grid("the sweep thread stopped".into())),
+            ),
+            Engine::Slices(slices) => slices.run(&self.control, self.keep_rows, &mut out.rows),
         };
-        loop {
-            match results.try_recv() {
-                Ok(Message::Rows(rows)) => out.rows.extend(rows),
-                Ok(Message::Done(report)) => {
-                    out.done = Some(report);
-                    break;
-                }
-                Err(std::sync::mpsc::TryRecvError::Empty) => break,
-                Err(std::sync::mpsc::TryRecvError::Disconnected) => {
-                    out.done = Some(Err(SweepError::Grid("the sweep thread stopped".into())));
-                    break;
-                }
-            }
-        }
         out
     }
 }
 
 impl Slices {
-    /// Runs slices for [`SLICE_TIME`] (at least one), or ends the sweep.
-    fn run(&mut self, control: &SweepControl, keep_rows: bool, out: &mut Polled) {
-        let started = Instant::now();
+    /// Runs slices for [`job::SLICE_TIME`] (at least one), their rows into `rows`; gives the
+    /// report once the sweep has ended.
+    fn run(
+        &mut self,
+        control: &SweepControl,
+        keep_rows: bool,
+        rows: &mut Vec<SweepRow>,
+    ) -> Option<Result<SweepReport, SweepError>> {
         let keep_best = self.spec.keep_best;
-        loop {
+        job::run_slices(self.ctx.as_ref(), || {
             let report = match self.report.take() {
                 Some(r) => r,
                 // The empty range checks the grid and gives the report's frame.
                 None => match run_sweep_range(&self.base, &self.spec, 0..0, control, |_| {}) {
                     Ok(r) => r,
-                    Err(e) => {
-                        out.done = Some(Err(e));
-                        return;
-                    }
+                    Err(e) => return Some(Err(e)),
                 },
             };
             if control.cancel.load(Ordering::Relaxed) || self.next >= report.total {
                 let mut report = report;
                 report.cancelled |= self.next < report.total;
-                out.done = Some(Ok(report));
-                return;
+                return Some(Ok(report));
             }
             let end = (self.next + SLICE_POINTS).min(report.total);
             let part = run_sweep_range(
@@ -226,29 +185,21 @@ impl Slices {
                 &self.spec,
                 self.next..end,
                 &SweepControl::default(),
-                |rows| {
+                |r| {
                     if keep_rows {
-                        out.rows.extend_from_slice(rows);
+                        rows.extend_from_slice(r);
                     }
                 },
             );
             let part = match part {
                 Ok(p) => p,
-                Err(e) => {
-                    out.done = Some(Err(e));
-                    return;
-                }
+                Err(e) => return Some(Err(e)),
             };
             self.report = merge_sweep_reports(&[report, part], keep_best);
             self.next = end;
             control.done.store(end, Ordering::Relaxed);
-            if started.elapsed() >= SLICE_TIME {
-                break;
-            }
-        }
-        if let Some(ctx) = &self.ctx {
-            ctx.request_repaint();
-        }
+            None
+        })
     }
 }
 

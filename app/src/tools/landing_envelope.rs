@@ -128,7 +128,7 @@ impl LandingEnvelopeView {
 
     /// Takes in the job's results.
     fn poll(&mut self) {
-        let Some(job) = &self.job else { return };
+        let Some(job) = &mut self.job else { return };
         let polled = job.poll();
         self.directions.extend(polled.directions);
         self.directions
