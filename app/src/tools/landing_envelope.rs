@@ -1,23 +1,16 @@
 //! Tools ▸ Landing envelope: for the current rigid-body design, the largest drift speed that
-//! passes every criterion against the drift direction, computed on a worker thread
-//! (`airbag_core::study::landing_envelope`) with progress and Cancel, plotted with the
+//! passes every criterion against the drift direction, computed on a worker thread (in the
+//! browser: in slices across frames) by `airbag_core::study::landing_envelope` with progress
+//! and Cancel, drawn as a polar diagram seen from above (or speed against direction) with the
 //! limiting criterion in the hover text. Clicking a direction (in the plot or the table) sets
 //! the design's drift to that boundary, as an undoable edit.
 
 use crate::state::landing_worker::EnvelopeJob;
-use crate::widgets::pick::clicked_point;
+use crate::tools::envelope_plot::{self, EnvelopeData};
 use crate::widgets::progress::{format_duration, progress_row};
 use airbag_core::Design;
 use airbag_core::study::landing_envelope::{DirectionLimit, LandingEnvelope, LandingEnvelopeSpec};
-use egui::{Color32, RichText, Ui};
-use egui_plot::{HLine, Line, Plot, PlotPoint, PlotPoints, Points};
-
-/// Colour of a direction that passes up to the largest speed searched.
-const FULL: Color32 = Color32::from_rgb(0x5c, 0xd6, 0x7a);
-/// Colour of a direction limited by a criterion.
-const LIMITED: Color32 = Color32::from_rgb(0xff, 0x9f, 0x40);
-/// Colour of a direction that fails without drift.
-const NONE: Color32 = Color32::from_rgb(0xff, 0x55, 0x44);
+use egui::{RichText, Ui};
 
 /// What the window asks the app for.
 #[must_use]
@@ -46,6 +39,8 @@ pub struct LandingEnvelopeView {
     error: Option<String>,
     /// Wall time of the last finished envelope.
     elapsed: Option<std::time::Duration>,
+    /// Speed against direction on plain axes instead of the polar diagram.
+    pub cartesian: bool,
 }
 
 impl Default for LandingEnvelopeView {
@@ -61,6 +56,7 @@ impl Default for LandingEnvelopeView {
             report: None,
             error: None,
             elapsed: None,
+            cartesian: false,
         }
     }
 }
@@ -73,6 +69,9 @@ mod tip {
         "The search brackets each direction's limit to this width (bisection after the scan).";
     pub const SCAN: &str = "The coarse scan from zero: pass and fail need not be monotone in speed, so each direction is scanned at this step first and its first failure bisected.";
     pub const PLOT: &str = "The largest drift speed that passes every criterion, per drift direction (body frame: 0° nose first, 90° to the left). Green: passes up to the largest speed searched; orange: limited by the criterion named in the hover text; red at 0: fails without drift. Click a point to set the design's drift to that boundary (undoable).";
+    pub const POLAR: &str = "Seen from above, nose up: each direction's largest passing drift speed is the distance from the centre (rings in m/s, the dashed green rim the largest speed searched); the shaded region is safe. Green: passes up to the rim; orange: limited by the criterion named in the hover text; red cross on the rim and dashed spoke: fails without drift. The white diamond is the design's drift now. Click a point to set the design's drift to that boundary (undoable).";
+    pub const VIEW: &str =
+        "The polar diagram seen from above the aircraft, or speed against direction on plain axes.";
 }
 
 /// The directions `0, step, 2·step, …` below 360° (at most 360 of them).
@@ -167,6 +166,7 @@ impl LandingEnvelopeView {
             report,
             error,
             elapsed,
+            cartesian,
         } = self;
         egui::Grid::new("envelope_inputs")
             .num_columns(2)
@@ -248,7 +248,11 @@ impl LandingEnvelopeView {
                 ui.horizontal(|ui| {
                     let start = ui
                         .button("Run envelope")
-                        .on_hover_text("Compute the envelope of the current design on a worker thread (all cores).")
+                        .on_hover_text(if cfg!(target_arch = "wasm32") {
+                            "Compute the envelope of the current design, a few runs per frame."
+                        } else {
+                            "Compute the envelope of the current design on a worker thread (all cores)."
+                        })
                         .clicked();
                     ui.label(
                         RichText::new(format!(
@@ -300,87 +304,32 @@ impl LandingEnvelopeView {
             return command;
         }
         let v_max = *max_speed_mps;
-        let pts: Vec<(usize, PlotPoint)> = found
-            .iter()
-            .enumerate()
-            .map(|(k, d)| {
-                (
-                    k,
-                    PlotPoint::new(d.direction_deg, d.max_speed_mps.unwrap_or(0.0)),
-                )
-            })
-            .collect();
         let current = design
             .landing
             .as_ref()
             .map(|l| (l.touchdown.drift_direction_deg, l.touchdown.drift_speed_mps));
-        let response = Plot::new("landing_envelope_plot")
-            .height(280.0)
-            .include_x(0.0)
-            .include_x(360.0)
-            .include_y(0.0)
-            .include_y(v_max)
-            .allow_drag(false)
-            .allow_scroll(false)
-            .x_axis_label("drift direction [°] (0 nose first, 90 to the left)")
-            .y_axis_label("largest passing drift [m/s]")
-            .label_formatter(|hover| {
-                use egui_plot::HoverPosition;
-                Some(match hover {
-                    HoverPosition::NearDataPoint { plot_name, .. } if !plot_name.is_empty() => {
-                        plot_name.to_string()
-                    }
-                    HoverPosition::NearDataPoint { position, .. }
-                    | HoverPosition::Elsewhere { position } => {
-                        format!("{:.0}°, {:.2} m/s", position.x, position.y)
-                    }
-                })
-            })
-            .show(ui, |pui| {
-                let mut line: Vec<[f64; 2]> = pts.iter().map(|(_, p)| [p.x, p.y]).collect();
-                // Close the envelope round 360°.
-                if let Some(first) = found.first()
-                    && first.direction_deg == 0.0
-                {
-                    line.push([360.0, first.max_speed_mps.unwrap_or(0.0)]);
-                }
-                pui.line(
-                    Line::new("", PlotPoints::new(line))
-                        .color(Color32::from_gray(170))
-                        .width(1.5),
-                );
-                pui.hline(
-                    HLine::new("", v_max)
-                        .color(FULL.gamma_multiply(0.5))
-                        .allow_hover(false),
-                );
-                for d in found.iter() {
-                    let color = match (d.max_speed_mps, d.limiting.is_empty()) {
-                        (None, _) => NONE,
-                        (Some(_), true) => FULL,
-                        (Some(_), false) => LIMITED,
-                    };
-                    let name = format!("{}°: {}", d.direction_deg, describe(d, v_max));
-                    pui.points(
-                        Points::new(
-                            name,
-                            vec![[d.direction_deg, d.max_speed_mps.unwrap_or(0.0)]],
-                        )
-                        .color(color)
-                        .radius(4.0),
-                    );
-                }
-                if let Some((dir, v)) = current {
-                    pui.points(
-                        Points::new("the design's drift now", vec![[dir.rem_euclid(360.0), v]])
-                            .color(Color32::WHITE)
-                            .shape(egui_plot::MarkerShape::Diamond)
-                            .radius(5.0),
-                    );
-                }
-            });
-        ui.label(RichText::new(tip::PLOT).small().weak());
-        if let Some(k) = clicked_point(&response, &pts)
+        let describe_limit = |d: &DirectionLimit| describe(d, v_max);
+        let data = EnvelopeData {
+            directions: &found[..],
+            max_speed_mps: v_max,
+            closed: report.as_ref().is_some_and(|r| !r.cancelled) && found.len() > 2,
+            current,
+            describe: &describe_limit,
+        };
+        ui.horizontal(|ui| {
+            ui.selectable_value(cartesian, false, "Polar")
+                .on_hover_text(tip::VIEW);
+            ui.selectable_value(cartesian, true, "Against direction")
+                .on_hover_text(tip::VIEW);
+        });
+        let clicked = if *cartesian {
+            envelope_plot::cartesian(ui, &data)
+        } else {
+            envelope_plot::polar(ui, &data)
+        };
+        let note = if *cartesian { tip::PLOT } else { tip::POLAR };
+        ui.label(RichText::new(note).small().weak());
+        if let Some(k) = clicked
             && let Some(d) = at_boundary(design, &found[k])
         {
             command = LandingEnvelopeCommand::Edit(Box::new(d));

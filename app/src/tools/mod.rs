@@ -6,6 +6,7 @@ pub mod budget;
 pub mod crew;
 pub mod dispersion;
 pub mod droptest;
+pub mod envelope_plot;
 pub mod landing_envelope;
 pub(crate) mod sweep;
 pub mod validation;
