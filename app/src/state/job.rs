@@ -150,8 +150,19 @@ mod tests {
         };
         assert_eq!(done, "done");
         assert_eq!(parts, [0, 1, 2, 3, 4]);
-        // The thread is gone with its sender.
-        assert_eq!(inbox.drain(|_| {}, || "lost"), Some("lost"));
+        // The thread is gone with its sender, once it has finished returning (it may still be
+        // dropping its sender right after it sent the end).
+        let gone = loop {
+            assert!(
+                started.elapsed() < Duration::from_secs(10),
+                "the sender lingers"
+            );
+            if let Some(d) = inbox.drain(|_| {}, || "lost") {
+                break d;
+            }
+            std::thread::yield_now();
+        };
+        assert_eq!(gone, "lost");
     }
 
     #[test]
