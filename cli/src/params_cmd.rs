@@ -30,6 +30,13 @@ pub fn apply_sets(design: &mut Design, sets: &[String]) -> Result<(), Failure> {
                      one, e.g. the preset tl-stream-drift.ron"
                 )));
             }
+            if path.starts_with("landing.canopy.")
+                && design.landing.as_ref().is_some_and(|l| l.canopy.is_none())
+            {
+                return Err(bad(format!(
+                    "`{path}` is a parameter of the canopy's pull after touch-down and this                      design's landing section has no `canopy` (add `canopy: Some(())` to it for                      the defaults, or open the preset tl-stream-canopy-drag.ron)"
+                )));
+            }
             return Err(bad(format!(
                 "`{path}` selects no field of this design (no such bag or vent, or a field of \
                  another variant; `airbag params` lists the paths)"

@@ -639,6 +639,41 @@ fn landing_paths_set_rigid_body_designs_and_name_the_missing_section_otherwise()
 }
 
 #[test]
+fn the_canopy_pull_is_in_the_json_and_its_paths_need_its_section() {
+    let base = simulate_json(&["simulate", "presets/tl-stream-canopy-drag.ron", "--json"]);
+    let c = &base["canopy"];
+    assert!(c["peak_force_n"].as_f64().unwrap() > 1000.0, "{c}");
+    assert!(c["work_j"].as_f64().unwrap() > 0.0, "{c}");
+    assert!(c["released_time_s"].is_null(), "{c}");
+    let e = &base["landing_energy"];
+    assert_eq!(e["canopy_work_j"], c["work_j"]);
+    // A release set from the command line fires, and the slide shortens.
+    let released = simulate_json(&[
+        "simulate",
+        "presets/tl-stream-canopy-drag.ron",
+        "--set",
+        "landing.canopy.release_time_s=0.5",
+        "--json",
+    ]);
+    assert_eq!(released["canopy"]["released_time_s"].as_f64(), Some(0.5));
+    assert!(released["slide_m"].as_f64().unwrap() < base["slide_m"].as_f64().unwrap());
+    // Without a canopy section its paths name what is missing.
+    let o = airbag(&[
+        "simulate",
+        "presets/tl-stream-crosswind.ron",
+        "--set",
+        "landing.canopy.collapse_time_s=5",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("has no `canopy`"), "{}", stderr(&o));
+    let o = simulate_json(&["simulate", "presets/tl-stream-crosswind.ron", "--json"]);
+    assert!(
+        o.get("canopy").is_none(),
+        "a design without a canopy has no canopy key"
+    );
+}
+
+#[test]
 fn docs_parameters_md_is_what_the_table_generates() {
     let o = airbag(&["params", "--markdown"]);
     assert!(o.status.success(), "{}", stderr(&o));

@@ -2,8 +2,8 @@
 //! (issue 11: at most 5× the vertical run).
 //!
 //! `cargo bench -p airbag_core --bench landing`. "vertical" is `tl-stream.ron` as it runs
-//! (its three similar bags as one) and bag by bag; the landings are the three rigid-body
-//! presets. Summary mode (no trace), one reused `Simulator`, as a sweep runs them.
+//! (its three similar bags as one) and bag by bag; the landings are the rigid-body presets
+//! (the canopy drag's followed 3 s after the stroke, not 1.5). Summary mode (no trace), one reused `Simulator`, as a sweep runs them.
 
 use airbag_core::document::presets::preset;
 use airbag_core::run::simulation::Simulator;
@@ -26,6 +26,7 @@ fn bench(c: &mut Criterion) {
         ("level", load("tl-stream-level.ron")),
         ("drift", load("tl-stream-drift.ron")),
         ("crosswind", load("tl-stream-crosswind.ron")),
+        ("canopy drag", load("tl-stream-canopy-drag.ron")),
     ] {
         let mut sim = Simulator::new();
         g.bench_function(label, |b| {
