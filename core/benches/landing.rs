@@ -3,7 +3,8 @@
 //!
 //! `cargo bench -p airbag_core --bench landing`. "vertical" is `tl-stream.ron` as it runs
 //! (its three similar bags as one) and bag by bag; the landings are the rigid-body presets
-//! (the canopy drag's followed 3 s after the stroke, not 1.5). Summary mode (no trace), one reused `Simulator`, as a sweep runs them.
+//! (the canopy drag's followed 3 s after the stroke, not 1.5). Summary mode (no trace), one
+//! reused `Simulator`, as a sweep runs them.
 
 use airbag_core::document::presets::preset;
 use airbag_core::run::simulation::Simulator;
