@@ -391,3 +391,31 @@ fn a_canopy_on_the_tl_stream_presets_keeps_the_books() {
         );
     }
 }
+
+/// A landing cut off by its settling time while the body still moves says so; one followed to
+/// rest does not.
+#[test]
+fn a_landing_cut_off_while_moving_is_flagged() {
+    let d = load("tl-stream-canopy-drag.ron");
+    let moving = simulate(&d).unwrap().summary;
+    assert!(
+        moving
+            .warnings
+            .iter()
+            .any(|w| w.contains("still moving") && w.contains("canopy still pulling")),
+        "{:?}",
+        moving.warnings
+    );
+    let mut released = d.clone();
+    let c = released.landing.as_mut().unwrap().canopy.as_mut().unwrap();
+    c.release_time_s = Some(0.5);
+    let s = simulate(&released).unwrap().summary;
+    assert!(
+        s.warnings.iter().all(|w| !w.contains("still moving")),
+        "{:?}",
+        s.warnings
+    );
+    // It came to rest before the settling time ran out.
+    let limit = s.end_time_s + d.landing.as_ref().unwrap().settle_time_s;
+    assert!(s.landing.unwrap().landing_end_time_s < limit - 0.5);
+}

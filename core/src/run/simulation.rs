@@ -1484,7 +1484,35 @@ impl<'a> Simulation<'a> {
             landing: None,
         };
         if let (Some(w), Some(body)) = (&self.landing, &model.body) {
-            s.landing = Some(w.summary(model, body, last_y, integ.t(), peak_g.best));
+            let l = w.summary(model, body, last_y, integ.t(), peak_g.best);
+            // A landing cut off by its settling time while the body still moves: its slide
+            // and extremes are not final.
+            let pose = model.pose(body, last_y);
+            let (speed, rate) = (pose.vel.norm(), pose.w.norm());
+            if !w.settled()
+                && !w.beyond_recovery()
+                && self.phase == Phase::Landing
+                && (speed >= crate::run::landing_watch::REST_SPEED
+                    || rate >= crate::run::landing_watch::REST_RATE)
+            {
+                let pull = l
+                    .canopy
+                    .as_ref()
+                    .map(|_| model.canopy_force(body, last_y).norm())
+                    .filter(|&f| f > 0.0)
+                    .map_or(String::new(), |f| {
+                        format!(", the canopy still pulling {f:.0} N")
+                    });
+                s.warnings.push(format!(
+                    "the landing was followed for landing.settle_time_s = {} s after the stroke \
+                     and the body was still moving at its end ({speed:.3} m/s, {:.2}°/s{pull}): \
+                     the slide and the attitude extremes may not be final; raise the settling \
+                     time to follow it to rest",
+                    body.settle_time,
+                    rate.to_degrees()
+                ));
+            }
+            s.landing = Some(l);
         }
         s.checks = checks(design, &s);
         s.passes = s.checks.iter().all(|c| c.passed) && reason != EndReason::TimeLimit;
