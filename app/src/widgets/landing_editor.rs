@@ -363,9 +363,7 @@ fn canopy_ui(
 pub fn full_canopy_pull(design: &Design) -> Option<(f64, f64)> {
     let l = design.landing.as_ref()?;
     let c = l.canopy.as_ref()?;
-    let (w, _) = c.wind(&l.touchdown);
-    let rho = design.environment.ambient.density_kg_m3();
-    let pull = 0.5 * rho * c.drag_area_m2 * w * w;
+    let pull = c.full_pull_n(&l.touchdown, design.environment.ambient.density_kg_m3());
     let weight = design.payload.mass_kg * design.environment.gravity_mps2;
     Some((pull, pull / weight))
 }

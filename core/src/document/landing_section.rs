@@ -122,6 +122,24 @@ impl Default for CanopyPull {
 }
 
 impl CanopyPull {
+    /// The drag constant `k = ½·ρ·C_D·S` (kg/m) of the inflated canopy in air of density
+    /// `rho` (kg/m³): the pull is `k·φ·|u|·u` ([`crate::physics::parachute::canopy_pull`]).
+    pub fn drag_constant(&self, rho: f64) -> f64 {
+        0.5 * rho * self.drag_area_m2
+    }
+
+    /// The pull of the fully inflated canopy on a body at rest in the ground wind of the
+    /// touch-down `t`, `½·ρ·C_D·S·w²` (N), in air of density `rho` (kg/m³).
+    pub fn full_pull_n(&self, t: &Touchdown, rho: f64) -> f64 {
+        let (w, _) = self.wind(t);
+        crate::physics::parachute::canopy_pull(
+            self.drag_constant(rho),
+            1.0,
+            nalgebra::Vector2::new(w, 0.0),
+        )
+        .norm()
+    }
+
     /// The wind over the ground `(speed, direction)` (m/s, degrees) for the touch-down `t`.
     pub fn wind(&self, t: &Touchdown) -> (f64, f64) {
         (

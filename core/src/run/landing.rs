@@ -246,7 +246,7 @@ impl BodyModel {
                 let (speed, dir) = c.wind(t);
                 let dir = dir.to_radians();
                 CanopyModel {
-                    k: 0.5 * d.environment.ambient.density_kg_m3() * c.drag_area_m2,
+                    k: c.drag_constant(d.environment.ambient.density_kg_m3()),
                     wind: Vector2::new(speed * dir.cos(), speed * dir.sin()),
                     riser: Vector3::new(c.riser_x_m, c.riser_y_m, c.riser_z_m),
                     inv_tau: 1.0 / c.collapse_time_s,

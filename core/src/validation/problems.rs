@@ -249,7 +249,7 @@ pub fn canopy_pulled_speed(d: &Design, t_s: f64) -> f64 {
     let l = d.landing.as_ref().expect("a landing section");
     let c = l.canopy.as_ref().expect("a canopy");
     let (w, _) = c.wind(&l.touchdown);
-    let k = 0.5 * d.environment.ambient.density_kg_m3() * c.drag_area_m2;
+    let k = c.drag_constant(d.environment.ambient.density_kg_m3());
     let tau = c.collapse_time_s;
     let m = d.payload.mass_kg;
     let u = 1.0 / (1.0 / w + k * tau / m * (1.0 - (-t_s / tau).exp()));
