@@ -605,6 +605,15 @@ impl Model {
         Some((d, vp, canopy_pull(c.k, phi, c.wind - vp)))
     }
 
+    /// The work the canopy's pull has done on the body by state `y` (J); zero without one.
+    pub fn canopy_work(&self, body: &BodyModel, y: &[f64]) -> f64 {
+        if body.canopy.is_some() {
+            y[self.canopy_work_index()]
+        } else {
+            0.0
+        }
+    }
+
     /// The canopy's horizontal pull at state `y` (N, ground frame); zero without one.
     pub fn canopy_force(&self, body: &BodyModel, y: &[f64]) -> Vector2<f64> {
         let pose = self.pose(body, y);

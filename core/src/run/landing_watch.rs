@@ -191,11 +191,7 @@ impl Watch {
         let gas = y_end[model.work_index()];
         let contact = y_end[model.contact_work_index()];
         let friction = y_end[model.friction_work_index()];
-        let canopy_work = if body.canopy.is_some() {
-            y_end[model.canopy_work_index()]
-        } else {
-            0.0
-        };
+        let canopy_work = model.canopy_work(body, y_end);
         LandingSummary {
             max_pitch_deg: self.max_pitch.0.to_degrees(),
             max_pitch_time_s: self.max_pitch.1,

@@ -1462,11 +1462,7 @@ impl<'a> Simulation<'a> {
                             - model.body_energy(body, y_end)
                             - y_end[model.contact_work_index()]
                             - y_end[model.friction_work_index()]
-                            + if body.canopy.is_some() {
-                                y_end[model.canopy_work_index()]
-                            } else {
-                                0.0
-                            }
+                            + model.canopy_work(body, y_end)
                     }
                     _ => 0.5 * m * (model.v1 * model.v1 - v_end * v_end) + m * g * stroke,
                 },
@@ -1495,14 +1491,12 @@ impl<'a> Simulation<'a> {
                 && (speed >= crate::run::landing_watch::REST_SPEED
                     || rate >= crate::run::landing_watch::REST_RATE)
             {
-                let pull = l
-                    .canopy
-                    .as_ref()
-                    .map(|_| model.canopy_force(body, last_y).norm())
-                    .filter(|&f| f > 0.0)
-                    .map_or(String::new(), |f| {
-                        format!(", the canopy still pulling {f:.0} N")
-                    });
+                let f = model.canopy_force(body, last_y).norm();
+                let pull = if f > 0.0 {
+                    format!(", the canopy still pulling {f:.0} N")
+                } else {
+                    String::new()
+                };
                 s.warnings.push(format!(
                     "the landing was followed for landing.settle_time_s = {} s after the stroke \
                      and the body was still moving at its end ({speed:.3} m/s, {:.2}°/s{pull}): \
