@@ -8,22 +8,11 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use std::time::{Duration, Instant};
 
-fn harness(app: WorkbenchApp) -> Harness<'static, WorkbenchApp> {
-    let mut h = Harness::builder()
-        .with_size([1600.0, 3200.0])
-        .build_ui_state(|ui, app: &mut WorkbenchApp| app.ui(ui), app);
-    h.run();
-    h
-}
+mod common;
+use common::{harness, open_coarse_envelope, result};
 
 fn level() -> WorkbenchApp {
     WorkbenchApp::with_design(preset("tl-stream-level.ron").unwrap().unwrap())
-}
-
-/// The text shown for a results row (its accessible value), if the row is there.
-fn result(h: &Harness<'_, WorkbenchApp>, name: &str) -> Option<String> {
-    h.query_by(|n| n.role() == Role::Label && n.label().as_deref() == Some(name))
-        .map(|n| n.accesskit_node().value().unwrap_or_default())
 }
 
 /// Steps the app (runs may be on the worker) until `done` holds, for at most `limit`.
@@ -123,23 +112,9 @@ fn switching_the_rigid_body_model_on_and_moving_the_drift_slider_reruns() {
 #[test]
 fn the_landing_envelope_runs_to_completion_and_sets_the_drift_as_an_undoable_edit() {
     let mut h = harness(level());
-    h.get_by_label("Tools").click();
-    h.run();
-    h.get_by_label("Landing envelope…").click();
-    h.run();
     // The vertical model's design would get an explanation instead; this one has the inputs.
     // Keep it fast: two directions, a coarse search.
-    for (name, v) in [
-        ("Direction step", 180.0),
-        ("Largest drift speed", 4.0),
-        ("Scan step", 2.0),
-        ("Tolerance", 0.5),
-    ] {
-        // The number field, not its row's label.
-        h.get_by(|n| n.label().as_deref() == Some(name) && n.role() != Role::Label)
-            .set_value_accesskit(v);
-        h.run();
-    }
+    open_coarse_envelope(&mut h, 180.0);
     let plan: Vec<String> = h
         .query_all_by(|n| {
             n.label()

@@ -5,13 +5,12 @@
 use airbag_core::document::presets::preset;
 use airbag_workbench::WorkbenchApp;
 use airbag_workbench::tools::envelope_plot::POLAR_REACH;
-use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use std::time::{Duration, Instant};
 
 mod common;
-use common::{harness, result, settle};
+use common::{harness, open_coarse_envelope, result, settle};
 
 /// The accessible value of the node labelled `name`, if it is there.
 fn value(h: &Harness<'_, WorkbenchApp>, name: &str) -> Option<String> {
@@ -36,21 +35,8 @@ fn the_polar_envelope_shows_its_summary_and_a_click_sets_the_drift() {
         preset("tl-stream-level.ron").unwrap().unwrap(),
     ));
     settle(&mut h);
-    h.get_by_label("Tools").click();
-    h.run();
-    h.get_by_label("Landing envelope…").click();
-    h.run();
     // Four directions (nose, left, tail, right), a coarse search.
-    for (name, v) in [
-        ("Direction step", 90.0),
-        ("Largest drift speed", 4.0),
-        ("Scan step", 2.0),
-        ("Tolerance", 0.5),
-    ] {
-        h.get_by(|n| n.label().as_deref() == Some(name) && n.role() != Role::Label)
-            .set_value_accesskit(v);
-        h.run();
-    }
+    open_coarse_envelope(&mut h, 90.0);
     assert!(value(&h, "Landing envelope polar plot").is_none());
     h.get_by_label("Run envelope").click_accesskit();
     h.run_steps(1);

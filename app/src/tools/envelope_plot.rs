@@ -112,6 +112,24 @@ fn hover_text(hover: &HoverPosition<'_>, polar: bool) -> Option<String> {
 }
 
 /// The summary the plot carries for assistive technology (and tests).
+/// The marker of the design's drift now, at plot point `p`.
+fn current_marker(p: [f64; 2]) -> Points<'static> {
+    Points::new("the design's drift now", vec![p])
+        .id("envelope_current")
+        .color(Color32::WHITE)
+        .shape(MarkerShape::Diamond)
+        .radius(5.0)
+}
+
+/// Gives the plot `id` its accessible `label`, with the envelope's summary as its value.
+fn describe(ui: &Ui, id: egui::Id, label: &str, data: &EnvelopeData<'_>) {
+    let text = summary(data);
+    ui.ctx().accesskit_node_builder(id, |node| {
+        node.set_label(label);
+        node.set_value(text);
+    });
+}
+
 fn summary(data: &EnvelopeData<'_>) -> String {
     let count = |c: Color32| data.directions.iter().filter(|d| color(d) == c).count();
     format!(
@@ -200,21 +218,15 @@ pub fn polar(ui: &mut Ui, data: &EnvelopeData<'_>) -> Option<usize> {
                 pui.points(points);
             }
             if let Some((dir, v)) = data.current {
-                pui.points(
-                    Points::new("the design's drift now", vec![polar_point(dir, v)])
-                        .id("envelope_current")
-                        .color(Color32::WHITE)
-                        .shape(MarkerShape::Diamond)
-                        .radius(5.0),
-                );
+                pui.points(current_marker(polar_point(dir, v)));
             }
         });
-    let text = summary(data);
-    ui.ctx()
-        .accesskit_node_builder(response.response.id, |node| {
-            node.set_label("Landing envelope polar plot");
-            node.set_value(text.clone());
-        });
+    describe(
+        ui,
+        response.response.id,
+        "Landing envelope polar plot",
+        data,
+    );
     clicked_point(&response, &markers)
 }
 
@@ -397,20 +409,10 @@ pub fn cartesian(ui: &mut Ui, data: &EnvelopeData<'_>) -> Option<usize> {
                 );
             }
             if let Some((dir, v)) = data.current {
-                pui.points(
-                    Points::new("the design's drift now", vec![[dir.rem_euclid(360.0), v]])
-                        .color(Color32::WHITE)
-                        .shape(MarkerShape::Diamond)
-                        .radius(5.0),
-                );
+                pui.points(current_marker([dir.rem_euclid(360.0), v]));
             }
         });
-    let text = summary(data);
-    ui.ctx()
-        .accesskit_node_builder(response.response.id, |node| {
-            node.set_label("Landing envelope plot");
-            node.set_value(text.clone());
-        });
+    describe(ui, response.response.id, "Landing envelope plot", data);
     clicked_point(&response, &pts)
 }
 

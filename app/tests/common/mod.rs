@@ -1,4 +1,6 @@
-//! Helpers shared by the workbench's kittest files (`mod common;` in each).
+//! Helpers shared by the workbench's kittest files (`mod common;` in each; each file uses
+//! the ones it needs).
+#![allow(dead_code)]
 
 use airbag_workbench::WorkbenchApp;
 use egui::accesskit::Role;
@@ -39,4 +41,24 @@ pub fn settle(h: &mut Harness<'_, WorkbenchApp>) {
         h.step();
     }
     h.run();
+}
+
+/// Opens Tools ▸ Landing envelope and sets a coarse, quick search: a direction every
+/// `direction_step_deg`, drift speeds up to 4 m/s in steps of 2 m/s, bisected to 0.5 m/s.
+pub fn open_coarse_envelope(h: &mut Harness<'_, WorkbenchApp>, direction_step_deg: f64) {
+    h.get_by_label("Tools").click();
+    h.run();
+    h.get_by_label("Landing envelope…").click();
+    h.run();
+    for (name, v) in [
+        ("Direction step", direction_step_deg),
+        ("Largest drift speed", 4.0),
+        ("Scan step", 2.0),
+        ("Tolerance", 0.5),
+    ] {
+        // The number field, not its row's label.
+        h.get_by(|n| n.label().as_deref() == Some(name) && n.role() != Role::Label)
+            .set_value_accesskit(v);
+        h.run();
+    }
 }
