@@ -5,6 +5,7 @@
 //! Uses [`crate::document`], [`crate::solver`] and [`crate::physics`].
 
 pub mod landing;
+pub mod landing_jacobian;
 pub mod landing_watch;
 pub mod model;
 pub mod results;

@@ -220,6 +220,29 @@ impl BagModel {
         }
     }
 
+    /// `d²V/dh²` (m) at height `h` (m), for the rigid-body model's Jacobian: the polynomial
+    /// laws' constant, zero above the inflated height, central differences of
+    /// [`Self::volume`] for pillows and tables (one-sided within a step of the top).
+    #[inline]
+    pub fn volume_curvature(&self, h: f64) -> f64 {
+        if h >= self.h0 {
+            return 0.0;
+        }
+        match self.kernel {
+            Kernel::Prism { .. } => 0.0,
+            Kernel::HorizontalCylinder { pi_l, .. } => -pi_l / 2.0,
+            Kernel::Semicylinder { l, .. } => -2.0 * l,
+            Kernel::General => {
+                let step = 1e-6 * self.h0;
+                if h + step < self.h0 {
+                    (self.volume(h + step).1 - self.volume(h - step).1) / (2.0 * step)
+                } else {
+                    (self.volume(h).1 - self.volume(h - step).1) / step
+                }
+            }
+        }
+    }
+
     /// Pressure (Pa), volume (m³) and density (kg/m³) of gas mass `m` (kg) in geometric
     /// volume `vg` (m³): the isentrope at `m/vg` (the volume floored at [`Self::v_floor`]),
     /// or, for a compliant fabric above ambient, in the stretched volume `vg + C·(p − p_atm)`
@@ -765,6 +788,22 @@ impl OdeSystem for Model {
     fn first_step_skip(&self) -> std::ops::Range<usize> {
         let e = 2 + self.bags.len();
         e..e + self.body_extra()
+    }
+
+    /// The rigid-body model's closed-form Jacobian ([`crate::run::landing_jacobian`]); the
+    /// vertical model and hinged lids keep forward differences.
+    fn jacobian(
+        &self,
+        _t: f64,
+        y: &[f64],
+        steps: &[f64],
+        jac: &mut [f64],
+    ) -> std::ops::Range<usize> {
+        if self.body_jacobian(y, steps, jac) {
+            0..self.stiff_dim()
+        } else {
+            0..0
+        }
     }
 
     /// The equations of the module doc, bag by bag. The flux per unit area is computed once per

@@ -33,6 +33,21 @@ pub trait OdeSystem {
     fn first_step_skip(&self) -> std::ops::Range<usize> {
         0..0
     }
+    /// Writes columns of the Jacobian `∂f/∂y` at `(t, y)` over the leading
+    /// [`Self::stiff_dim`] states into `jac` (column-major `dim × stiff_dim`, column `j` is
+    /// `∂f/∂y_j`) and returns the range of columns it wrote; a stiff solver takes forward
+    /// differences for the others. `steps[j]` is the forward-difference step the solver takes
+    /// for state `j` (state units), for a system that differences some of its laws itself.
+    /// Default: none.
+    fn jacobian(
+        &self,
+        _t: f64,
+        _y: &[f64],
+        _steps: &[f64],
+        _jac: &mut [f64],
+    ) -> std::ops::Range<usize> {
+        0..0
+    }
 }
 
 /// Why the integrator could not go on.

@@ -7,7 +7,8 @@
 //! `(I/(h·γ) − J)·K_i = f(t + α_i·h, y + Σ a_ij·K_j) + Σ (c_ij/h)·K_j`,
 //! `y_new = y + Σ m_i·K_i`, error estimate `Σ e_i·K_i`.
 //!
-//! The Jacobian `J` is taken by forward differences over the system's leading
+//! The Jacobian `J` is the system's own ([`OdeSystem::jacobian`]) or else taken by forward
+//! differences, over the system's leading
 //! [`OdeSystem::stiff_dim`] states only; the remaining quadrature states enter the linear
 //! system as a block-triangular part (their columns of `J` are zero), so the LU factorisation
 //! stays the size of the physical core (2 + number of bags). Dense output is the cubic Hermite
@@ -80,6 +81,8 @@ pub struct Rodas3 {
     /// `W = I/(h·γ) − J_cc`, LU-factorised in place (row-major `nc × nc`), and its pivots.
     lu: Vec<f64>,
     piv: Vec<usize>,
+    /// Forward-difference step per core state (state units).
+    deltas: Vec<f64>,
 }
 
 /// In-place LU factorisation with partial pivoting of the row-major `n × n` matrix `a`
@@ -194,6 +197,7 @@ impl Rodas3 {
         fill(&mut self.lu, nc * nc);
         self.piv.clear();
         self.piv.resize(nc, 0);
+        fill(&mut self.deltas, nc);
         self.dense.set_hermite(t0, 0.0, y0, y0, &self.f0, &self.f0);
     }
 
@@ -209,27 +213,31 @@ impl Rodas3 {
         self.f0_valid = false;
     }
 
-    /// Forward-difference Jacobian columns of the core states at `(t, y)`, `f0 = f(t, y)`.
+    /// Jacobian columns of the core states at `(t, y)`: the system's own
+    /// ([`OdeSystem::jacobian`]) where it has them, forward differences for the rest,
+    /// `f0 = f(t, y)`.
     fn jacobian(&mut self, sys: &impl OdeSystem) {
         let n = self.y.len();
         let nc = self.nc;
-        self.ytmp.copy_from_slice(&self.y);
         for j in 0..nc {
-            let yj = self.y[j];
             let scale = self.atol[j] / self.rtol.max(1e-300);
-            let delta = (f64::EPSILON.sqrt() * yj.abs().max(scale)).max(1e-300);
-            // Perturb one state at a time, restoring the previous one.
-            if j > 0 {
-                self.ytmp[j - 1] = self.y[j - 1];
-            }
+            self.deltas[j] = (f64::EPSILON.sqrt() * self.y[j].abs().max(scale)).max(1e-300);
+        }
+        let own = sys.jacobian(self.t, &self.y, &self.deltas, &mut self.jac);
+        self.ytmp.copy_from_slice(&self.y);
+        for j in (0..nc).filter(|j| !own.contains(j)) {
+            let yj = self.y[j];
+            let delta = self.deltas[j];
+            // Perturb one state at a time, restoring it after.
             self.ytmp[j] = yj + delta;
             sys.rhs(self.t, &self.ytmp, &mut self.fcn);
+            self.ytmp[j] = yj;
             let col = &mut self.jac[j * n..(j + 1) * n];
             for i in 0..n {
                 col[i] = (self.fcn[i] - self.f0[i]) / delta;
             }
+            self.evals += 1;
         }
-        self.evals += nc;
     }
 
     /// Takes one accepted step, ending no later than `t_end` (s).
