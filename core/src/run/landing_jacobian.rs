@@ -31,9 +31,9 @@
 //! forward differences along the presets' trajectories.
 
 use crate::physics::rigid_body::NOISE_SPEED;
-use crate::run::landing::{BodyModel, EXTRA};
+use crate::run::landing::{BodyModel, EXTRA, LEVEL_SPREAD};
 use crate::run::model::{H, Model, V};
-use nalgebra::{Matrix2, Matrix3, SMatrix, SVector, Vector2, Vector3};
+use nalgebra::{Matrix2, Matrix3, SVector, Vector2, Vector3};
 
 /// Local columns: `h, v, v_x, v_y, q_w, q_i, q_j, q_k, ω_x, ω_y, ω_z, φ`.
 const K: usize = 12;
@@ -49,35 +49,64 @@ const GAS_ROWS: usize = 16;
 
 /// Gradient of a scalar over the local columns.
 type G = SVector<f64, K>;
-/// Gradient of a 2-vector.
-type G2 = SMatrix<f64, 2, K>;
-/// Gradient of a 3-vector.
-type G3 = SMatrix<f64, 3, K>;
+/// Gradient of a 2-vector: one row per component.
+type G2 = [G; 2];
+/// Gradient of a 3-vector: one row per component.
+type G3 = [G; 3];
 
-/// `∇p × s + p × ∇s`, column by column.
+/// The zero gradient of a 3-vector.
 #[inline]
-fn cross_grad(gp: &G3, p: &Vector3<f64>, s: &Vector3<f64>, gs: &G3) -> G3 {
-    let mut out = G3::zeros();
-    for c in 0..K {
-        let a = gp.column(c).into_owned();
-        let b = gs.column(c).into_owned();
-        out.set_column(c, &(a.cross(s) + p.cross(&b)));
-    }
-    out
+fn zero3() -> G3 {
+    [G::zeros(); 3]
 }
 
-/// The row of a 3-vector gradient as a scalar gradient.
+/// `∇p × s + p × ∇s`.
 #[inline]
-fn row(g: &G3, r: usize) -> G {
-    g.row(r).transpose()
+fn cross_grad(gp: &G3, p: &Vector3<f64>, s: &Vector3<f64>, gs: &G3) -> G3 {
+    [
+        gp[1] * s.z - gp[2] * s.y + gs[2] * p.y - gs[1] * p.z,
+        gp[2] * s.x - gp[0] * s.z + gs[0] * p.z - gs[2] * p.x,
+        gp[0] * s.y - gp[1] * s.x + gs[1] * p.x - gs[0] * p.y,
+    ]
+}
+
+/// `∇a + ∇b`.
+#[inline]
+fn add3(a: &G3, b: &G3) -> G3 {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+/// `M·∇v` for a constant matrix `M`.
+#[inline]
+fn mat3(m: &Matrix3<f64>, g: &G3) -> G3 {
+    std::array::from_fn(|r| g[0] * m[(r, 0)] + g[1] * m[(r, 1)] + g[2] * m[(r, 2)])
+}
+
+/// `M·∇v` for a constant 2×2 matrix `M`.
+#[inline]
+fn mat2(m: &Matrix2<f64>, g: &G2) -> G2 {
+    [
+        g[0] * m[(0, 0)] + g[1] * m[(0, 1)],
+        g[0] * m[(1, 0)] + g[1] * m[(1, 1)],
+    ]
+}
+
+/// `c ⊗ ∇x`: the gradient of `c·x` for a constant 2-vector `c` and a scalar `x`.
+#[inline]
+fn outer2(c: &Vector2<f64>, g: &G) -> G2 {
+    [g * c.x, g * c.y]
+}
+
+/// `(∇v)ᵀ·c`: the gradient of `c·v` for a constant 2-vector `c`.
+#[inline]
+fn dot2(g: &G2, c: &Vector2<f64>) -> G {
+    g[0] * c.x + g[1] * c.y
 }
 
 /// `(∇x, ∇y, 0)` of a 2-vector gradient.
 #[inline]
 fn lift(g: &G2) -> G3 {
-    let mut out = G3::zeros();
-    out.fixed_rows_mut::<2>(0).copy_from(g);
-    out
+    [g[0], g[1], G::zeros()]
 }
 
 /// Gradients of the loads over the local columns, and their parts per bag's gas mass.
@@ -190,9 +219,12 @@ impl Kin {
     /// `R·r` and its gradient for a body-frame vector `r`.
     #[inline]
     fn rotate(&self, r: &Vector3<f64>) -> (Vector3<f64>, G3) {
-        let mut g = G3::zeros();
+        let mut g = zero3();
         for j in 0..4 {
-            g.set_column(LQ + j, &(self.dr[j] * r));
+            let d = self.dr[j] * r;
+            for (row, v) in g.iter_mut().zip(d.iter()) {
+                row[LQ + j] = *v;
+            }
         }
         (self.r * r, g)
     }
@@ -202,7 +234,7 @@ impl Kin {
     fn point_velocity(&self, d: &Vector3<f64>, gd: &G3) -> (Vector3<f64>, G3) {
         (
             self.vel + self.w.cross(d),
-            self.g_vel + cross_grad(&self.g_w, &self.w, d, gd),
+            add3(&self.g_vel, &cross_grad(&self.g_w, &self.w, d, gd)),
         )
     }
 
@@ -225,20 +257,16 @@ fn add_vertical_torque(
     gs: &G,
 ) {
     *tau += Vector3::new(p.y * s, -p.x * s, 0.0);
-    let gx = row(gp, 1) * s + gs * p.y;
-    let gy = -(row(gp, 0) * s + gs * p.x);
-    g_tau.row_mut(0).add_assign(&gx.transpose());
-    g_tau.row_mut(1).add_assign(&gy.transpose());
+    g_tau[0] += gp[1] * s + gs * p.y;
+    g_tau[1] -= gp[0] * s + gs * p.x;
 }
 
 /// Adds `p × (f_x, f_y, 0)` with gradients to the torque.
 #[inline]
 fn add_horizontal_torque(g_tau: &mut G3, p: &Vector3<f64>, gp: &G3, f: &Vector2<f64>, gf: &G2) {
     let f3 = Vector3::new(f.x, f.y, 0.0);
-    *g_tau += cross_grad(gp, p, &f3, &lift(gf));
+    *g_tau = add3(g_tau, &cross_grad(gp, p, &f3, &lift(gf)));
 }
-
-use std::ops::AddAssign;
 
 impl Model {
     /// The Jacobian of the rigid-body right-hand side over the stiff states at `y`, column-major
@@ -276,16 +304,21 @@ impl Model {
         let q = [y[e + 2], y[e + 3], y[e + 4], y[e + 5]];
         let (r, dr) = rotation_grad(q);
         let w_b = Vector3::new(y[e + 6], y[e + 7], y[e + 8]);
-        let mut g_vel = G3::zeros();
-        g_vel[(0, LVX)] = 1.0;
-        g_vel[(1, LVY)] = 1.0;
-        g_vel[(2, LV)] = 1.0;
-        let mut g_w = G3::zeros();
+        let mut g_vel = zero3();
+        g_vel[0][LVX] = 1.0;
+        g_vel[1][LVY] = 1.0;
+        g_vel[2][LV] = 1.0;
+        let mut g_w = zero3();
         for j in 0..4 {
-            g_w.set_column(LQ + j, &(dr[j] * w_b));
+            let d = dr[j] * w_b;
+            for rr in 0..3 {
+                g_w[rr][LQ + j] = d[rr];
+            }
         }
-        for k in 0..3 {
-            g_w.set_column(LW + k, &r.column(k).into_owned());
+        for rr in 0..3 {
+            for k in 0..3 {
+                g_w[rr][LW + k] = r[(rr, k)];
+            }
         }
         let kin = Kin {
             r,
@@ -345,9 +378,7 @@ impl Model {
         jac[e * n + x] = 1.0;
         jac[(e + 1) * n + x + 1] = 1.0;
         for (state, rr) in [(e, 0), (e + 1, 1), (V, 2)] {
-            set(jac, state, &(row(&lg.f, rr) / mass), &|i| {
-                lg.mass[i].0[rr] / mass
-            });
+            set(jac, state, &(lg.f[rr] / mass), &|i| lg.mass[i].0[rr] / mass);
         }
         // Quaternion rate, bilinear in (q, ω_b).
         let [qw, qx, qy, qz] = q;
@@ -368,28 +399,29 @@ impl Model {
             }
         }
         // Euler's equations.
-        let tau_b = r.transpose() * torque;
         let iw = body.inertia * w_b;
-        let mut g_taub = r.transpose() * lg.tau;
+        let mut g_taub = mat3(&r.transpose(), &lg.tau);
         for j in 0..4 {
-            g_taub
-                .column_mut(LQ + j)
-                .add_assign(&(dr[j].transpose() * torque));
+            let d = dr[j].transpose() * torque;
+            for rr in 0..3 {
+                g_taub[rr][LQ + j] += d[rr];
+            }
         }
-        let mut g_gyro = G3::zeros();
         for k in 0..3 {
             let ek = Vector3::ith(k, 1.0);
-            g_gyro.set_column(LW + k, &(ek.cross(&iw) + w_b.cross(&(body.inertia * ek))));
+            let d = ek.cross(&iw) + w_b.cross(&(body.inertia * ek));
+            for rr in 0..3 {
+                g_taub[rr][LW + k] -= d[rr];
+            }
         }
-        let g_wd = body.inverse * (g_taub - g_gyro);
+        let g_wd = mat3(&body.inverse, &g_taub);
         let m_wd: Vec<Vector3<f64>> = lg
             .mass
             .iter()
             .map(|(_, t, _)| body.inverse * (r.transpose() * t))
             .collect();
-        let _ = tau_b;
         for k in 0..3 {
-            set(jac, e + 6 + k, &row(&g_wd, k), &|i| m_wd[i][k]);
+            set(jac, e + 6 + k, &g_wd[k], &|i| m_wd[i][k]);
         }
         // Energy books: d(work)/dt = −P_gas, contact −P_contact, friction −P_friction.
         let books = [
@@ -431,29 +463,28 @@ impl Model {
         let (a, g_a) = kin.rotate(&body.mounts[i]);
         let (u, g_u) = kin.rotate(&body.axes[i]);
         let g_z = kin.g_z();
-        let g_h0 = g_z + row(&g_a, 2);
-        let g_h1 = row(&g_u, 2);
+        let g_h0 = g_z + g_a[2];
+        let g_h1 = g_u[2];
         let (va, g_va) = kin.point_velocity(&a, &g_a);
         let w0 = va.z;
-        let g_w0 = row(&g_va, 2);
+        let g_w0 = g_va[2];
         let wu = kin.w.cross(&u);
         let g_wu = cross_grad(&kin.g_w, &kin.w, &u, &g_u);
         let w1 = wu.z;
-        let g_w1 = row(&g_wu, 2);
+        let g_w1 = g_wu[2];
         let g0 = Vector3::new(a.x, a.y, -kin.pos_z);
         let mut g_g0 = g_a;
-        g_g0.set_row(2, &(-g_z).transpose());
+        g_g0[2] = -g_z;
         let g1 = Vector3::new(u.x, u.y, 0.0);
         let mut g_g1 = g_u;
-        g_g1.set_row(2, &G::zeros().transpose());
+        g_g1[2] = G::zeros();
         let (s0v, g_s0v) = kin.point_velocity(&g0, &g_g0);
         let s0 = s0v.xy();
-        let g_s0: G2 = g_s0v.fixed_rows::<2>(0).into_owned();
+        let g_s0: G2 = [g_s0v[0], g_s0v[1]];
         let s1v = kin.w.cross(&g1);
         let s1 = s1v.xy();
-        let g_s1: G2 = cross_grad(&kin.g_w, &kin.w, &g1, &g_g1)
-            .fixed_rows::<2>(0)
-            .into_owned();
+        let g_s1v = cross_grad(&kin.g_w, &kin.w, &g1, &g_g1);
+        let g_s1: G2 = [g_s1v[0], g_s1v[1]];
         let h = y[H];
         let inv_n = body.inv_n[i];
         // First pass: volume and Σ V', Σ ξ·V'.
@@ -513,7 +544,35 @@ impl Model {
             beta: [Vector2<f64>; 2],
         }
         let mut mo = Mom::default();
-        for &xi in &body.xi[i] {
+        // A level bag whose strips all bear alike (the same contact and friction regimes, one
+        // slip) has summands that are cubics in ξ: the symmetric two-point rule at ±√(Σξ²/N),
+        // weight N/2 each, sums them exactly.
+        let half = body.half_span[i];
+        let count = body.xi[i].len() as f64;
+        let uniform = {
+            let hs = h + (body.c_ref + a.z);
+            let level = (u.z * half).abs() <= LEVEL_SPREAD * b.h0;
+            let one_slip = s1.norm() * half <= NOISE_SPEED;
+            let (mut base, mut spread, mut contact_ok) = (0.0, 0.0, true);
+            if hs < body.h_flat {
+                let depth = body.h_flat - hs;
+                contact_ok = body.k - body.lambda * (w0 + half * w1.abs()) > 0.0;
+                base = inv_n * depth * (body.k - body.lambda * w0);
+                spread = inv_n * depth * body.lambda * half * w1.abs();
+            }
+            if hs < b.h0 && hs >= body.h_flat {
+                base += gauge * b.volume(hs).1 * inv_n;
+            }
+            let friction_ok = !friction_on || base - spread > 0.0 || base + spread <= 0.0;
+            level && one_slip && contact_ok && friction_ok
+        };
+        let rule = [
+            (-body.xi_sq_mean[i].sqrt(), 0.5 * count),
+            (body.xi_sq_mean[i].sqrt(), 0.5 * count),
+        ];
+        let xis = &body.xi[i];
+        let npts = if uniform { 2 } else { xis.len() };
+        for (xi, wt) in (0..npts).map(|k| if uniform { rule[k] } else { (xis[k], 1.0) }) {
             let hs = h + (body.c_ref + (a.z + xi * u.z));
             let vz = w0 + xi * w1;
             let slip = Vector2::new(s0.x + xi * s1.x, s0.y + xi * s1.y);
@@ -547,7 +606,7 @@ impl Model {
             let nn_v = nc_v;
             let fh = fz_h + nc_h;
             let fv = nc_v;
-            let xs = [1.0, xi, xi * xi];
+            let xs = [wt, wt * xi, wt * xi * xi];
             for p in 0..3 {
                 mo.fh[p] += xs[p] * fh;
                 mo.fv[p] += xs[p] * fv;
@@ -556,15 +615,15 @@ impl Model {
                 mo.fz[p] += xs[p] * (fz + nc);
                 mo.fg[p] += xs[p] * fz_g;
             }
-            mo.gas[0] += vz * fz_h;
-            mo.gas[1] += xi * vz * fz_h;
-            mo.gas[2] += vz * fz_g;
-            mo.gas[3] += fz;
-            mo.gas[4] += xi * fz;
-            mo.con[0] += vz * nc_h;
-            mo.con[1] += xi * vz * nc_h;
-            mo.con[2] += nc + vz * nc_v;
-            mo.con[3] += xi * (nc + vz * nc_v);
+            mo.gas[0] += xs[0] * vz * fz_h;
+            mo.gas[1] += xs[1] * vz * fz_h;
+            mo.gas[2] += xs[0] * vz * fz_g;
+            mo.gas[3] += xs[0] * fz;
+            mo.gas[4] += xs[1] * fz;
+            mo.con[0] += xs[0] * vz * nc_h;
+            mo.con[1] += xs[1] * vz * nc_h;
+            mo.con[2] += xs[0] * (nc + vz * nc_v);
+            mo.con[3] += xs[1] * (nc + vz * nc_v);
             if friction_on && nn > 0.0 {
                 let (f, pp, mm) = friction_grad(body.mu, nn, slip, body.v_eps);
                 for p in 0..3 {
@@ -577,14 +636,14 @@ impl Model {
                     mo.f[p] += f * xs[p];
                 }
                 let alpha = slip.dot(&pp);
-                mo.fr[0] += alpha * nn_h;
-                mo.fr[1] += xi * alpha * nn_h;
-                mo.fr[2] += alpha * nn_v;
-                mo.fr[3] += xi * alpha * nn_v;
-                mo.fr[4] += alpha * nn_g;
+                mo.fr[0] += xs[0] * alpha * nn_h;
+                mo.fr[1] += xs[1] * alpha * nn_h;
+                mo.fr[2] += xs[0] * alpha * nn_v;
+                mo.fr[3] += xs[1] * alpha * nn_v;
+                mo.fr[4] += xs[0] * alpha * nn_g;
                 let beta = mm * slip + f;
-                mo.beta[0] += beta;
-                mo.beta[1] += beta * xi;
+                mo.beta[0] += beta * xs[0];
+                mo.beta[1] += beta * xs[1];
             }
         }
         // Assemble: normal forces.
@@ -595,7 +654,7 @@ impl Model {
         let g_sfx = comb([mo.fh[1], mo.fh[2], mo.fv[1], mo.fv[2], mo.fg[1]]);
         let (sf, sfx) = (mo.fz[0], mo.fz[1]);
         force.z += sf;
-        lg.f.row_mut(2).add_assign(&g_sf.transpose());
+        lg.f[2] += g_sf;
         let mp = &mut lg.mass[i];
         mp.0.z += mo.fg[0] * gm;
         add_vertical_torque(torque, &mut lg.tau, &a, &g_a, sf, &g_sf);
@@ -606,13 +665,16 @@ impl Model {
         // Friction.
         if friction_on {
             let comb2 = |c: [Vector2<f64>; 5], m0: &Matrix2<f64>, m1: &Matrix2<f64>| -> G2 {
-                c[0] * g_h0.transpose()
-                    + c[1] * g_h1.transpose()
-                    + c[2] * g_w0.transpose()
-                    + c[3] * g_w1.transpose()
-                    + c[4] * g_gauge.transpose()
-                    + m0 * g_s0
-                    + m1 * g_s1
+                let (a, b) = (mat2(m0, &g_s0), mat2(m1, &g_s1));
+                std::array::from_fn(|r| {
+                    g_h0 * c[0][r]
+                        + g_h1 * c[1][r]
+                        + g_w0 * c[2][r]
+                        + g_w1 * c[3][r]
+                        + g_gauge * c[4][r]
+                        + a[r]
+                        + b[r]
+                })
             };
             let g_f0 = comb2(
                 [mo.pnh[0], mo.pnh[1], mo.pnv[0], mo.pnv[1], mo.png[0]],
@@ -627,7 +689,8 @@ impl Model {
             let (f0, f1) = (mo.f[0], mo.f[1]);
             force.x += f0.x;
             force.y += f0.y;
-            lg.f.fixed_rows_mut::<2>(0).add_assign(&g_f0);
+            lg.f[0] += g_f0[0];
+            lg.f[1] += g_f0[1];
             *torque +=
                 g0.cross(&Vector3::new(f0.x, f0.y, 0.0)) + g1.cross(&Vector3::new(f1.x, f1.y, 0.0));
             add_horizontal_torque(&mut lg.tau, &g0, &g_g0, &f0, &g_f0);
@@ -642,8 +705,8 @@ impl Model {
                 + g_w0 * mo.fr[2]
                 + g_w1 * mo.fr[3]
                 + g_gauge * mo.fr[4]
-                + g_s0.transpose() * mo.beta[0]
-                + g_s1.transpose() * mo.beta[1];
+                + dot2(&g_s0, &mo.beta[0])
+                + dot2(&g_s1, &mo.beta[1]);
             mp.2[2] += mo.fr[4] * gm;
         }
         lg.power[0] += g_h0 * mo.gas[0]
@@ -673,10 +736,10 @@ impl Model {
                 continue;
             }
             let depth = -z;
-            let g_depth = -(g_z + row(&g_d, 2));
+            let g_depth = -(g_z + g_d[2]);
             let (vp, g_vp) = kin.point_velocity(&d, &g_d);
             let vz = vp.z;
-            let g_vz = row(&g_vp, 2);
+            let g_vz = g_vp[2];
             let raw = depth * (body.k - body.lambda * vz);
             if raw <= 0.0 {
                 continue;
@@ -684,7 +747,7 @@ impl Model {
             let nn = raw;
             let g_n = g_depth * (body.k - body.lambda * vz) - g_vz * (body.lambda * depth);
             force.z += nn;
-            lg.f.row_mut(2).add_assign(&g_n.transpose());
+            lg.f[2] += g_n;
             add_vertical_torque(torque, &mut lg.tau, &d, &g_d, nn, &g_n);
             lg.power[1] += g_n * vz + g_vz * nn;
             if body.mu <= 0.0 {
@@ -692,18 +755,20 @@ impl Model {
             }
             let gp = Vector3::new(d.x, d.y, -kin.pos_z);
             let mut g_gp = g_d;
-            g_gp.set_row(2, &(-g_z).transpose());
+            g_gp[2] = -g_z;
             let (sv, g_sv) = kin.point_velocity(&gp, &g_gp);
             let slip = sv.xy();
-            let g_slip: G2 = g_sv.fixed_rows::<2>(0).into_owned();
+            let g_slip: G2 = [g_sv[0], g_sv[1]];
             let (f, pp, mm) = friction_grad(body.mu, nn, slip, body.v_eps);
-            let g_f = pp * g_n.transpose() + mm * g_slip;
+            let (a, b) = (outer2(&pp, &g_n), mat2(&mm, &g_slip));
+            let g_f: G2 = [a[0] + b[0], a[1] + b[1]];
             force.x += f.x;
             force.y += f.y;
-            lg.f.fixed_rows_mut::<2>(0).add_assign(&g_f);
+            lg.f[0] += g_f[0];
+            lg.f[1] += g_f[1];
             *torque += gp.cross(&Vector3::new(f.x, f.y, 0.0));
             add_horizontal_torque(&mut lg.tau, &gp, &g_gp, &f, &g_f);
-            lg.power[2] += g_f.transpose() * slip + g_slip.transpose() * f;
+            lg.power[2] += dot2(&g_f, &slip) + dot2(&g_slip, &f);
         }
     }
 
@@ -726,7 +791,7 @@ impl Model {
         let (d, g_d) = kin.rotate(&c.riser);
         let (vp3, g_vp3) = kin.point_velocity(&d, &g_d);
         let vp = vp3.xy();
-        let g_vp: G2 = g_vp3.fixed_rows::<2>(0).into_owned();
+        let g_vp: G2 = [g_vp3[0], g_vp3[1]];
         let rel = c.wind - vp;
         let speed = rel.norm();
         let f = rel * (c.k * phi * speed);
@@ -736,13 +801,16 @@ impl Model {
         } else {
             Matrix2::zeros()
         };
-        let mut g_f = -(df * g_vp);
+        let dg = mat2(&df, &g_vp);
+        let mut g_f: G2 = [-dg[0], -dg[1]];
         let dphi = rel * (c.k * speed);
-        g_f.column_mut(LPHI).add_assign(&dphi);
-        lg.f.fixed_rows_mut::<2>(0).add_assign(&g_f);
+        g_f[0][LPHI] += dphi.x;
+        g_f[1][LPHI] += dphi.y;
+        lg.f[0] += g_f[0];
+        lg.f[1] += g_f[1];
         *torque += d.cross(&Vector3::new(f.x, f.y, 0.0));
         add_horizontal_torque(&mut lg.tau, &d, &g_d, &f, &g_f);
-        lg.power[3] += g_f.transpose() * vp + g_vp.transpose() * f;
+        lg.power[3] += dot2(&g_f, &vp) + dot2(&g_vp, &f);
     }
 }
 
@@ -786,6 +854,11 @@ mod tests {
             (0.02, -0.5, 1.5, 0.3, 4.0, -3.0, 0.2, -0.5, 0.3, 0.3),
             (0.0, -0.2, 0.01, -0.02, 8.0, 1.0, 0.0, 0.3, 0.0, 0.3),
             (-0.05, 0.1, 0.2, 0.0, -12.0, 9.0, 0.5, -0.5, 0.2, 0.2),
+            // Level: the two-point rule (bags pressed in, flat with a pitch rate, at rest).
+            (0.5, -6.0, 2.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.8),
+            (0.005, -0.3, 1.0, -0.2, 0.0, 0.0, 0.0, 0.4, 0.0, 0.3),
+            (0.005, -0.1, 0.0, 0.0, 0.0, 0.0, 0.3, 0.0, 0.0, 0.3),
+            (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.3),
         ] {
             let mut y = y0.clone();
             y[H] = h;
