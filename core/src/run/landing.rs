@@ -373,8 +373,20 @@ impl Model {
 
     /// Height above the ground of the body point `r_body` (m).
     pub fn point_height(&self, body: &BodyModel, y: &[f64], r_body: &Vector3<f64>) -> f64 {
-        let p = self.pose(body, y);
-        p.pos.z + p.offset(r_body).z
+        Self::point_height_in(&self.pose(body, y), r_body)
+    }
+
+    /// [`Self::point_height`] with the body's pose at hand.
+    #[inline]
+    pub fn point_height_in(pose: &Pose, r_body: &Vector3<f64>) -> f64 {
+        pose.pos.z + pose.offset(r_body).z
+    }
+
+    /// The heights of bag `i`'s mount and axis above the CG at `pose`, `(a_z, u_z)` (m, –):
+    /// strip `k`'s local height is `h + (c_ref + (a_z + ξ_k·u_z))`.
+    #[inline]
+    pub fn strip_line(&self, body: &BodyModel, pose: &Pose, i: usize) -> (f64, f64) {
+        ((pose.r * body.mounts[i]).z, (pose.r * body.axes[i]).z)
     }
 
     /// A strip's volume law at local height `hs` (m): `(V, dV/dh)` of bag `i`'s shape, held
@@ -402,15 +414,13 @@ impl Model {
 
     /// Local height of strip `k` of bag `i` at state `y` (m).
     pub fn strip_height_at(&self, body: &BodyModel, y: &[f64], i: usize, k: usize) -> f64 {
-        let pose = self.pose(body, y);
-        let (az, uz) = ((pose.r * body.mounts[i]).z, (pose.r * body.axes[i]).z);
+        let (az, uz) = self.strip_line(body, &self.pose(body, y), i);
         y[H] + (body.c_ref + (az + body.xi[i][k] * uz))
     }
 
     /// Local heights of bag `i`'s strips at state `y` into `out` (m).
     pub fn strip_heights(&self, body: &BodyModel, y: &[f64], i: usize, out: &mut Vec<f64>) {
-        let pose = self.pose(body, y);
-        let (az, uz) = ((pose.r * body.mounts[i]).z, (pose.r * body.axes[i]).z);
+        let (az, uz) = self.strip_line(body, &self.pose(body, y), i);
         out.clear();
         out.extend(
             body.xi[i]
@@ -801,10 +811,41 @@ impl Model {
     pub fn body_accelerations(&self, body: &BodyModel, y: &[f64]) -> (Vector3<f64>, Vector3<f64>) {
         let pose = self.pose(body, y);
         let l = with_bag_states(self.bags.len(), |st| self.body_loads_at(body, &pose, y, st));
+        self.accelerations_of(body, &pose, &l)
+    }
+
+    /// [`Self::body_accelerations`] from the body's `pose` and the loads `l` at one state.
+    pub fn accelerations_of(
+        &self,
+        body: &BodyModel,
+        pose: &Pose,
+        l: &Loads,
+    ) -> (Vector3<f64>, Vector3<f64>) {
         let a = l.force / self.mass + body.gravity;
         let tau = pose.r.transpose() * l.torque;
         let wd = angular_acceleration(&body.inertia, &body.inverse, &pose.w_body, &tau);
         (a, pose.r * wd)
+    }
+
+    /// What the run observes of the body at state `y` in one evaluation: its pose, its loads,
+    /// each bag's gauge pressure into `gauges` (Pa) and the CG's vertical acceleration (g, up
+    /// positive), as [`Model::pressures_and_accel`] gives it.
+    pub fn body_observables(
+        &self,
+        body: &BodyModel,
+        y: &[f64],
+        gauges: &mut [f64],
+    ) -> (Pose, Loads, f64) {
+        let pose = self.pose(body, y);
+        let l = with_bag_states(self.bags.len(), |st| {
+            let l = self.body_loads_at(body, &pose, y, st);
+            for (o, (g, _)) in gauges.iter_mut().zip(st.iter()) {
+                *o = *g;
+            }
+            l
+        });
+        let accel = (l.force.z / self.mass + body.gravity.z) / self.g;
+        (pose, l, accel)
     }
 
     /// Acceleration (g) of the body point `r_body` along the body's `z` axis (the seat's spine

@@ -12,7 +12,7 @@
 
 use crate::physics::rigid_body::{convex_hull, euler, support_margin, tilt};
 use crate::physics::spine::{SpineModel, dri_response};
-use crate::run::landing::BodyModel;
+use crate::run::landing::{BodyModel, Pose};
 use crate::run::model::Model;
 use crate::run::results::{
     CanopySummary, LandingEnergy, LandingSummary, LandingTrace, NamedSeries, SeatSummary, Strike,
@@ -85,7 +85,7 @@ impl Watch {
                 .map(|_| Peak::new(0.0, model.canopy_force(body, y0).norm())),
             released: None,
         };
-        w.observe(model, body, 0.0, y0);
+        w.observe(body, &model.pose(body, y0), 0.0);
         w
     }
 
@@ -113,9 +113,8 @@ impl Watch {
             .is_some_and(|t0| self.last_t - t0 >= REST_TIME)
     }
 
-    /// Takes in the state `y` at time `t` (s).
-    pub(crate) fn observe(&mut self, model: &Model, body: &BodyModel, t: f64, y: &[f64]) {
-        let pose = model.pose(body, y);
+    /// Takes in the body's `pose` at time `t` (s).
+    pub(crate) fn observe(&mut self, body: &BodyModel, pose: &Pose, t: f64) {
         let resting = pose.vel.norm() < REST_SPEED && pose.w.norm() < REST_RATE;
         self.rest_since = if resting {
             self.rest_since.or(Some(t))
@@ -131,13 +130,12 @@ impl Watch {
             self.max_roll = (roll.abs(), t);
         }
         self.last_tilt = tilt(&pose.r);
-        self.last_margin = self.margin(model, body, y);
+        self.last_margin = self.margin(body, pose);
         self.min_margin = self.min_margin.min(self.last_margin);
     }
 
-    /// The support margin at state `y` (m), see the module docs.
-    fn margin(&mut self, model: &Model, body: &BodyModel, y: &[f64]) -> f64 {
-        let pose = model.pose(body, y);
+    /// The support margin with the body at `pose` (m), see the module docs.
+    fn margin(&mut self, body: &BodyModel, pose: &Pose) -> f64 {
         let c = Vector2::new(pose.pos.x, pose.pos.y);
         self.pts.clear();
         for (strips, e) in body.strips.iter().zip(&body.edges) {

@@ -831,12 +831,18 @@ impl<'a> Simulation<'a> {
         // Strip kinks, kept apart: one that falls with another event (a level landing's strips
         // go flat as the stroke bottoms out) gives way to it.
         let mut strip_best: Option<(f64, Cut)> = None;
-        if let Some(body) = &model.body {
-            let (mut ha, mut hz) = (Vec::new(), Vec::new());
+        // The poses at both ends, once for every strip and airframe point.
+        let poses = model
+            .body
+            .as_ref()
+            .map(|b| (model.pose(b, y0), model.pose(b, y1)));
+        if let (Some(body), Some((p0, p1))) = (&model.body, &poses) {
             for (i, b) in model.bags.iter().enumerate() {
-                model.strip_heights(body, y0, i, &mut ha);
-                model.strip_heights(body, y1, i, &mut hz);
-                for (k, (&a, &z)) in ha.iter().zip(&hz).enumerate() {
+                let ((a0, u0), (a1, u1)) =
+                    (model.strip_line(body, p0, i), model.strip_line(body, p1, i));
+                for (k, &xi) in body.xi[i].iter().enumerate() {
+                    let a = y0[H] + (body.c_ref + (a0 + xi * u0));
+                    let z = y1[H] + (body.c_ref + (a1 + xi * u1));
                     for level in [b.h0, body.h_flat] {
                         if (a - level) * (z - level) < 0.0 {
                             let hs = |y: &[f64]| model.strip_height_at(body, y, i, k);
@@ -849,13 +855,17 @@ impl<'a> Simulation<'a> {
                 }
             }
         }
-        if let (Some(w), Some(body)) = (&self.landing, &model.body) {
+        if let (Some(w), Some(body), Some((p0, p1))) = (&self.landing, &model.body, &poses) {
             for (k, (_, r)) in body.points.iter().enumerate() {
                 if w.struck(k) {
                     continue;
                 }
                 let clear = |y: &[f64]| -model.point_height(body, y, r);
-                consider(&mut best, clear(y0), clear(y1), &clear, Cut::Strike(k));
+                let (c0, c1) = (
+                    -Model::point_height_in(p0, r),
+                    -Model::point_height_in(p1, r),
+                );
+                consider(&mut best, c0, c1, &clear, Cut::Strike(k));
             }
             // The riser release, at its time.
             if let Some(tr) = body.canopy.as_ref().and_then(|c| c.release)
@@ -913,7 +923,15 @@ impl<'a> Simulation<'a> {
         // Deceleration and pressures at the segment end (those at its start are the last
         // segment's end values).
         let n0 = self.n_prev;
-        let n1 = model.pressures_and_accel(y1, &mut self.pbuf);
+        // A rigid body's pose and loads at the segment end serve the deceleration, the
+        // pressures, the seats and the watch.
+        let (n1, body_end) = match &model.body {
+            Some(body) => {
+                let (pose, l, accel) = model.body_observables(body, y1, &mut self.pbuf);
+                (accel, Some((pose, l)))
+            }
+            None => (model.pressures_and_accel(y1, &mut self.pbuf), None),
+        };
         self.n_prev = n1;
         let g_of = |y: &[f64]| model.acceleration(y) / model.g;
         let stroke = self.phase == Phase::Stroke;
@@ -934,14 +952,14 @@ impl<'a> Simulation<'a> {
                 }
             }
         };
-        if let (Some(w), Some(body)) = (&mut self.landing, &model.body) {
+        if let (Some(w), Some(body), Some((pose, l))) = (&mut self.landing, &model.body, &body_end)
+        {
             if !body.seats.is_empty() {
                 // The body's accelerations at the step's end serve every seat.
-                let pose = model.pose(body, y1);
-                let acc = model.body_accelerations(body, y1);
+                let acc = model.accelerations_of(body, pose, l);
                 for (k, (_, r)) in body.seats.iter().enumerate() {
                     let f = |y: &[f64]| model.point_accel_g(body, y, r);
-                    let q = model.point_accel_g_at(&pose, acc, r);
+                    let q = model.point_accel_g_at(pose, acc, r);
                     refine(&mut w.seat_peaks[k], q, &f);
                 }
             }
@@ -949,7 +967,7 @@ impl<'a> Simulation<'a> {
                 let f = |y: &[f64]| model.canopy_force(body, y).norm();
                 refine(peak, f(y1), &f);
             }
-            w.observe(model, body, t1, y1);
+            w.observe(body, pose, t1);
         }
         for (l, peak) in self.lid_peaks.iter_mut().enumerate() {
             let (_, s) = model.flap(l);
