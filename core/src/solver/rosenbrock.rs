@@ -91,25 +91,34 @@ pub struct Rodas3 {
 /// Hand-written because the core block is tiny (2 + bags) and is factorised every step:
 /// nalgebra's `DMatrix::lu` would allocate each time.
 fn lu_factor(a: &mut [f64], piv: &mut [usize], n: usize) -> bool {
+    let a = &mut a[..n * n];
     for k in 0..n {
-        let p = (k..n)
-            .max_by(|&i, &j| a[i * n + k].abs().total_cmp(&a[j * n + k].abs()))
-            .unwrap_or(k);
+        // The largest |a_ik|, i ≥ k; the last of equals, as `Iterator::max_by` picks.
+        let mut p = k;
+        let mut best = a[k * n + k].abs();
+        for (i, row) in a.chunks_exact(n).enumerate().skip(k + 1) {
+            let v = row[k].abs();
+            if v.total_cmp(&best).is_ge() {
+                best = v;
+                p = i;
+            }
+        }
         piv[k] = p;
-        if a[p * n + k] == 0.0 || !a[p * n + k].is_finite() {
+        let d = a[p * n + k];
+        if d == 0.0 || !d.is_finite() {
             return false;
         }
         if p != k {
-            for j in 0..n {
-                a.swap(k * n + j, p * n + j);
-            }
+            let (top, bottom) = a.split_at_mut(p * n);
+            top[k * n..(k + 1) * n].swap_with_slice(&mut bottom[..n]);
         }
-        let d = a[k * n + k];
-        for i in k + 1..n {
-            let f = a[i * n + k] / d;
-            a[i * n + k] = f;
-            for j in k + 1..n {
-                a[i * n + j] -= f * a[k * n + j];
+        let (top, bottom) = a.split_at_mut((k + 1) * n);
+        let pivot_row = &top[k * n + k + 1..(k + 1) * n];
+        for row in bottom.chunks_exact_mut(n) {
+            let f = row[k] / d;
+            row[k] = f;
+            for (x, &y) in row[k + 1..].iter_mut().zip(pivot_row) {
+                *x -= f * y;
             }
         }
     }
@@ -118,22 +127,25 @@ fn lu_factor(a: &mut [f64], piv: &mut [usize], n: usize) -> bool {
 
 /// Solves `A·x = b` in place from [`lu_factor`]'s output.
 fn lu_solve(a: &[f64], piv: &[usize], n: usize, b: &mut [f64]) {
+    let (a, b) = (&a[..n * n], &mut b[..n]);
     for k in 0..n {
         b.swap(k, piv[k]);
     }
     for i in 1..n {
+        let row = &a[i * n..i * n + i];
         let mut s = b[i];
-        for j in 0..i {
-            s -= a[i * n + j] * b[j];
+        for (&aij, &bj) in row.iter().zip(&b[..i]) {
+            s -= aij * bj;
         }
         b[i] = s;
     }
     for i in (0..n).rev() {
+        let row = &a[i * n..(i + 1) * n];
         let mut s = b[i];
-        for j in i + 1..n {
-            s -= a[i * n + j] * b[j];
+        for (&aij, &bj) in row[i + 1..].iter().zip(&b[i + 1..]) {
+            s -= aij * bj;
         }
-        b[i] = s / a[i * n + i];
+        b[i] = s / row[i];
     }
 }
 
