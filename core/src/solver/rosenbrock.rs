@@ -274,11 +274,11 @@ impl Rodas3 {
             }
             // W = I/(h·γ) − J_cc, factorised once per try.
             let ghinv = 1.0 / (h * GAMMA);
-            for i in 0..nc {
-                for j in 0..nc {
-                    self.lu[i * nc + j] = -self.jac[j * n + i];
+            for (i, row) in self.lu[..nc * nc].chunks_exact_mut(nc).enumerate() {
+                for (x, &jv) in row.iter_mut().zip(self.jac[i..].iter().step_by(n)) {
+                    *x = -jv;
                 }
-                self.lu[i * nc + i] += ghinv;
+                row[i] += ghinv;
             }
             let ok = lu_factor(&mut self.lu, &mut self.piv, nc);
             for s in 0..4 {
@@ -290,8 +290,8 @@ impl Rodas3 {
                     for (j, kj) in self.k[..s].iter().enumerate() {
                         let a = A[s][j];
                         if a != 0.0 {
-                            for i in 0..n {
-                                self.ytmp[i] += a * kj[i];
+                            for (t, &kv) in self.ytmp[..n].iter_mut().zip(&kj[..n]) {
+                                *t += a * kv;
                             }
                         }
                     }
@@ -307,31 +307,34 @@ impl Rodas3 {
                 for (j, kj) in done.iter().enumerate() {
                     let c = C[s][j] / h;
                     if c != 0.0 {
-                        for i in 0..n {
-                            ks[i] += c * kj[i];
+                        for (x, &kv) in ks[..n].iter_mut().zip(&kj[..n]) {
+                            *x += c * kv;
                         }
                     }
                 }
                 // Solve the block-triangular system: core block by LU, then quadratures.
                 lu_solve(&self.lu, &self.piv, nc, &mut ks[..nc]);
                 let hg = 1.0 / ghinv;
-                for i in nc..n {
-                    let mut acc = ks[i];
-                    for j in 0..nc {
-                        acc += self.jac[j * n + i] * ks[j];
+                let (core, quad) = ks[..n].split_at_mut(nc);
+                for (i, q) in (nc..n).zip(quad.iter_mut()) {
+                    let mut acc = *q;
+                    for (&jv, &kc) in self.jac[i..].iter().step_by(n).zip(core.iter()) {
+                        acc += jv * kc;
                     }
-                    ks[i] = acc * hg;
+                    *q = acc * hg;
                 }
             }
             let mut err = f64::INFINITY;
             if ok {
                 let [k1, k2, k3, k4] = &self.k;
+                let (k1, k2, k3, k4) = (&k1[..n], &k2[..n], &k3[..n], &k4[..n]);
+                let (y, y_new, atol) = (&self.y[..n], &mut self.y_new[..n], &self.atol[..n]);
                 let mut acc = 0.0;
                 for i in 0..n {
-                    let yn = self.y[i] + M[0] * k1[i] + M[1] * k2[i] + M[2] * k3[i] + M[3] * k4[i];
-                    self.y_new[i] = yn;
+                    let yn = y[i] + M[0] * k1[i] + M[1] * k2[i] + M[2] * k3[i] + M[3] * k4[i];
+                    y_new[i] = yn;
                     let e = E[0] * k1[i] + E[1] * k2[i] + E[2] * k3[i] + E[3] * k4[i];
-                    let sk = self.atol[i] + self.rtol * self.y[i].abs().max(yn.abs());
+                    let sk = atol[i] + self.rtol * y[i].abs().max(yn.abs());
                     acc += (e / sk) * (e / sk);
                 }
                 err = (acc / sys.norm_dim() as f64).sqrt();
