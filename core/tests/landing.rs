@@ -419,3 +419,52 @@ fn a_landing_cut_off_while_moving_is_flagged() {
     let limit = s.end_time_s + d.landing.as_ref().unwrap().settle_time_s;
     assert!(s.landing.unwrap().landing_end_time_s < limit - 0.5);
 }
+
+/// A rigid-body run's CSV carries the landing's columns after the bags', every row as wide as
+/// the header and each value the trace's; a vertical run's CSV has none of them.
+#[test]
+fn the_landing_trace_is_in_the_csv() {
+    let run = simulate(&load("tl-stream-canopy-drag.ron")).unwrap();
+    let csv = run.trace.to_csv();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let l = run.trace.landing.as_ref().unwrap();
+    let col = |name: &str| {
+        header
+            .iter()
+            .position(|h| *h == name)
+            .unwrap_or_else(|| panic!("no column {name:?} in {header:?}"))
+    };
+    let pitch = col("pitch [deg]");
+    let seat = col(&format!("seat {} acceleration [g]", l.seat_g[0].name));
+    let clear = col(&format!("{} clearance [m]", l.clearance_m[0].name));
+    let stroke = col(&format!("{} mean stroke [m]", l.bag_stroke_m[0].name));
+    let pull = col("canopy pull [N]");
+    for name in [
+        "roll [deg]",
+        "CG x [m]",
+        "ground speed [m/s]",
+        "canopy pull y [N]",
+    ] {
+        col(name);
+    }
+    let rows: Vec<Vec<f64>> = lines
+        .map(|r| r.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), run.trace.len());
+    for (k, r) in rows.iter().enumerate() {
+        assert_eq!(r.len(), header.len(), "row {k}");
+        assert_eq!(r[pitch], l.pitch_deg[k]);
+        assert_eq!(r[seat], l.seat_g[0].values[k]);
+        assert_eq!(r[clear], l.clearance_m[0].values[k]);
+        assert_eq!(r[stroke], l.bag_stroke_m[0].values[k]);
+        assert_eq!(r[pull], l.canopy_force_n[k]);
+    }
+    assert!(rows.iter().any(|r| r[pull] > 1000.0));
+    let vertical = simulate(&load("tl-stream.ron")).unwrap().trace.to_csv();
+    let head = vertical.lines().next().unwrap();
+    assert!(
+        !head.contains("pitch") && !head.contains("canopy"),
+        "{head}"
+    );
+}

@@ -11,16 +11,19 @@
 //!   gradient of a sum over strips of `c(h_s, v_s, s_s, p_i)` is therefore
 //!   `Σ ∂c/∂h·(∇H0 + ξ·∇H1) + …`: the moments `Σ ∂c/∂h`, `Σ ξ·∂c/∂h`, `Σ ξ²·∂c/∂h` (the last for
 //!   torques) of scalar partials, times the gradients of the bag's handful of quantities. A
-//!   strip costs a few scalar products whatever the number of states.
-//! - **Strip laws.** Gas `F = p_g·V'(h_s)/N` (`∂F/∂h_s = p_g·V''/N`, `V''` by central
-//!   differences of the volume law, exact for the polynomial laws); Hunt–Crossley contact
+//!   strip costs a few scalar products whatever the number of states. A level bag whose strips
+//!   all bear alike (one contact and friction regime, one slip) has summands that are cubics
+//!   in `ξ`, summed exactly by the symmetric two-point rule at `±√(Σ ξ²/N)`.
+//! - **Strip laws.** Gas `F = p_g·V'(h_s)/N` (`∂F/∂h_s = p_g·V''/N`, `V''` the shape law's
+//!   ([`crate::run::model::BagModel::volume_curvature`])); Hunt–Crossley contact
 //!   `n = δ·(k − λ·v_s)/N`; regularised friction `f = −μ·n·s/σ`, `σ = √(|s|² + v_ε²)`, with
 //!   `∂f/∂n = −μ·s/σ` and `∂f/∂s = −(μ·n/σ)·(I − s·sᵀ/σ²)`.
 //! - **Gas.** Each bag's pressure, vent flows and vented enthalpy depend on the state only
 //!   through its volume `V_i` and gas mass `m_i`; their derivatives in `V` and `m` are forward
-//!   differences of the bag's gas law and vent laws, by the steps the solver's differences
-//!   would take (the volume its step in `h` sweeps), and
-//!   `∇V_i = (Σ V'_s·∇h_s)/N`.
+//!   differences of the bag's gas law and vent laws, by the steps the solver's own
+//!   differences would take (the volume its step in `h` sweeps): the vents' `√Δp` cusp at
+//!   ambient makes the slope there depend on the step, and so a level landing keeps the
+//!   vertical model's. `∇V_i = (Σ V'_s·∇h_s)/N`.
 //! - **Body.** `R(q) = Q(q)/|q|²` for the normalised quaternion (Q quadratic in `q`), so
 //!   `∂R/∂q_j = (∂Q/∂q_j − 2·q_j·R)/|q|²`; `ω = R·ω_b`; the quaternion rate is bilinear; Euler's
 //!   equations give `∂ω̇_b = I⁻¹·(∂(Rᵀ·τ) − ∂ω_b × I·ω_b − ω_b × I·∂ω_b)`.
@@ -28,7 +31,11 @@
 //! Quadrature rows (vent masses, enthalpies, work and energy books, position) are filled too:
 //! the solver's block-triangular solve uses them. Designs with hinged lids keep forward
 //! differences ([`Model::body_jacobian`] returns false). A test checks every entry against
-//! forward differences along the presets' trajectories.
+//! central differences of the right-hand side in ten states of each rigid-body preset.
+//!
+//! Why not differences throughout: at an event cut (a strip reaching the flat-bag height, where
+//! the gas force jumps) a forward difference straddles the jump and gives entries that scale
+//! with one over the step; the step after every such cut then failed repeatedly.
 
 use crate::physics::rigid_body::NOISE_SPEED;
 use crate::run::landing::{BodyModel, EXTRA, LEVEL_SPREAD};

@@ -191,7 +191,9 @@ impl Trace {
 
     /// The trace as CSV: a header row of `name [unit]` columns, then one row per point.
     /// Regimes are coded 0 closed, 1 no flow, 2 subsonic, 3 choked; a hinged lid adds its
-    /// angle.
+    /// angle. A rigid-body run adds the landing's columns after the bags' ([`LandingTrace`]:
+    /// attitude, rates, CG travel and speed, each seat's acceleration, each airframe point's
+    /// clearance, each bag's mean stroke, the canopy's pull when there is one).
     pub fn to_csv(&self) -> String {
         self.to_csv_rows(0..self.len())
     }
@@ -237,6 +239,24 @@ impl Trace {
                 }
             }
         }
+        if let Some(l) = &self.landing {
+            s.push_str(
+                ",pitch [deg],roll [deg],yaw [deg],pitch rate [deg/s],roll rate [deg/s],\
+                 CG x [m],CG y [m],CG height [m],ground speed [m/s]",
+            );
+            for q in &l.seat_g {
+                let _ = write!(s, ",seat {} acceleration [g]", q.name);
+            }
+            for q in &l.clearance_m {
+                let _ = write!(s, ",{} clearance [m]", q.name);
+            }
+            for q in &l.bag_stroke_m {
+                let _ = write!(s, ",{} mean stroke [m]", q.name);
+            }
+            if !l.canopy_force_n.is_empty() {
+                s.push_str(",canopy pull [N],canopy pull x [N],canopy pull y [N]");
+            }
+        }
         s.push('\n');
         for k in rows.into_iter().filter(|&k| k < self.len()) {
             let _ = write!(
@@ -271,9 +291,55 @@ impl Trace {
                     }
                 }
             }
+            if let Some(l) = &self.landing {
+                l.write_csv_row(&mut s, k);
+            }
             s.push('\n');
         }
         s
+    }
+}
+
+impl LandingTrace {
+    /// Appends point `k`'s landing columns to a CSV row, in [`Trace::to_csv`]'s order; a
+    /// series shorter than the trace leaves its field empty.
+    fn write_csv_row(&self, s: &mut String, k: usize) {
+        let mut field = |v: Option<&f64>| {
+            s.push(',');
+            if let Some(v) = v {
+                let _ = write!(s, "{v}");
+            }
+        };
+        for series in [
+            &self.pitch_deg,
+            &self.roll_deg,
+            &self.yaw_deg,
+            &self.pitch_rate_dps,
+            &self.roll_rate_dps,
+            &self.x_m,
+            &self.y_m,
+            &self.z_m,
+            &self.ground_speed_mps,
+        ] {
+            field(series.get(k));
+        }
+        for q in self
+            .seat_g
+            .iter()
+            .chain(&self.clearance_m)
+            .chain(&self.bag_stroke_m)
+        {
+            field(q.values.get(k));
+        }
+        if !self.canopy_force_n.is_empty() {
+            for series in [
+                &self.canopy_force_n,
+                &self.canopy_force_x_n,
+                &self.canopy_force_y_n,
+            ] {
+                field(series.get(k));
+            }
+        }
     }
 }
 

@@ -8,8 +8,8 @@
 //! `y_new = y + Σ m_i·K_i`, error estimate `Σ e_i·K_i`.
 //!
 //! The Jacobian `J` is the system's own ([`OdeSystem::jacobian`]) or else taken by forward
-//! differences, over the system's leading
-//! [`OdeSystem::stiff_dim`] states only; the remaining quadrature states enter the linear
+//! differences, over the system's leading [`OdeSystem::stiff_dim`] states only; the
+//! remaining quadrature states enter the linear
 //! system as a block-triangular part (their columns of `J` are zero), so the LU factorisation
 //! stays the size of the physical core (2 + number of bags). Dense output is the cubic Hermite
 //! interpolant through both step ends and their derivatives, which is third-order like the
