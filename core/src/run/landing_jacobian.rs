@@ -29,8 +29,9 @@
 //!   equations give `∂ω̇_b = I⁻¹·(∂(Rᵀ·τ) − ∂ω_b × I·ω_b − ω_b × I·∂ω_b)`.
 //!
 //! Quadrature rows (vent masses, enthalpies, work and energy books, position) are filled too:
-//! the solver's block-triangular solve uses them. Designs with hinged lids keep forward
-//! differences ([`Model::body_jacobian`] returns false). A test checks every entry against
+//! the solver's block-triangular solve uses them. Designs with hinged lids, more than 16 bags
+//! or more than 13 vents on a bag keep forward differences ([`Model::body_jacobian`] returns
+//! false). A test checks every entry against
 //! central differences of the right-hand side in ten states of each rigid-body preset.
 //!
 //! Why not differences throughout: at an event cut (a strip reaching the flat-bag height, where
@@ -53,6 +54,8 @@ const LW: usize = 8;
 const LPHI: usize = 11;
 /// Gas rows per bag: gauge, outflow, enthalpy, then up to 13 vents.
 const GAS_ROWS: usize = 16;
+/// Bags the closed form takes (its buffers are on the stack); more keep differences.
+const MAX_BAGS: usize = 16;
 
 /// Gradient of a scalar over the local columns.
 type G = SVector<f64, K>;
@@ -117,7 +120,6 @@ fn lift(g: &G2) -> G3 {
 }
 
 /// Gradients of the loads over the local columns, and their parts per bag's gas mass.
-#[derive(Default)]
 struct LoadGrad {
     /// Force (N per unit of the column).
     f: G3,
@@ -125,8 +127,8 @@ struct LoadGrad {
     tau: G3,
     /// Gas, contact, friction and canopy powers (W).
     power: [G; 4],
-    /// Per bag: `∂F/∂m_i`, `∂τ/∂m_i`, `∂P/∂m_i` (gas, contact, friction).
-    mass: Vec<(Vector3<f64>, Vector3<f64>, [f64; 3])>,
+    /// Per bag (up to [`MAX_BAGS`]): `∂F/∂m_i`, `∂τ/∂m_i`, `∂P/∂m_i` (gas, contact, friction).
+    mass: [(Vector3<f64>, Vector3<f64>, [f64; 3]); MAX_BAGS],
 }
 
 /// A bag's gas laws at volume `vol` (m³) and mass `m` (kg): gauge pressure (Pa), total outflow
@@ -279,7 +281,7 @@ impl Model {
     /// The Jacobian of the rigid-body right-hand side over the stiff states at `y`, column-major
     /// `n × nc` into `jac` (`n` the state count, `nc` [`crate::solver::integrator::OdeSystem::stiff_dim`]),
     /// by the module's closed form. Returns false (and leaves `jac` alone) for a design it does
-    /// not cover: no rigid body, or hinged lids; the solver then takes forward differences.
+    /// not cover (module docs); the solver then takes forward differences.
     pub fn body_jacobian(&self, y: &[f64], steps: &[f64], jac: &mut [f64]) -> bool {
         let Some(body) = self.body.as_deref() else {
             return false;
@@ -289,7 +291,12 @@ impl Model {
         }
         let n = self.dim_total();
         let nc = 2 + self.bags.len() + self.extra();
-        if jac.len() < n * nc || y.len() < n || steps.len() < nc {
+        if jac.len() < n * nc
+            || y.len() < n
+            || steps.len() < nc
+            || self.bags.len() > MAX_BAGS
+            || self.bags.iter().any(|b| b.vents.len() > GAS_ROWS - 3)
+        {
             return false;
         }
         jac[..n * nc].fill(0.0);
@@ -337,19 +344,17 @@ impl Model {
             g_w,
         };
         let mut lg = LoadGrad {
-            mass: vec![(Vector3::zeros(), Vector3::zeros(), [0.0; 3]); self.bags.len()],
-            ..Default::default()
+            f: zero3(),
+            tau: zero3(),
+            power: [G::zeros(); 4],
+            mass: [(Vector3::zeros(), Vector3::zeros(), [0.0; 3]); MAX_BAGS],
         };
-        let mut force = Vector3::zeros();
+        // The torque's value (N·m, ground frame): Euler's equations need it with its gradient.
         let mut torque = Vector3::zeros();
-        if self.bags.iter().any(|b| b.vents.len() > GAS_ROWS - 3) {
-            return false;
-        }
         for i in 0..self.bags.len() {
             let nv = self.bags[i].vents.len();
             // Gas rows: ṁ_i, enthalpy, vent masses, through (V_i, m_i).
-            let (g_vol, dv, dm) =
-                self.bag_gradients(body, &kin, y, steps, i, &mut lg, &mut force, &mut torque);
+            let (g_vol, dv, dm) = self.bag_gradients(body, &kin, y, steps, i, &mut lg, &mut torque);
             let mi = self.mass_index(i);
             let first = self.bags[i].first_vent;
             let mut put = |state: usize, k: usize, sign: f64| {
@@ -366,7 +371,7 @@ impl Model {
                 put(self.vent_mass_index(first + j), 3 + j, 1.0);
             }
         }
-        self.point_gradients(body, &kin, &mut lg, &mut force, &mut torque);
+        self.point_gradients(body, &kin, &mut lg, &mut torque);
         self.canopy_gradient(body, &kin, y, &mut lg, &mut torque);
         // Rows of the body's equations.
         let mass = self.mass;
@@ -422,11 +427,8 @@ impl Model {
             }
         }
         let g_wd = mat3(&body.inverse, &g_taub);
-        let m_wd: Vec<Vector3<f64>> = lg
-            .mass
-            .iter()
-            .map(|(_, t, _)| body.inverse * (r.transpose() * t))
-            .collect();
+        let m_wd: [Vector3<f64>; MAX_BAGS] =
+            std::array::from_fn(|i| body.inverse * (r.transpose() * lg.mass[i].1));
         for k in 0..3 {
             set(jac, e + 6 + k, &g_wd[k], &|i| m_wd[i][k]);
         }
@@ -450,9 +452,9 @@ impl Model {
     }
 
     /// Bag `i`'s strips: adds the gradients of its gas, contact and friction loads to `lg`
-    /// (the mass part for its own gas mass) and their values to `force`, `torque`. Returns the
-    /// gradient of its volume, the volume (m³), its gas mass (kg) and the steps for the gas
-    /// law's central differences in volume and mass.
+    /// (the mass part for its own gas mass) and their torque to `torque`. Returns the gradient
+    /// of its volume and the derivatives in volume and in gas mass of its gas rows (gauge,
+    /// outflow, enthalpy, then each vent's flow).
     #[allow(clippy::too_many_arguments)]
     #[inline]
     fn bag_gradients(
@@ -463,7 +465,6 @@ impl Model {
         steps: &[f64],
         i: usize,
         lg: &mut LoadGrad,
-        force: &mut Vector3<f64>,
         torque: &mut Vector3<f64>,
     ) -> (G, [f64; GAS_ROWS], [f64; GAS_ROWS]) {
         let b = &self.bags[i];
@@ -660,7 +661,6 @@ impl Model {
         let g_sf = comb([mo.fh[0], mo.fh[1], mo.fv[0], mo.fv[1], mo.fg[0]]);
         let g_sfx = comb([mo.fh[1], mo.fh[2], mo.fv[1], mo.fv[2], mo.fg[1]]);
         let (sf, sfx) = (mo.fz[0], mo.fz[1]);
-        force.z += sf;
         lg.f[2] += g_sf;
         let mp = &mut lg.mass[i];
         mp.0.z += mo.fg[0] * gm;
@@ -694,8 +694,6 @@ impl Model {
                 &mo.mm[2],
             );
             let (f0, f1) = (mo.f[0], mo.f[1]);
-            force.x += f0.x;
-            force.y += f0.y;
             lg.f[0] += g_f0[0];
             lg.f[1] += g_f0[1];
             *torque +=
@@ -726,13 +724,12 @@ impl Model {
         (g_vol, dv, dm)
     }
 
-    /// The airframe points' contacts and their friction.
+    /// The airframe points' contacts and their friction, into `lg` and `torque`.
     fn point_gradients(
         &self,
         body: &BodyModel,
         kin: &Kin,
         lg: &mut LoadGrad,
-        force: &mut Vector3<f64>,
         torque: &mut Vector3<f64>,
     ) {
         let g_z = kin.g_z();
@@ -753,7 +750,6 @@ impl Model {
             }
             let nn = raw;
             let g_n = g_depth * (body.k - body.lambda * vz) - g_vz * (body.lambda * depth);
-            force.z += nn;
             lg.f[2] += g_n;
             add_vertical_torque(torque, &mut lg.tau, &d, &g_d, nn, &g_n);
             lg.power[1] += g_n * vz + g_vz * nn;
@@ -769,8 +765,6 @@ impl Model {
             let (f, pp, mm) = friction_grad(body.mu, nn, slip, body.v_eps);
             let (a, b) = (outer2(&pp, &g_n), mat2(&mm, &g_slip));
             let g_f: G2 = [a[0] + b[0], a[1] + b[1]];
-            force.x += f.x;
-            force.y += f.y;
             lg.f[0] += g_f[0];
             lg.f[1] += g_f[1];
             *torque += gp.cross(&Vector3::new(f.x, f.y, 0.0));
@@ -779,7 +773,7 @@ impl Model {
         }
     }
 
-    /// The canopy's pull.
+    /// The canopy's pull, into `lg` and `torque`.
     fn canopy_gradient(
         &self,
         body: &BodyModel,
