@@ -751,27 +751,11 @@ impl Model {
         for (i, b) in self.bags.iter().enumerate() {
             let (gauge, rho) = st[i];
             let p = gauge + self.p_atm;
-            let nv = b.vents.len();
-            let first = b.first_vent;
-            let mut out = 0.0;
-            if self.open[first..first + nv].iter().any(|&o| o) {
-                let flux = self.flux(i, p, rho);
-                for j in 0..nv {
-                    let mdot = self.vent_point(i, j, p, flux, y).mass_flow_kgps;
-                    dy[self.vent_mass_index(first + j)] = mdot;
-                    out += mdot;
-                }
-            } else {
-                for j in 0..nv {
-                    dy[self.vent_mass_index(first + j)] = 0.0;
-                }
-            }
+            let first = self.vent_mass_index(b.first_vent);
+            let vents = &mut dy[first..first + b.vents.len()];
+            let (out, enthalpy) = self.bag_outflow(i, p, rho, y, vents);
             dy[self.mass_index(i)] = -out;
-            dy[self.enthalpy_index(i)] = if rho > 0.0 {
-                b.cp_over_r * (p / rho) * out
-            } else {
-                0.0
-            };
+            dy[self.enthalpy_index(i)] = enthalpy;
             if !self.hinges.is_empty() {
                 self.lid_rhs(i, gauge, y, dy);
             }
@@ -799,6 +783,39 @@ impl Model {
             dy[k] = -c.inv_tau * y[k];
             dy[self.canopy_work_index()] = l.canopy_power;
         }
+    }
+
+    /// Bag `i`'s vents at pressure `p` (Pa) and gas density `rho` (kg/m³): each vent's mass
+    /// flow into `vents` (kg/s, zero while closed), and the total outflow (kg/s) and the vented
+    /// enthalpy rate `c_p·T·ṁ = γ/(γ − 1)·(p/ρ)·ṁ` (W).
+    #[inline]
+    pub(crate) fn bag_outflow(
+        &self,
+        i: usize,
+        p: f64,
+        rho: f64,
+        y: &[f64],
+        vents: &mut [f64],
+    ) -> (f64, f64) {
+        let b = &self.bags[i];
+        let first = b.first_vent;
+        let mut out = 0.0;
+        if self.open[first..first + vents.len()].iter().any(|&o| o) {
+            let flux = self.flux(i, p, rho);
+            for (j, v) in vents.iter_mut().enumerate() {
+                let mdot = self.vent_point(i, j, p, flux, y).mass_flow_kgps;
+                *v = mdot;
+                out += mdot;
+            }
+        } else {
+            vents.fill(0.0);
+        }
+        let enthalpy = if rho > 0.0 {
+            b.cp_over_r * (p / rho) * out
+        } else {
+            0.0
+        };
+        (out, enthalpy)
     }
 
     /// [`Self::body_loads`] with the bag states kept on the stack (up to 16 bags).

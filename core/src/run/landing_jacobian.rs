@@ -29,7 +29,8 @@
 //!   equations give `∂ω̇_b = I⁻¹·(∂(Rᵀ·τ) − ∂ω_b × I·ω_b − ω_b × I·∂ω_b)`.
 //!
 //! Quadrature rows (vent masses, enthalpies, work and energy books, position) are filled too:
-//! the solver's block-triangular solve uses them. Designs with hinged lids, more than 16 bags
+//! the solver's block-triangular solve uses them. A bag with no vents has its mass's column
+//! left at zero: its mass then stays bit for bit (see [`Model::body_jacobian`]'s end). Designs with hinged lids, more than 16 bags
 //! or more than 13 vents on a bag keep forward differences ([`Model::body_jacobian`] returns
 //! false). A test checks every entry against
 //! central differences of the right-hand side in ten states of each rigid-body preset.
@@ -132,29 +133,13 @@ struct LoadGrad {
 }
 
 /// A bag's gas laws at volume `vol` (m³) and mass `m` (kg): gauge pressure (Pa), total outflow
-/// (kg/s), vented enthalpy rate (W) and each vent's flow (kg/s) into `vents`.
+/// (kg/s), vented enthalpy rate (W), as the right-hand side has them
+/// ([`Model::bag_outflow`]), and each vent's flow (kg/s) into `vents`.
 #[inline]
 fn gas_rows(model: &Model, i: usize, vol: f64, m: f64, y: &[f64], vents: &mut [f64]) -> [f64; 3] {
-    let b = &model.bags[i];
-    let (p, _, rho) = b.gas_state(vol, m, model.p_atm);
-    let nv = b.vents.len();
-    let first = b.first_vent;
-    let mut out = 0.0;
-    if model.open[first..first + nv].iter().any(|&o| o) {
-        let flux = model.flux(i, p, rho);
-        for (j, v) in vents.iter_mut().enumerate().take(nv) {
-            let mdot = model.vent_point(i, j, p, flux, y).mass_flow_kgps;
-            *v = mdot;
-            out += mdot;
-        }
-    } else {
-        vents[..nv].fill(0.0);
-    }
-    let enthalpy = if rho > 0.0 {
-        b.cp_over_r * (p / rho) * out
-    } else {
-        0.0
-    };
+    let (p, _, rho) = model.bags[i].gas_state(vol, m, model.p_atm);
+    let nv = model.bags[i].vents.len();
+    let (out, enthalpy) = model.bag_outflow(i, p, rho, y, &mut vents[..nv]);
     [p - model.p_atm, out, enthalpy]
 }
 
@@ -447,6 +432,15 @@ impl Model {
             let k = self.canopy_index();
             jac[k * n + k] = -c.inv_tau;
             set(jac, self.canopy_work_index(), &lg.power[3], &|_| 0.0);
+        }
+        // A bag with no vents keeps its gas: its mass's row is zero, and zeroing its column
+        // too leaves that state alone in the LU (no pivot swaps it out), so every step keeps
+        // it bit for bit. The column only ever multiplies that state's increment, which is zero.
+        for (i, b) in self.bags.iter().enumerate() {
+            if b.vents.is_empty() {
+                let c = self.mass_index(i);
+                jac[c * n..(c + 1) * n].fill(0.0);
+            }
         }
         true
     }
