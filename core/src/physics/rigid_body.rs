@@ -5,7 +5,7 @@
 //! Frames as in the design's landing section: body `x` forward, `y` left, `z` up; ground `z`
 //! along the ground's normal. Angles in radians here; degrees only in the document and UI.
 
-use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector2, Vector3};
+use nalgebra::{Matrix2, Matrix3, Quaternion, UnitQuaternion, Vector2, Vector3};
 
 /// The attitude at touch-down from pitch `θ` (nose-up positive), roll `φ` (right wing down
 /// positive) and yaw `ψ` (nose-left positive), all in radians: the rotation body → ground
@@ -85,6 +85,35 @@ pub fn friction(mu: f64, n: f64, v: Vector2<f64>, v_eps: f64) -> Vector2<f64> {
     }
     let s = (v2 + v_eps * v_eps).sqrt();
     v * (-mu * n / s)
+}
+
+/// [`friction`] with its derivatives, for a Jacobian: the force `f` (N), `∂f/∂n = −μ·v/σ`
+/// (–) and `∂f/∂v = −(μ·n/σ)·(I − v·vᵀ/σ²)` (N·s/m), `σ = √(|v|² + v_ε²)`. The force is zero
+/// below [`NOISE_SPEED`] as [`friction`]'s is; the derivatives are the smooth law's there too.
+#[inline]
+pub fn friction_derivatives(
+    mu: f64,
+    n: f64,
+    v: Vector2<f64>,
+    v_eps: f64,
+) -> (Vector2<f64>, Vector2<f64>, Matrix2<f64>) {
+    let v2 = v.norm_squared();
+    let inv = 1.0 / (v2 + v_eps * v_eps).sqrt();
+    let dn = v * (-mu * inv);
+    let c = -mu * n * inv;
+    let c2 = c * inv * inv;
+    let dv = Matrix2::new(
+        c - c2 * v.x * v.x,
+        -c2 * v.x * v.y,
+        -c2 * v.x * v.y,
+        c - c2 * v.y * v.y,
+    );
+    let f = if v2 <= NOISE_SPEED * NOISE_SPEED {
+        Vector2::zeros()
+    } else {
+        dn * n
+    };
+    (f, dn, dv)
 }
 
 /// Slip speed below which [`friction`] is zero (m/s): rounding noise, not motion.
@@ -207,6 +236,29 @@ mod tests {
         assert!((f.norm() - 50.0).abs() < 0.01);
         assert!(f.x < 0.0 && f.y < 0.0);
         assert_eq!(friction(0.5, 100.0, Vector2::zeros(), 0.05).norm(), 0.0);
+    }
+
+    /// The derivatives equal central differences of [`friction`], sliding and near rest.
+    #[test]
+    fn friction_derivatives_are_the_laws() {
+        for (n, v) in [
+            (100.0, Vector2::new(3.0, -4.0)),
+            (250.0, Vector2::new(0.01, 0.02)),
+            (40.0, Vector2::new(-0.2, 0.0)),
+        ] {
+            let (f, dn, dv) = friction_derivatives(0.5, n, v, 0.05);
+            assert!((f - friction(0.5, n, v, 0.05)).norm() <= 1e-12 * f.norm());
+            let h = 1e-6;
+            let fd_n = (friction(0.5, n + h, v, 0.05) - friction(0.5, n - h, v, 0.05)) / (2.0 * h);
+            assert!((fd_n - dn).norm() <= 1e-7 * dn.norm().max(1e-9));
+            for k in 0..2 {
+                let e = Vector2::ith(k, h);
+                let fd =
+                    (friction(0.5, n, v + e, 0.05) - friction(0.5, n, v - e, 0.05)) / (2.0 * h);
+                let col = dv.column(k).into_owned();
+                assert!((fd - col).norm() <= 1e-5 * dv.norm(), "{fd:?} {col:?}");
+            }
+        }
     }
 
     #[test]

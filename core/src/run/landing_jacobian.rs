@@ -39,7 +39,7 @@
 //! the gas force jumps) a forward difference straddles the jump and gives entries that scale
 //! with one over the step; the step after every such cut then failed repeatedly.
 
-use crate::physics::rigid_body::NOISE_SPEED;
+use crate::physics::rigid_body::{NOISE_SPEED, friction_derivatives};
 use crate::run::landing::{BodyModel, EXTRA, LEVEL_SPREAD};
 use crate::run::model::{H, Model, V};
 use nalgebra::{Matrix2, Matrix3, SVector, Vector2, Vector3};
@@ -167,35 +167,6 @@ fn rotation_grad(q: [f64; 4]) -> (Matrix3<f64>, [Matrix3<f64>; 4]) {
     ];
     let d = [0, 1, 2, 3].map(|j| (dq[j] * 2.0 - r * (2.0 * q[j])) / s);
     (r, d)
-}
-
-/// Regularised friction `f`, `∂f/∂n` and `∂f/∂s` at normal force `n` and slip `s`
-/// ([`crate::physics::rigid_body::friction`]; the value is zero below its noise speed, the
-/// derivatives are the law's).
-#[inline]
-fn friction_grad(
-    mu: f64,
-    n: f64,
-    s: Vector2<f64>,
-    v_eps: f64,
-) -> (Vector2<f64>, Vector2<f64>, Matrix2<f64>) {
-    let s2 = s.norm_squared();
-    let inv = 1.0 / (s2 + v_eps * v_eps).sqrt();
-    let p = s * (-mu * inv);
-    let c = -mu * n * inv;
-    let c2 = c * inv * inv;
-    let m = Matrix2::new(
-        c - c2 * s.x * s.x,
-        -c2 * s.x * s.y,
-        -c2 * s.x * s.y,
-        c - c2 * s.y * s.y,
-    );
-    let f = if s2 <= NOISE_SPEED * NOISE_SPEED {
-        Vector2::zeros()
-    } else {
-        p * n
-    };
-    (f, p, m)
 }
 
 /// Kinematics of the body at one state and their gradients.
@@ -627,7 +598,7 @@ impl Model {
             mo.con[2] += xs[0] * (nc + vz * nc_v);
             mo.con[3] += xs[1] * (nc + vz * nc_v);
             if friction_on && nn > 0.0 {
-                let (f, pp, mm) = friction_grad(body.mu, nn, slip, body.v_eps);
+                let (f, pp, mm) = friction_derivatives(body.mu, nn, slip, body.v_eps);
                 for p in 0..3 {
                     mo.pnh[p] += pp * (xs[p] * nn_h);
                     mo.pnv[p] += pp * (xs[p] * nn_v);
@@ -756,7 +727,7 @@ impl Model {
             let (sv, g_sv) = kin.point_velocity(&gp, &g_gp);
             let slip = sv.xy();
             let g_slip: G2 = [g_sv[0], g_sv[1]];
-            let (f, pp, mm) = friction_grad(body.mu, nn, slip, body.v_eps);
+            let (f, pp, mm) = friction_derivatives(body.mu, nn, slip, body.v_eps);
             let (a, b) = (outer2(&pp, &g_n), mat2(&mm, &g_slip));
             let g_f: G2 = [a[0] + b[0], a[1] + b[1]];
             lg.f[0] += g_f[0];
