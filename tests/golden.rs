@@ -41,6 +41,30 @@ struct Golden {
     end_reason: String,
     /// Dynamic Response Index of the traced run (–).
     dri: f64,
+    /// The landing's results, for rigid-body designs.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    landing: Option<LandingGolden>,
+}
+
+/// The stored landing results of one rigid-body design.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct LandingGolden {
+    /// Largest pitch (degrees).
+    max_pitch_deg: f64,
+    /// Largest roll (degrees).
+    max_roll_deg: f64,
+    /// Smallest support margin (m).
+    tip_margin_m: f64,
+    /// Whether it tipped over.
+    tipped_over: bool,
+    /// When the first airframe point struck, if one did (s).
+    strike_time_s: Option<f64>,
+    /// Horizontal travel of the CG (m).
+    slide_m: f64,
+    /// Largest seat peak (g).
+    seat_peak_g: f64,
+    /// End of the landing (s).
+    landing_end_time_s: f64,
 }
 
 /// Absolute floor for each value, in its unit: a change below it passes whatever the relative
@@ -54,6 +78,9 @@ struct Golden {
 /// found by 18 golden-section reductions, a final bracket of 1.7e-4 of the step, 0.5–2e-6 s for
 /// these steps of 3e-3–1e-2 s; Brent's method now finds them to 1e-6 of the step, and they
 /// moved by at most 5.2e-7 s (9.5e-6 relative), inside the old bracket.
+///
+/// A level landing's pitch, roll and slide are rounding noise (1e-11° and 1e-13 m): angles
+/// get 1e-9°, the slide 1e-9 m.
 fn floor(key: &str) -> f64 {
     match key {
         "peak_g" | "min_g" | "dri" => 1e-9,
@@ -113,14 +140,24 @@ fn results() -> BTreeMap<String, Golden> {
                 end_velocity_mps: s.end_velocity_mps,
                 end_reason: s.end_reason.as_str().to_owned(),
                 dri: dri(&run),
+                landing: s.landing.as_ref().map(|l| LandingGolden {
+                    max_pitch_deg: l.max_pitch_deg,
+                    max_roll_deg: l.max_roll_deg,
+                    tip_margin_m: l.tip_margin_m,
+                    tipped_over: l.tipped_over,
+                    strike_time_s: l.strike.as_ref().map(|k| k.time_s),
+                    slide_m: l.slide_m,
+                    seat_peak_g: l.seat_peak_g,
+                    landing_end_time_s: l.landing_end_time_s,
+                }),
             };
             (name, g)
         })
         .collect()
 }
 
-fn values(g: &Golden) -> [(&'static str, f64); 9] {
-    [
+fn values(g: &Golden) -> Vec<(&'static str, f64)> {
+    let mut v = vec![
         ("peak_g", g.peak_g),
         ("min_g", g.min_g),
         ("peak_pressure_pa", g.peak_pressure_pa),
@@ -130,7 +167,21 @@ fn values(g: &Golden) -> [(&'static str, f64); 9] {
         ("end_height_m", g.end_height_m),
         ("end_velocity_mps", g.end_velocity_mps),
         ("dri", g.dri),
-    ]
+    ];
+    if let Some(l) = &g.landing {
+        v.extend([
+            ("landing.max_pitch_deg", l.max_pitch_deg),
+            ("landing.max_roll_deg", l.max_roll_deg),
+            ("landing.tip_margin_m", l.tip_margin_m),
+            ("landing.slide_m", l.slide_m),
+            ("landing.seat_peak_g", l.seat_peak_g),
+            ("landing.landing_end_time_s", l.landing_end_time_s),
+        ]);
+        if let Some(t) = l.strike_time_s {
+            v.push(("landing.strike_time_s", t));
+        }
+    }
+    v
 }
 
 #[test]
@@ -158,6 +209,15 @@ fn summaries_match_the_golden_fixture() {
                 "{name}: end reason {} → {}",
                 s.end_reason, g.end_reason
             ));
+        }
+        let (a, b) = (s.landing.as_ref(), g.landing.as_ref());
+        if a.map(|l| l.tipped_over) != b.map(|l| l.tipped_over)
+            || a.map(|l| l.strike_time_s.is_some()) != b.map(|l| l.strike_time_s.is_some())
+        {
+            failures.push(format!(
+                "{name}: landing verdicts (tip-over, strike) changed, or the landing came or went"
+            ));
+            continue;
         }
         for ((key, old), (_, new)) in values(s).into_iter().zip(values(g)) {
             let diff = (new - old).abs();
@@ -188,6 +248,7 @@ fn a_moved_value_is_caught() {
         end_velocity_mps: -1.5,
         end_reason: "bottomed_out".into(),
         dri: 10.0,
+        landing: None,
     };
     let mut moved = g.clone();
     moved.work_j *= 1.0 + 1e-5;
