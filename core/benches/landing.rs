@@ -18,12 +18,17 @@ fn load(name: &str) -> Design {
 
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("landing");
-    let vertical = load("tl-stream.ron");
-    let mut unreduced = load("tl-stream-level.ron");
-    unreduced.landing = None;
+    // The vertical run bag by bag: `Simulator::run` would merge the three bags again.
+    let three = load("tl-stream.ron");
+    let mut sim = Simulator::new();
+    g.bench_function("vertical (three bags)", |b| {
+        b.iter(|| {
+            sim.run_unreduced(black_box(&three), RunOptions { trace: false })
+                .unwrap()
+        })
+    });
     for (label, d) in [
-        ("vertical (reduced)", vertical),
-        ("vertical (three bags)", unreduced),
+        ("vertical (reduced)", load("tl-stream.ron")),
         ("level", load("tl-stream-level.ron")),
         ("drift", load("tl-stream-drift.ron")),
         ("crosswind", load("tl-stream-crosswind.ron")),

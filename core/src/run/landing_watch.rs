@@ -56,6 +56,15 @@ pub(crate) const REST_RATE: f64 = 0.01;
 /// ...held for this long (s): the landing then ends, settled.
 pub(crate) const REST_TIME: f64 = 0.05;
 
+/// How far the body at state `y` is from rest (–): `max(|v|/REST_SPEED, |ω|/REST_RATE) − 1`,
+/// negative at rest, for locating the moment it comes to rest inside a step.
+pub(crate) fn rest_measure(model: &Model, y: &[f64]) -> f64 {
+    let e = model.body_index();
+    let v = (y[e] * y[e] + y[e + 1] * y[e + 1] + y[crate::run::model::V].powi(2)).sqrt();
+    let w = (y[e + 6] * y[e + 6] + y[e + 7] * y[e + 7] + y[e + 8] * y[e + 8]).sqrt();
+    (v / REST_SPEED).max(w / REST_RATE) - 1.0
+}
+
 impl Watch {
     /// Starts watching from the touch-down state `y0`.
     pub(crate) fn new(model: &Model, body: &BodyModel, y0: &[f64]) -> Self {
@@ -109,8 +118,26 @@ impl Watch {
 
     /// True once the body has been at rest ([`REST_SPEED`], [`REST_RATE`]) for [`REST_TIME`].
     pub(crate) fn settled(&self) -> bool {
-        self.rest_since
-            .is_some_and(|t0| self.last_t - t0 >= REST_TIME)
+        self.rest_end().is_some_and(|t| self.last_t >= t)
+    }
+
+    /// When the body will have been at rest for [`REST_TIME`] if it stays at rest (s): the
+    /// simulation ends a step there, so that the landing's end does not depend on where the
+    /// steps fall.
+    pub(crate) fn rest_end(&self) -> Option<f64> {
+        self.rest_since.map(|t0| t0 + REST_TIME)
+    }
+
+    /// True when the body came to rest at the last observation, at `t` (s).
+    pub(crate) fn came_to_rest_at(&self, t: f64) -> bool {
+        self.rest_since == Some(t)
+    }
+
+    /// The body came to rest at `t` (s), located inside the last step.
+    pub(crate) fn set_rest_start(&mut self, t: f64) {
+        if self.rest_since.is_some() {
+            self.rest_since = Some(t);
+        }
     }
 
     /// Takes in the body's `pose` at time `t` (s).

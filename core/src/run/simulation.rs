@@ -74,8 +74,7 @@ pub fn simulate_with(design: &Design, options: RunOptions) -> Result<Run, SimErr
 
 /// Simulates a design bag by bag, without the symmetry reduction (for checking it).
 pub fn simulate_unreduced(design: &Design) -> Result<Run, SimError> {
-    design.validate()?;
-    Simulator::new().run_validated(design, RunOptions::default())
+    Simulator::new().run_unreduced(design, RunOptions::default())
 }
 
 /// A reusable simulator: it keeps the model, the integrators' stages and every per-run
@@ -113,6 +112,14 @@ impl Simulator {
             }
             None => self.run_validated(design, options),
         }
+    }
+
+    /// Validates and simulates a design bag by bag, without the symmetry reduction, as
+    /// [`simulate_unreduced`] but reusing this simulator's buffers (for checking the
+    /// reduction, and for measuring what it saves).
+    pub fn run_unreduced(&mut self, design: &Design, options: RunOptions) -> Result<Run, SimError> {
+        design.validate()?;
+        self.run_validated(design, options)
     }
 
     /// Simulates a design that has passed validation, bag by bag.
@@ -720,7 +727,10 @@ impl<'a> Simulation<'a> {
     /// The end of the current step's window: the landing's end in the landing phase.
     fn t_limit(&self, t_max: f64) -> f64 {
         match (&self.landing, self.phase) {
-            (Some(w), Phase::Landing) => w.end_time.min(t_max),
+            (Some(w), Phase::Landing) => w
+                .end_time
+                .min(t_max)
+                .min(w.rest_end().unwrap_or(f64::INFINITY)),
             _ => t_max,
         }
     }
@@ -728,6 +738,9 @@ impl<'a> Simulation<'a> {
     /// Enters the landing phase at the stroke's end `t` (s).
     fn start_landing_phase(&mut self, t: f64, t_max: f64) {
         self.phase = Phase::Landing;
+        // After the stroke the bags are flat or nearly so and often out of play: let the
+        // stepper hand back to the explicit method when the problem is no longer stiff.
+        self.integ.set_switch_back(true);
         if let Some(w) = &mut self.landing {
             w.end_time = (t + w.settle_time).min(t_max);
         }
@@ -996,6 +1009,18 @@ impl<'a> Simulation<'a> {
             };
         } else if self.phase == Phase::Rebound {
             refine(&mut self.peak_up, y1[V], &|y| y[V]);
+        }
+
+        if let Some(w) = &mut self.landing
+            && w.came_to_rest_at(t1)
+            && t1 > t0
+        {
+            // Where in the step the body came to rest (it was moving at the step's start).
+            let g = |y: &[f64]| crate::run::landing_watch::rest_measure(model, y);
+            let (g0, g1) = (g(y0), g(y1));
+            if g0 > 0.0 && g1 < 0.0 {
+                w.set_rest_start(locate(dense, (t0, g0), (t1, g1), buf, &g));
+            }
         }
 
         // Lid crossings of p_A-min. A shut lid counts as open again only once the pressure is

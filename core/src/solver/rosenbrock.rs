@@ -5,7 +5,9 @@
 //! as implemented in KPP's `Rosenbrock` integrator (`Rodas3`: 4 stages, 3 new function
 //! evaluations, `γ = 1/2`). Form (Hairer & Wanner, *Solving ODEs II*, §IV.7, eq. 7.4'):
 //! `(I/(h·γ) − J)·K_i = f(t + α_i·h, y + Σ a_ij·K_j) + Σ (c_ij/h)·K_j`,
-//! `y_new = y + Σ m_i·K_i`, error estimate `Σ e_i·K_i`.
+//! `y_new = y + Σ m_i·K_i`, error estimate `Σ e_i·K_i`. The form is that of an autonomous
+//! system: the `∂f/∂t` term of the non-autonomous one is left out, and the models here do not
+//! depend on `t` (a system that does should carry time as a state).
 //!
 //! The Jacobian `J` is the system's own ([`OdeSystem::jacobian`]) or else taken by forward
 //! differences, over the system's leading [`OdeSystem::stiff_dim`] states only; the
@@ -43,6 +45,10 @@ const M: [f64; 4] = [2.0, 0.0, 1.0, 1.0];
 const E: [f64; 4] = [0.0, 0.0, 0.0, 1.0];
 /// Order of the error estimate plus one, for step control.
 const ELO: f64 = 3.0;
+/// Matrix–vector products in [`Rodas3::spectral_radius`].
+pub const POWER_ITERATIONS: usize = 12;
+/// Largest core block [`Rodas3::spectral_radius`] estimates (larger: infinite, never explicit).
+const MAX_POWER_DIM: usize = 64;
 
 /// RODAS3 state: current point, step size, scratch and statistics.
 #[derive(Clone, Debug, Default)]
@@ -216,6 +222,65 @@ impl Rodas3 {
     /// The step size the next step will try (s).
     pub fn next_step(&self) -> f64 {
         self.h
+    }
+
+    /// An estimate of the spectral radius of the core Jacobian `J_cc` of the last step
+    /// (1/s), for deciding whether an explicit method would be held by stability (Petzold's
+    /// LSODA switches between methods on such an estimate; Petzold 1983, *SIAM J. Sci. Stat.
+    /// Comput.* 4(1)). Power iteration in the error norm's scaled variables
+    /// `x_i = y_i/sk_i`, `sk_i = atol_i + rtol·|y_i|` (the eigenvalues do not depend on the
+    /// scaling; the iteration's start does): [`POWER_ITERATIONS`] products from the all-ones
+    /// vector, the growth rate taken as the geometric mean of the last half, which also
+    /// converges for a dominant complex pair. Zero before the first step.
+    pub fn spectral_radius(&self) -> f64 {
+        let (n, nc) = (self.y.len(), self.nc);
+        if nc == 0 || self.steps == 0 {
+            return 0.0;
+        }
+        let sk: [f64; MAX_POWER_DIM] = std::array::from_fn(|i| {
+            if i < nc {
+                self.atol[i] + self.rtol * self.y[i].abs()
+            } else {
+                1.0
+            }
+        });
+        if nc > MAX_POWER_DIM {
+            return f64::INFINITY;
+        }
+        let mut x = [1.0f64; MAX_POWER_DIM];
+        let mut z = [0.0f64; MAX_POWER_DIM];
+        let mut log_growth = 0.0;
+        let mut counted = 0;
+        for it in 0..POWER_ITERATIONS {
+            // z = D⁻¹·J·D·x, column by column.
+            z[..nc].fill(0.0);
+            for j in 0..nc {
+                let xj = x[j] * sk[j];
+                if xj != 0.0 {
+                    for (zi, &jv) in z[..nc].iter_mut().zip(&self.jac[j * n..j * n + nc]) {
+                        *zi += jv * xj;
+                    }
+                }
+            }
+            let mut norm = 0.0;
+            for i in 0..nc {
+                z[i] /= sk[i];
+                norm += z[i] * z[i];
+            }
+            let norm = norm.sqrt();
+            let before = x[..nc].iter().map(|v| v * v).sum::<f64>().sqrt();
+            if !(norm > 0.0 && norm.is_finite()) {
+                return if norm == 0.0 { 0.0 } else { f64::INFINITY };
+            }
+            if it >= POWER_ITERATIONS / 2 {
+                log_growth += (norm / before).ln();
+                counted += 1;
+            }
+            for i in 0..nc {
+                x[i] = z[i] / norm;
+            }
+        }
+        (log_growth / counted as f64).exp()
     }
 
     /// Sets the state after an event cut the last step at `(t, y)`.
@@ -396,6 +461,51 @@ mod tests {
             dy[0] = y[1];
             dy[1] = -y[0];
             dy[2] = y[0] * y[0];
+        }
+    }
+
+    /// `x'' + 2ζω·x' + ω²·x = 0` with a fast decoupled relaxation `z' = −κ·z`: eigenvalues
+    /// `−ζω ± iω√(1−ζ²)` (modulus ω) and `−κ`.
+    struct Modes {
+        omega: f64,
+        zeta: f64,
+        kappa: f64,
+    }
+    impl OdeSystem for Modes {
+        fn dim(&self) -> usize {
+            3
+        }
+        fn rhs(&self, _t: f64, y: &[f64], dy: &mut [f64]) {
+            let Self { omega, zeta, kappa } = *self;
+            dy[0] = y[1];
+            dy[1] = -omega * omega * y[0] - 2.0 * zeta * omega * y[1];
+            dy[2] = -kappa * y[2];
+        }
+    }
+
+    #[test]
+    fn spectral_radius_finds_the_largest_eigenvalue_modulus() {
+        // A dominant real eigenvalue, a dominant lightly damped complex pair, and a pair with
+        // states scaled very differently (x in mm against its rate).
+        for (omega, zeta, kappa, expect) in [
+            (10.0, 0.1, 1e4, 1e4),
+            (300.0, 0.05, 20.0, 300.0),
+            (80.0, 0.3, 1.0, 80.0),
+        ] {
+            let sys = Modes { omega, zeta, kappa };
+            let y0 = [1e-3, 0.0, 1.0];
+            let mut s = Rodas3::new(&sys, 0.0, &y0, 1e-6, vec![1e-9, 1e-6, 1e-6], 1e-4, 1.0);
+            assert_eq!(
+                s.spectral_radius(),
+                0.0,
+                "no Jacobian before the first step"
+            );
+            s.step(&sys, 1.0).unwrap();
+            let rho = s.spectral_radius();
+            assert!(
+                (rho / expect - 1.0).abs() < 0.15,
+                "ω {omega}, ζ {zeta}, κ {kappa}: ρ {rho}, expected {expect}"
+            );
         }
     }
 
