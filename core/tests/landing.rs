@@ -468,3 +468,30 @@ fn the_landing_trace_is_in_the_csv() {
         "{head}"
     );
 }
+
+/// The landing ends 50 ms after the body comes to rest, that moment located inside its step:
+/// the end does not hang on where the steps fall. At rtol 1e-7 and 1e-9 it agrees to 1e-4 s
+/// (measured 6.4e-6 s on the level landing, 3.1e-5 s on the crosswind one). When the end was
+/// the first step end 50 ms after a step end at rest, it moved by 1.3e-3 s between these
+/// tolerances, and by 9.5e-3 s once the tail took the explicit method's 5–10 ms steps.
+#[test]
+fn the_end_of_a_settled_landing_does_not_depend_on_the_steps() {
+    for name in ["tl-stream-level.ron", "tl-stream-crosswind.ron"] {
+        let end = |rtol: f64| {
+            let mut d = load(name);
+            d.solver.rtol = rtol;
+            let s = simulate(&d).unwrap().summary;
+            let l = s.landing.expect("a rigid-body design");
+            assert!(
+                s.warnings.iter().all(|w| !w.contains("still moving")),
+                "{name} settles"
+            );
+            l.landing_end_time_s
+        };
+        let (coarse, fine) = (end(1e-7), end(1e-9));
+        assert!(
+            (coarse - fine).abs() < 1e-4,
+            "{name}: {coarse} at 1e-7 against {fine} at 1e-9"
+        );
+    }
+}
