@@ -6,6 +6,10 @@
 //! explicit method needs steps proportional to the bag height. Dormand–Prince's own stiffness
 //! test (Hairer & Wanner I, §IV.2) flags it; after [`SWITCH_AFTER`] flagged steps in a row the
 //! run continues with the L-stable Rosenbrock method, whose steps follow the accuracy alone.
+//! Where a run allows it ([`Stepper::set_switch_back`]: a rigid-body landing after its
+//! stroke), the Rosenbrock method also hands back to Dormand–Prince once its Jacobian's
+//! spectral radius says the explicit steps would no longer be held by stability
+//! ([`SWITCH_BACK_BELOW`]), as Petzold's LSODA does between its Adams and BDF methods.
 
 use crate::solver::integrator::{DenseStep, Dopri5, IntegratorError, OdeSystem};
 use crate::solver::rosenbrock::Rodas3;
