@@ -56,13 +56,20 @@ pub(crate) const REST_RATE: f64 = 0.01;
 /// ...held for this long (s): the landing then ends, settled.
 pub(crate) const REST_TIME: f64 = 0.05;
 
-/// How far the body at state `y` is from rest (–): `max(|v|/REST_SPEED, |ω|/REST_RATE) − 1`,
-/// negative at rest, for locating the moment it comes to rest inside a step.
+/// How far a body moving at `speed` (m/s) and turning at `rate` (rad/s) is from rest (–):
+/// `max(speed/REST_SPEED, rate/REST_RATE) − 1`, negative at rest. The one definition of rest,
+/// for the watch, for locating the moment of coming to rest inside a step, and for the
+/// warning that a landing was cut off while moving.
+pub(crate) fn rest_excess(speed: f64, rate: f64) -> f64 {
+    (speed / REST_SPEED).max(rate / REST_RATE) - 1.0
+}
+
+/// [`rest_excess`] of the body at state `y` (the rate's size is the same in either frame).
 pub(crate) fn rest_measure(model: &Model, y: &[f64]) -> f64 {
     let e = model.body_index();
     let v = (y[e] * y[e] + y[e + 1] * y[e + 1] + y[crate::run::model::V].powi(2)).sqrt();
     let w = (y[e + 6] * y[e + 6] + y[e + 7] * y[e + 7] + y[e + 8] * y[e + 8]).sqrt();
-    (v / REST_SPEED).max(w / REST_RATE) - 1.0
+    rest_excess(v, w)
 }
 
 impl Watch {
@@ -142,7 +149,7 @@ impl Watch {
 
     /// Takes in the body's `pose` at time `t` (s).
     pub(crate) fn observe(&mut self, body: &BodyModel, pose: &Pose, t: f64) {
-        let resting = pose.vel.norm() < REST_SPEED && pose.w.norm() < REST_RATE;
+        let resting = rest_excess(pose.vel.norm(), pose.w_body.norm()) < 0.0;
         self.rest_since = if resting {
             self.rest_since.or(Some(t))
         } else {

@@ -1531,8 +1531,7 @@ impl<'a> Simulation<'a> {
             if !w.settled()
                 && !w.beyond_recovery()
                 && self.phase == Phase::Landing
-                && (speed >= crate::run::landing_watch::REST_SPEED
-                    || rate >= crate::run::landing_watch::REST_RATE)
+                && crate::run::landing_watch::rest_excess(speed, rate) >= 0.0
             {
                 let f = model.canopy_force(body, last_y).norm();
                 let pull = if f > 0.0 {

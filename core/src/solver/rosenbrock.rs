@@ -237,20 +237,18 @@ impl Rodas3 {
         if nc == 0 || self.steps == 0 {
             return 0.0;
         }
-        let sk: [f64; MAX_POWER_DIM] = std::array::from_fn(|i| {
-            if i < nc {
-                self.atol[i] + self.rtol * self.y[i].abs()
-            } else {
-                1.0
-            }
-        });
         if nc > MAX_POWER_DIM {
             return f64::INFINITY;
         }
+        let mut sk = [1.0f64; MAX_POWER_DIM];
+        for (s, (&a, &y)) in sk.iter_mut().zip(self.atol.iter().zip(&self.y)).take(nc) {
+            *s = a + self.rtol * y.abs();
+        }
+        // x is a unit vector after the first product, so each later product's norm is the
+        // growth factor of that iteration.
         let mut x = [1.0f64; MAX_POWER_DIM];
         let mut z = [0.0f64; MAX_POWER_DIM];
         let mut log_growth = 0.0;
-        let mut counted = 0;
         for it in 0..POWER_ITERATIONS {
             // z = D⁻¹·J·D·x, column by column.
             z[..nc].fill(0.0);
@@ -268,19 +266,17 @@ impl Rodas3 {
                 norm += z[i] * z[i];
             }
             let norm = norm.sqrt();
-            let before = x[..nc].iter().map(|v| v * v).sum::<f64>().sqrt();
             if !(norm > 0.0 && norm.is_finite()) {
                 return if norm == 0.0 { 0.0 } else { f64::INFINITY };
             }
             if it >= POWER_ITERATIONS / 2 {
-                log_growth += (norm / before).ln();
-                counted += 1;
+                log_growth += norm.ln();
             }
             for i in 0..nc {
                 x[i] = z[i] / norm;
             }
         }
-        (log_growth / counted as f64).exp()
+        (log_growth / (POWER_ITERATIONS - POWER_ITERATIONS / 2) as f64).exp()
     }
 
     /// Sets the state after an event cut the last step at `(t, y)`.
