@@ -131,10 +131,21 @@ pub fn contact(k: f64, lambda: f64, depth: f64, rate: f64) -> f64 {
     }
 }
 
+/// The order of [`convex_hull`]: by `x`, then by `y` (a total order on the bits).
+#[inline]
+pub fn hull_order(a: &Vector2<f64>, b: &Vector2<f64>) -> std::cmp::Ordering {
+    a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y))
+}
+
 /// The convex hull of `pts` (Andrew's monotone chain), counter-clockwise, into `hull`.
 pub fn convex_hull(pts: &mut [Vector2<f64>], hull: &mut Vec<Vector2<f64>>) {
+    pts.sort_by(hull_order);
+    convex_hull_of_sorted(pts, hull);
+}
+
+/// [`convex_hull`] of points already in [`hull_order`].
+pub fn convex_hull_of_sorted(pts: &[Vector2<f64>], hull: &mut Vec<Vector2<f64>>) {
     hull.clear();
-    pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
     let cross = |o: &Vector2<f64>, a: &Vector2<f64>, b: &Vector2<f64>| {
         (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x)
     };

@@ -10,7 +10,7 @@
 //! tipped over when it ends the landing with the CG outside the polygon (it is still going
 //! over the outermost support) or tilts past 90°.
 
-use crate::physics::rigid_body::{convex_hull, euler, support_margin, tilt};
+use crate::physics::rigid_body::{convex_hull_of_sorted, euler, hull_order, support_margin, tilt};
 use crate::physics::spine::{SpineModel, dri_response};
 use crate::run::landing::{BodyModel, Pose};
 use crate::run::model::Model;
@@ -38,7 +38,12 @@ pub(crate) struct Watch {
     struck: Vec<bool>,
     strike: Option<(usize, f64)>,
     initial_energy: f64,
+    /// The support polygon's candidate points on the ground, in a fixed order.
     pts: Vec<Vector2<f64>>,
+    /// `pts` in [`hull_order`] at the last observation: the order moves little between
+    /// steps, so re-sorting it by insertion costs about one comparison a point.
+    order: Vec<usize>,
+    sorted: Vec<Vector2<f64>>,
     hull: Vec<Vector2<f64>>,
     /// Since when the body has been at rest (s), if it is.
     rest_since: Option<f64>,
@@ -92,6 +97,8 @@ impl Watch {
             strike: None,
             initial_energy: model.body_energy(body, y0),
             pts: Vec::new(),
+            order: Vec::new(),
+            sorted: Vec::new(),
             hull: Vec::new(),
             rest_since: None,
             last_t: 0.0,
@@ -186,7 +193,22 @@ impl Watch {
             let d = pose.offset(r);
             self.pts.push(c + Vector2::new(d.x, d.y));
         }
-        convex_hull(&mut self.pts, &mut self.hull);
+        if self.order.len() != self.pts.len() {
+            self.order = (0..self.pts.len()).collect();
+        }
+        // Insertion sort from the last order: the same sequence of points as a fresh sort
+        // (points that compare equal are equal to the bit).
+        let pts = &self.pts;
+        for k in 1..self.order.len() {
+            let mut j = k;
+            while j > 0 && hull_order(&pts[self.order[j - 1]], &pts[self.order[j]]).is_gt() {
+                self.order.swap(j - 1, j);
+                j -= 1;
+            }
+        }
+        self.sorted.clear();
+        self.sorted.extend(self.order.iter().map(|&k| pts[k]));
+        convex_hull_of_sorted(&self.sorted, &mut self.hull);
         let g = body.gravity;
         let k = pose.pos.z / g.z;
         let cg = Vector2::new(pose.pos.x - g.x * k, pose.pos.y - g.y * k);

@@ -853,6 +853,24 @@ impl<'a> Simulation<'a> {
             for (i, b) in model.bags.iter().enumerate() {
                 let ((a0, u0), (a1, u1)) =
                     (model.strip_line(body, p0, i), model.strip_line(body, p1, i));
+                // A strip's height is monotone in ξ at either end of the step (so is its
+                // rounding), so the end strips bound every strip's: a level outside their
+                // range is crossed by no strip.
+                let xs = &body.xi[i];
+                let (Some(&x_lo), Some(&x_hi)) = (xs.first(), xs.last()) else {
+                    continue;
+                };
+                let ends = [
+                    y0[H] + (body.c_ref + (a0 + x_lo * u0)),
+                    y0[H] + (body.c_ref + (a0 + x_hi * u0)),
+                    y1[H] + (body.c_ref + (a1 + x_lo * u1)),
+                    y1[H] + (body.c_ref + (a1 + x_hi * u1)),
+                ];
+                let lo = ends.iter().copied().fold(f64::INFINITY, f64::min);
+                let hi = ends.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                if [b.h0, body.h_flat].iter().all(|&l| l <= lo || l >= hi) {
+                    continue;
+                }
                 for (k, &xi) in body.xi[i].iter().enumerate() {
                     let a = y0[H] + (body.c_ref + (a0 + xi * u0));
                     let z = y1[H] + (body.c_ref + (a1 + xi * u1));
