@@ -94,6 +94,12 @@ pub struct BodyModel {
     /// Whether level bags' strips collapse into one (`Model::level_bag_loads`); false forces
     /// the strip-by-strip sums (for tests that compare the two). Default true.
     pub collapse_level: bool,
+    /// Per bag, the first earlier bag that is a copy of it ([`copies`]).
+    pub copies: Vec<Option<usize>>,
+    /// Whether a bag whose gas state or vent flows would be computed from the same numbers
+    /// as its copy's takes the copy's instead; false computes every bag (for tests that
+    /// compare the two). Default true.
+    pub share_copies: bool,
     /// Per bag, `1/N`.
     pub inv_n: Vec<f64>,
     /// Per bag, half its width across the axis as a body-frame vector (m): the support
@@ -211,6 +217,8 @@ impl BodyModel {
             mounts,
             axes,
             collapse_level: true,
+            copies: copies(d),
+            share_copies: true,
             xi_sq_mean: xis
                 .iter()
                 .map(|x| x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64)
@@ -262,6 +270,34 @@ impl BodyModel {
         EXTRA + usize::from(self.canopy.is_some())
     }
 }
+
+/// Per bag, the first earlier bag that is a copy of it: the same shape, gas, fabric and vents
+/// (every number but the names), and no hinged lid. A copy's gas state is the same function
+/// of its volume and gas mass, and its vent flows the same function of its pressure,
+/// density and burst vents, so where those numbers are equal to the bit the results are
+/// too, and the right-hand side takes them from the copy instead of computing them again.
+/// The TL Stream's wing bags are copies: in a level landing, or one drifting along the
+/// fuselage, they hold the same gas at every instant, and a third of the gas and vent work
+/// is saved.
+pub fn copies(d: &Design) -> Vec<Option<usize>> {
+    use crate::run::model::VentModel;
+    let same = |a: &crate::physics::bag::Bag, b: &crate::physics::bag::Bag| {
+        a.shape == b.shape
+            && a.gas == b.gas
+            && a.fabric == b.fabric
+            && a.vents.len() == b.vents.len()
+            && a.vents.iter().zip(&b.vents).all(|(x, y)| {
+                let (x, y) = (VentModel::of(x), VentModel::of(y));
+                x.flap.is_none() && x == y
+            })
+    };
+    (0..d.bags.len())
+        .map(|i| (0..i).find(|&j| same(&d.bags[i], &d.bags[j])))
+        .collect()
+}
+
+/// Number of bags whose gas-state inputs a right-hand side remembers for their copies.
+const MEMO: usize = 16;
 
 /// Calls `f` with a zeroed buffer of `n` bag states `(gauge, density)`: on the stack for up to
 /// 16 bags (the right-hand side allocates nothing), on the heap beyond.
@@ -353,6 +389,13 @@ impl Model {
     /// Index of the canopy-work quadrature (rigid-body designs with a canopy pull).
     pub fn canopy_work_index(&self) -> usize {
         self.position_index() + 4
+    }
+
+    /// Whether bags `i` and `j`, copies ([`copies`]), have the same vents burst open.
+    #[inline(always)]
+    fn same_vents_open(&self, i: usize, j: usize) -> bool {
+        let (a, b) = (self.bags[i].first_vent, self.bags[j].first_vent);
+        (0..self.bags[i].vents.len()).all(|k| self.open[a + k] == self.open[b + k])
     }
 
     /// The body's pose at state `y` (rigid-body designs).
@@ -498,10 +541,14 @@ impl Model {
         let zc = pose.pos.z;
         let mut l = Loads::default();
         let friction_on = body.mu > 0.0;
+        // Each bag's gas-state inputs `(V, m)`, for its copies ([`copies`]).
+        let mut memo = [(f64::NAN, f64::NAN); MEMO];
         for (i, b) in self.bags.iter().enumerate() {
             let a = pose.r * body.mounts[i];
             let u = pose.r * body.axes[i];
-            if body.collapse_level && self.level_bag_loads(body, pose, y, i, &a, &u, bags, &mut l) {
+            if body.collapse_level
+                && self.level_bag_loads(body, pose, y, i, &a, &u, &mut memo, bags, &mut l)
+            {
                 continue;
             }
             // First pass: each strip's height and volume law (kept for the second when the
@@ -522,9 +569,12 @@ impl Model {
                 }
             }
             let inv_n = body.inv_n[i];
-            let (p, _, rho) = b.gas_state(vol * inv_n, y[self.mass_index(i)], self.p_atm);
-            let gauge = p - self.p_atm;
+            let input = (vol * inv_n, y[self.mass_index(i)]);
+            let (gauge, rho) = self.bag_gas(body, i, input, &memo, bags);
             bags[i] = (gauge, rho);
+            if let Some(m) = memo.get_mut(i) {
+                *m = input;
+            }
             // Vertical velocity of the strip at ξ: va + ξ·vu.
             let va = v.z + w.cross(&a).z;
             let vu = w.cross(&u).z;
@@ -595,6 +645,28 @@ impl Model {
         l
     }
 
+    /// Bag `i`'s gauge pressure (Pa) and gas density (kg/m³) at the gas-state inputs `(V, m)`
+    /// (m³, kg): its copy's, already in `bags`, when the copy's inputs in `memo` are the
+    /// same to the bit ([`copies`]); [`crate::run::model::BagModel::gas_state`] otherwise.
+    #[inline(always)]
+    fn bag_gas(
+        &self,
+        body: &BodyModel,
+        i: usize,
+        (vg, m): (f64, f64),
+        memo: &[(f64, f64); MEMO],
+        bags: &[(f64, f64)],
+    ) -> (f64, f64) {
+        if body.share_copies
+            && let Some(j) = body.copies[i]
+            && memo.get(j) == Some(&(vg, m))
+        {
+            return bags[j];
+        }
+        let (p, _, rho) = self.bags[i].gas_state(vg, m, self.p_atm);
+        (p - self.p_atm, rho)
+    }
+
     /// The canopy's pull at state `y` with the body at `pose`: the riser attachment's offset
     /// from the CG (ground frame, m), its horizontal velocity (m/s) and the pull (N); `None`
     /// without a canopy or once it has collapsed or been released.
@@ -651,6 +723,7 @@ impl Model {
         i: usize,
         a: &Vector3<f64>,
         u: &Vector3<f64>,
+        memo: &mut [(f64, f64); MEMO],
         bags: &mut [(f64, f64)],
         l: &mut Loads,
     ) -> bool {
@@ -678,8 +751,8 @@ impl Model {
             power = depth * (k_eff * va - body.lambda * vu * vu * m2);
         }
         let (vs, dv) = self.strip_volume(body, i, hs);
-        let (p, _, rho) = b.gas_state(vs, y[self.mass_index(i)], self.p_atm);
-        let gauge = p - self.p_atm;
+        let input = (vs, y[self.mass_index(i)]);
+        let (gauge, rho) = self.bag_gas(body, i, input, memo, bags);
         // The gas's normal share under the strips (only while the bag is below its height).
         let fz = gauge * dv;
         let normal_gas = if fz != 0.0 && hs < b.h0 { fz } else { 0.0 };
@@ -700,6 +773,9 @@ impl Model {
             return false;
         }
         bags[i] = (gauge, rho);
+        if let Some(m) = memo.get_mut(i) {
+            *m = input;
+        }
         let f_z = fz + sn;
         l.force.z += f_z;
         l.torque += a.cross(&Vector3::new(0.0, 0.0, f_z)) + u.cross(&Vector3::new(0.0, 0.0, snx));
@@ -749,6 +825,20 @@ impl Model {
         // Gas: the vertical model's flows at each bag's pressure.
         let wi = self.work_index();
         for (i, b) in self.bags.iter().enumerate() {
+            if body.share_copies
+                && let Some(j) = body.copies[i]
+                && st[i] == st[j]
+                && self.same_vents_open(i, j)
+            {
+                // The copy's flows: the same function of the same numbers ([`copies`]).
+                let n = b.vents.len();
+                let from = self.vent_mass_index(self.bags[j].first_vent);
+                let to = self.vent_mass_index(b.first_vent);
+                dy.copy_within(from..from + n, to);
+                dy[self.mass_index(i)] = dy[self.mass_index(j)];
+                dy[self.enthalpy_index(i)] = dy[self.enthalpy_index(j)];
+                continue;
+            }
             let (gauge, rho) = st[i];
             let p = gauge + self.p_atm;
             let first = self.vent_mass_index(b.first_vent);

@@ -1961,4 +1961,39 @@ mod tests {
             other => panic!("{other:?}"),
         }
     }
+
+    /// Copies share their gas states and vent flows ([`crate::run::landing::copies`]) only
+    /// where it changes nothing: every rigid-body preset's run, summary and trace, is the same
+    /// to the bit with each bag computed on its own. The TL Stream's wing bags are copies;
+    /// in the level and the drifting landings they share from touch-down, in the banked
+    /// ones only where they happen to hold the same gas.
+    #[test]
+    fn copies_change_no_bit() {
+        let run_with = |d: &Design, share: bool| {
+            let mut sim = Simulation::new(d, RunOptions::default(), Scratch::default());
+            sim.model.body.as_mut().unwrap().share_copies = share;
+            sim.run().unwrap();
+            sim.finish()
+        };
+        let bits = |r: &Run| format!("{r:?}");
+        for name in [
+            "tl-stream-level.ron",
+            "tl-stream-drift.ron",
+            "tl-stream-crosswind.ron",
+            "tl-stream-canopy-drag.ron",
+        ] {
+            let d = preset(name).unwrap().unwrap();
+            let m = Model::new(&d);
+            assert_eq!(
+                m.body.as_ref().unwrap().copies,
+                vec![None, None, Some(1)],
+                "{name}"
+            );
+            assert_eq!(
+                bits(&run_with(&d, true)),
+                bits(&run_with(&d, false)),
+                "{name}"
+            );
+        }
+    }
 }
