@@ -1994,6 +1994,17 @@ mod tests {
                 bits(&run_with(&d, false)),
                 "{name}"
             );
+            // The main bag made a third copy of the wing bag (the aircraft's pitch and roll
+            // then set which of them hold the same gas, and when).
+            let mut d3 = d.clone();
+            let name0 = d3.bags[0].name.clone();
+            d3.bags[0] = d3.bags[1].clone();
+            d3.bags[0].name = name0;
+            let m = Model::new(&d3);
+            let copies = &m.body.as_ref().unwrap().copies;
+            assert_eq!(copies, &vec![None, Some(0), Some(0)], "{name}");
+            let (shared, own) = (run_with(&d3, true), run_with(&d3, false));
+            assert_eq!(bits(&shared), bits(&own), "{name}, three copies");
         }
     }
 }
