@@ -434,7 +434,7 @@ impl Model {
 
     /// A strip's volume law at local height `hs` (m): `(V, dV/dh)` of bag `i`'s shape, held
     /// at `h_flat` below it (the module docs).
-    #[inline]
+    #[inline(always)]
     fn strip_volume(&self, body: &BodyModel, i: usize, hs: f64) -> (f64, f64) {
         let (v, d) = self.bags[i].volume(hs.max(body.h_flat));
         (v, if hs < body.h_flat { 0.0 } else { d })
@@ -525,6 +525,11 @@ impl Model {
     /// follows each strip's slip, is summed strip by strip.
     pub fn body_loads(&self, body: &BodyModel, y: &[f64], bags: &mut [(f64, f64)]) -> Loads {
         self.body_loads_at(body, &self.pose(body, y), y, bags)
+    }
+
+    /// [`Self::body_loads_only`] with the body's `pose` at `y` already at hand.
+    pub fn body_loads_at_pose(&self, body: &BodyModel, pose: &Pose, y: &[f64]) -> Loads {
+        with_bag_states(self.bags.len(), |st| self.body_loads_at(body, pose, y, st))
     }
 
     /// [`Self::body_loads`] with the body's `pose` at `y` already at hand.

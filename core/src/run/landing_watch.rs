@@ -12,7 +12,7 @@
 
 use crate::physics::rigid_body::{convex_hull_of_sorted, euler, hull_order, support_margin, tilt};
 use crate::physics::spine::{SpineModel, dri_response};
-use crate::run::landing::{BodyModel, Pose};
+use crate::run::landing::{BodyModel, Loads, Pose};
 use crate::run::model::Model;
 use crate::run::results::{
     CanopySummary, LandingEnergy, LandingSummary, LandingTrace, NamedSeries, SeatSummary, Strike,
@@ -295,8 +295,14 @@ pub fn seat_dri(trace: &Trace) -> Vec<f64> {
 }
 
 /// Appends the landing's trace columns at state `y`.
-pub(crate) fn record(model: &Model, body: &BodyModel, y: &[f64], tr: &mut LandingTrace) {
-    let pose = model.pose(body, y);
+pub(crate) fn record(
+    model: &Model,
+    body: &BodyModel,
+    y: &[f64],
+    pose: &Pose,
+    loads: &Loads,
+    tr: &mut LandingTrace,
+) {
     if tr.seat_g.is_empty() && tr.pitch_deg.is_empty() {
         let named = |n: &String| NamedSeries {
             name: n.clone(),
@@ -317,16 +323,17 @@ pub(crate) fn record(model: &Model, body: &BodyModel, y: &[f64], tr: &mut Landin
     tr.z_m.push(pose.pos.z);
     tr.ground_speed_mps.push(pose.vel.xy().norm());
     if !body.seats.is_empty() {
-        let acc = model.body_accelerations(body, y);
+        let acc = model.accelerations_of(body, pose, loads);
         for (s, (_, r)) in tr.seat_g.iter_mut().zip(&body.seats) {
-            s.values.push(model.point_accel_g_at(&pose, acc, r));
+            s.values.push(model.point_accel_g_at(pose, acc, r));
         }
     }
     for (s, (_, r)) in tr.clearance_m.iter_mut().zip(&body.points) {
         s.values.push(pose.pos.z + pose.offset(r).z);
     }
     if body.canopy.is_some() {
-        let f = model.canopy_force(body, y);
+        // The loads' canopy pull is `Model::canopy_force` at `y`.
+        let f = loads.canopy_force;
         tr.canopy_force_n.push(f.norm());
         tr.canopy_force_x_n.push(f.x);
         tr.canopy_force_y_n.push(f.y);

@@ -638,11 +638,22 @@ impl Model {
     /// at the payload height, or under the rigid body.
     #[inline]
     pub fn bag_state(&self, i: usize, y: &[f64]) -> (f64, f64, f64, f64) {
+        self.bag_state_at(i, y, None)
+    }
+
+    /// [`Self::bag_state`] with a rigid body's pose at `y` at hand (`None`: computed).
+    #[inline]
+    pub fn bag_state_at(
+        &self,
+        i: usize,
+        y: &[f64],
+        pose: Option<&crate::run::landing::Pose>,
+    ) -> (f64, f64, f64, f64) {
         match &self.body {
             None => self.bag_pressure(i, y[H], y[self.mass_index(i)]),
             Some(body) => {
                 let b = &self.bags[i];
-                let pose = self.pose(body, y);
+                let pose = pose.copied().unwrap_or_else(|| self.pose(body, y));
                 let (vol, dvdh) = self.body_bag_volume(body, &pose, i, y[H]);
                 let (p, vol, rho) = b.gas_state(vol, y[self.mass_index(i)], self.p_atm);
                 (p, vol, dvdh, rho)
@@ -725,10 +736,21 @@ impl Model {
         &self,
         i: usize,
         y: &[f64],
+        each_vent: impl FnMut(usize, VentPoint),
+    ) -> BagPoint {
+        self.observe_bag_at(i, y, None, each_vent)
+    }
+
+    /// [`Self::observe_bag`] with a rigid body's pose at `y` at hand (`None`: computed).
+    pub fn observe_bag_at(
+        &self,
+        i: usize,
+        y: &[f64],
+        pose: Option<&crate::run::landing::Pose>,
         mut each_vent: impl FnMut(usize, VentPoint),
     ) -> BagPoint {
         let m = y[self.mass_index(i)];
-        let (p, vol, dvdh, rho) = self.bag_state(i, y);
+        let (p, vol, dvdh, rho) = self.bag_state_at(i, y, pose);
         let flux = self.flux(i, p, rho);
         let mut flow = 0.0;
         for j in 0..self.bags[i].vents.len() {

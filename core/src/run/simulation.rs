@@ -1318,7 +1318,15 @@ impl<'a> Simulation<'a> {
                 })
                 .collect();
         }
-        let acc = model.acceleration(y);
+        // A rigid body's pose and loads at `y`, once for every column.
+        let body_at = model.body.as_ref().map(|body| {
+            let pose = model.pose(body, y);
+            (pose, model.body_loads_at_pose(body, &pose, y))
+        });
+        let acc = match (&model.body, &body_at) {
+            (Some(body), Some((_, l))) => l.force.z / model.mass + body.gravity.z,
+            _ => model.acceleration(y),
+        };
         tr.time_s.push(t);
         tr.height_m.push(y[H]);
         tr.velocity_mps.push(y[V]);
@@ -1327,7 +1335,8 @@ impl<'a> Simulation<'a> {
         for (i, bt) in tr.bags.iter_mut().enumerate() {
             let vents = &mut bt.vents;
             let bag = &model.bags[i];
-            let bp = model.observe_bag(i, y, |j, vp| {
+            let pose = body_at.as_ref().map(|(p, _)| p);
+            let bp = model.observe_bag_at(i, y, pose, |j, vp| {
                 vents[j].area_m2.push(vp.area_m2);
                 vents[j].mass_flow_kgps.push(vp.mass_flow_kgps);
                 vents[j].regime.push(vp.regime);
@@ -1341,8 +1350,9 @@ impl<'a> Simulation<'a> {
             bt.temperature_k.push(bp.temperature_k);
             bt.mass_flow_kgps.push(bp.mass_flow_kgps);
         }
-        if let Some(body) = &model.body {
-            crate::run::landing_watch::record(model, body, y, tr.landing.get_or_insert_default());
+        if let (Some(body), Some((pose, l))) = (&model.body, &body_at) {
+            let tr = tr.landing.get_or_insert_default();
+            crate::run::landing_watch::record(model, body, y, pose, l, tr);
         }
     }
 
