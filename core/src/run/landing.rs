@@ -393,9 +393,16 @@ impl Model {
 
     /// Whether bags `i` and `j`, copies ([`copies`]), have the same vents burst open.
     #[inline(always)]
-    fn same_vents_open(&self, i: usize, j: usize) -> bool {
+    pub(crate) fn same_vents_open(&self, i: usize, j: usize) -> bool {
         let (a, b) = (self.bags[i].first_vent, self.bags[j].first_vent);
         (0..self.bags[i].vents.len()).all(|k| self.open[a + k] == self.open[b + k])
+    }
+
+    /// Whether bags `i` and `j`, copies ([`copies`]), hold the same gas mass at state `y` with
+    /// the same vents burst open.
+    #[inline]
+    pub(crate) fn same_gas(&self, y: &[f64], i: usize, j: usize) -> bool {
+        y[self.mass_index(i)] == y[self.mass_index(j)] && self.same_vents_open(i, j)
     }
 
     /// The body's pose at state `y` (rigid-body designs).

@@ -184,6 +184,22 @@ enum Cut {
     Release,
 }
 
+/// Appends to `to` the last point of `from`'s columns (a bag's trace, its vents').
+fn repeat_last(from: &BagTrace, to: &mut BagTrace) {
+    let last = |v: &Vec<f64>| v.last().copied().unwrap_or(f64::NAN);
+    to.gauge_pressure_pa.push(last(&from.gauge_pressure_pa));
+    to.volume_m3.push(last(&from.volume_m3));
+    to.gas_mass_kg.push(last(&from.gas_mass_kg));
+    to.temperature_k.push(last(&from.temperature_k));
+    to.mass_flow_kgps.push(last(&from.mass_flow_kgps));
+    for (a, b) in from.vents.iter().zip(&mut to.vents) {
+        b.area_m2.push(last(&a.area_m2));
+        b.mass_flow_kgps.push(last(&a.mass_flow_kgps));
+        let closed = crate::physics::orifice::FlowRegime::Closed;
+        b.regime.push(a.regime.last().copied().unwrap_or(closed));
+    }
+}
+
 /// Relative margin within which two bags' peak pressures count as the same peak.
 const PEAK_TIE: f64 = 1e-9;
 
@@ -1332,7 +1348,20 @@ impl<'a> Simulation<'a> {
         tr.velocity_mps.push(y[V]);
         tr.accel_g.push(acc / model.g);
         tr.force_n.push(model.mass * (acc + model.g));
-        for (i, bt) in tr.bags.iter_mut().enumerate() {
+        for i in 0..tr.bags.len() {
+            // A copy of an earlier bag with the same strip heights, gas mass and burst vents
+            // has the copy's point to the bit ([`crate::run::landing::copies`]).
+            if let (Some(body), Some((pose, _))) = (&model.body, &body_at)
+                && body.share_copies
+                && let Some(j) = body.copies[i]
+                && model.strip_line(body, pose, i) == model.strip_line(body, pose, j)
+                && model.same_gas(y, i, j)
+            {
+                let (done, rest) = tr.bags.split_at_mut(i);
+                repeat_last(&done[j], &mut rest[0]);
+                continue;
+            }
+            let bt = &mut tr.bags[i];
             let vents = &mut bt.vents;
             let bag = &model.bags[i];
             let pose = body_at.as_ref().map(|(p, _)| p);
