@@ -63,6 +63,14 @@ pub const PRESETS: &[(&str, &str)] = &[
     ),
 ];
 
+/// The built-in presets with a rigid-body landing section (issue 11), in [`PRESETS`] order.
+pub const RIGID_BODY_PRESETS: [&str; 4] = [
+    "tl-stream-level.ron",
+    "tl-stream-drift.ron",
+    "tl-stream-crosswind.ron",
+    "tl-stream-canopy-drag.ron",
+];
+
 /// Parses a built-in preset by file name.
 pub fn preset(name: &str) -> Option<Result<Design, ParseError>> {
     PRESETS
@@ -76,4 +84,20 @@ pub fn default_design() -> Design {
     preset(PRESETS[0].0)
         .and_then(Result::ok)
         .unwrap_or_default()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// [`RIGID_BODY_PRESETS`] is exactly the presets with a landing section.
+    #[test]
+    fn rigid_body_presets_are_those_with_a_landing() {
+        let with: Vec<&str> = PRESETS
+            .iter()
+            .filter(|(n, _)| preset(n).unwrap().unwrap().landing.is_some())
+            .map(|(n, _)| *n)
+            .collect();
+        assert_eq!(with, RIGID_BODY_PRESETS);
+    }
 }

@@ -851,12 +851,7 @@ mod tests {
     /// all vents open, so the vent laws count).
     #[test]
     fn the_closed_form_jacobian_equals_differences() {
-        for name in [
-            "tl-stream-level.ron",
-            "tl-stream-drift.ron",
-            "tl-stream-crosswind.ron",
-            "tl-stream-canopy-drag.ron",
-        ] {
+        for name in crate::document::presets::RIGID_BODY_PRESETS {
             let d = preset(name).unwrap().unwrap();
             let mut m = Model::new(&d);
             m.open.iter_mut().for_each(|o| *o = true);

@@ -2015,12 +2015,7 @@ mod tests {
             sim.finish()
         };
         let bits = |r: &Run| format!("{r:?}");
-        for name in [
-            "tl-stream-level.ron",
-            "tl-stream-drift.ron",
-            "tl-stream-crosswind.ron",
-            "tl-stream-canopy-drag.ron",
-        ] {
+        for name in crate::document::presets::RIGID_BODY_PRESETS {
             let d = preset(name).unwrap().unwrap();
             let m = Model::new(&d);
             assert_eq!(
