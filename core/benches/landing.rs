@@ -4,7 +4,8 @@
 //! `cargo bench -p airbag_core --bench landing`. "vertical" is `tl-stream.ron` as it runs
 //! (its three similar bags as one) and bag by bag; the landings are the rigid-body presets
 //! (the canopy drag's followed 3 s after the stroke, not 1.5). Summary mode (no trace), one
-//! reused `Simulator`, as a sweep runs them.
+//! reused `Simulator`, as a sweep runs them; then the vertical and the level runs with the
+//! workbench's plot trace, as an edit reruns them.
 
 use airbag_core::document::presets::preset;
 use airbag_core::run::simulation::Simulator;
@@ -37,6 +38,19 @@ fn bench(c: &mut Criterion) {
         let mut sim = Simulator::new();
         g.bench_function(label, |b| {
             b.iter(|| sim.run(black_box(&d), RunOptions { trace: false }).unwrap())
+        });
+    }
+    // As the workbench reruns them on an edit: with the trace it plots, a point at least
+    // every 0.5 ms (`plot_design` in the app).
+    for (label, name) in [
+        ("vertical (reduced), plot trace", "tl-stream.ron"),
+        ("level, plot trace", "tl-stream-level.ron"),
+    ] {
+        let mut d = load(name);
+        d.solver.output_interval_s = Some(0.5e-3);
+        let mut sim = Simulator::new();
+        g.bench_function(label, |b| {
+            b.iter(|| sim.run(black_box(&d), RunOptions { trace: true }).unwrap())
         });
     }
     g.finish();
