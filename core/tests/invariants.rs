@@ -295,7 +295,12 @@ fn design() -> impl Strategy<Value = Design> {
             1 => (0.02f64..45.0).prop_map(|h| Impact::DropHeight { height_m: h }),
         ],
         prop::collection::vec(bag(), 1..=4),
-        prop::collection::vec(prop_oneof![Just(None), (0.3f64..3.0).prop_map(Some)], 4),
+        // Exact copies too (k = 1): the rigid-body model shares their gas
+        // (`landing::copies`).
+        prop::collection::vec(
+            prop_oneof![2 => Just(None), 1 => Just(Some(1.0)), 2 => (0.3f64..3.0).prop_map(Some)],
+            4,
+        ),
         prop_oneof![3 => Just(0.0), 1 => 0.0f64..0.5],
         any::<bool>(),
     )
