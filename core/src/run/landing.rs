@@ -922,14 +922,14 @@ impl Model {
 
     /// [`Self::body_loads`] with the bag states kept on the stack (up to 16 bags).
     pub fn body_loads_only(&self, body: &BodyModel, y: &[f64]) -> Loads {
-        with_bag_states(self.bags.len(), |st| self.body_loads(body, y, st))
+        self.body_loads_at_pose(body, &self.pose(body, y), y)
     }
 
     /// Acceleration of the CG (ground frame, m/s²) and angular acceleration (ground frame,
     /// rad/s²) at state `y`.
     pub fn body_accelerations(&self, body: &BodyModel, y: &[f64]) -> (Vector3<f64>, Vector3<f64>) {
         let pose = self.pose(body, y);
-        let l = with_bag_states(self.bags.len(), |st| self.body_loads_at(body, &pose, y, st));
+        let l = self.body_loads_at_pose(body, &pose, y);
         self.accelerations_of(body, &pose, &l)
     }
 
