@@ -65,6 +65,12 @@ pub struct CanopyModel {
 /// level and its strips collapse into one (`Model::level_bag_loads`): rounding level.
 pub const LEVEL_SPREAD: f64 = 1e-13;
 
+/// Spread of the slip along a bag, relative to the friction law's `σ = √(|s|² + v_ε²)`, below
+/// which [`Model::tilted_bag_loads`] takes one slip under every strip: the friction of each
+/// strip then moves by at most this fraction of `μ·N` (rounding level; a yaw rate of
+/// rounding noise gives such spreads).
+pub const ONE_SLIP: f64 = 1e-13;
+
 /// One strip of a bag, compiled.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Strip {
@@ -91,6 +97,17 @@ pub struct BodyModel {
     pub half_span: Vec<f64>,
     /// Per bag, `Σ ξ_s²/N` (m²).
     pub xi_sq_mean: Vec<f64>,
+    /// Per bag, the strip spacing's half `δ` (m): `ξ_s = j_s·δ` with the odd integers
+    /// `j_s = 2s + 1 − N`.
+    pub strip_step: Vec<f64>,
+    /// Prefix sums `(s, Σ j, Σ j², Σ j³)` over the first `s` strips (`N + 1` rows, exact
+    /// integers): the moments `Σ ξᵐ = δᵐ·Σ jᵐ` of any run of consecutive strips, for the
+    /// closed-form sums of [`Model::tilted_bag_loads`].
+    pub strip_moments: Vec<[f64; 4]>,
+    /// Whether tilted bags with polynomial volume laws are summed in closed form
+    /// ([`Model::tilted_bag_loads`]); false forces the strip-by-strip sums (for tests that
+    /// compare the two). Default true.
+    pub closed_form: bool,
     /// Whether level bags' strips collapse into one (`Model::level_bag_loads`); false forces
     /// the strip-by-strip sums (for tests that compare the two). Default true.
     pub collapse_level: bool,
@@ -168,6 +185,7 @@ impl BodyModel {
         let mut mounts = Vec::with_capacity(d.bags.len());
         let mut axes = Vec::with_capacity(d.bags.len());
         let mut xis = Vec::with_capacity(d.bags.len());
+        let mut steps = Vec::with_capacity(d.bags.len());
         let mut c_ref = f64::NEG_INFINITY;
         for bag in &d.bags {
             let m = l.mount(&bag.name).cloned().unwrap_or_default();
@@ -186,6 +204,7 @@ impl BodyModel {
             mounts.push(mount);
             axes.push(u);
             xis.push(xi);
+            steps.push(step);
             for s in &list {
                 c_ref = c_ref.max(h0_i - h0 - (rot * s.r).z);
             }
@@ -217,6 +236,9 @@ impl BodyModel {
             mounts,
             axes,
             collapse_level: true,
+            strip_step: steps,
+            strip_moments: strip_moments(n),
+            closed_form: true,
             copies: copies(d),
             share_copies: true,
             xi_sq_mean: xis
@@ -264,6 +286,22 @@ impl BodyModel {
         }
     }
 
+    /// The moments `(n, Σ ξ, Σ ξ², Σ ξ³)` of bag `i`'s strips in the run `r` (–, m, m², m³).
+    #[inline]
+    pub fn moments(&self, i: usize, r: &std::ops::Range<usize>) -> [f64; 4] {
+        if r.is_empty() {
+            return [0.0; 4];
+        }
+        let (p, q) = (&self.strip_moments[r.start], &self.strip_moments[r.end]);
+        let d = self.strip_step[i];
+        [
+            q[0] - p[0],
+            (q[1] - p[1]) * d,
+            (q[2] - p[2]) * (d * d),
+            (q[3] - p[3]) * (d * d * d),
+        ]
+    }
+
     /// Rigid-body states after the vertical model's core: [`EXTRA`], plus the canopy's
     /// drag-area share `φ` when the design has a canopy pull.
     pub fn extra(&self) -> usize {
@@ -294,6 +332,44 @@ pub fn copies(d: &Design) -> Vec<Option<usize>> {
     (0..d.bags.len())
         .map(|i| (0..i).find(|&j| same(&d.bags[i], &d.bags[j])))
         .collect()
+}
+
+/// A tilted bag's strips in three runs of consecutive strips and its volume sums over them
+/// ([`Model::strip_runs`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct StripRuns {
+    /// The bag's volume `Σ V_s/N` (m³).
+    pub volume: f64,
+    /// `Σ V'_s` over the shaped run (m², not divided by `N`).
+    pub sum_dv: f64,
+    /// `Σ ξ_s·V'_s` over the shaped run (m³, not divided by `N`).
+    pub sum_xi_dv: f64,
+    /// The volume law's `(c₁, c₂)` (m², m).
+    pub poly: (f64, f64),
+    /// Height of the mount above the ground, `c = h + c_ref + a_z` (m).
+    pub centre: f64,
+    /// The strips below the flat height.
+    pub flat: std::ops::Range<usize>,
+    /// The strips between the flat and the inflated height.
+    pub shaped: std::ops::Range<usize>,
+}
+
+/// Prefix sums `(s, Σ j, Σ j², Σ j³)` of the strips' odd integers `j = 2s + 1 − n` over the
+/// first `s` strips, `s = 0..=n` ([`BodyModel::strip_moments`]). Exact: every partial sum is an
+/// integer far below 2⁵³.
+fn strip_moments(n: usize) -> Vec<[f64; 4]> {
+    let mut rows = Vec::with_capacity(n + 1);
+    let mut acc = [0.0f64; 4];
+    rows.push(acc);
+    for s in 0..n {
+        let j = (2 * s + 1) as f64 - n as f64;
+        acc[0] += 1.0;
+        acc[1] += j;
+        acc[2] += j * j;
+        acc[3] += j * j * j;
+        rows.push(acc);
+    }
+    rows
 }
 
 /// Number of bags whose gas-state inputs a right-hand side remembers for their copies.
@@ -447,10 +523,19 @@ impl Model {
         (v, if hs < body.h_flat { 0.0 } else { d })
     }
 
-    /// Bag `i`'s volume (m³) and summed `dV/dh` (m²) under the body at state `y`.
+    /// Bag `i`'s volume (m³) and summed `dV/dh` (m²) under the body at state `y`: in closed
+    /// form for a tilted bag with a polynomial law ([`Self::strip_runs`]), strip by strip
+    /// otherwise.
     #[inline]
     pub fn body_bag_volume(&self, body: &BodyModel, pose: &Pose, i: usize, h: f64) -> (f64, f64) {
         let (az, uz) = ((pose.r * body.mounts[i]).z, (pose.r * body.axes[i]).z);
+        // A tilted bag as its loads have it ([`Self::tilted_bag_loads`]).
+        if body.closed_form
+            && (uz * body.half_span[i]).abs() > LEVEL_SPREAD * self.bags[i].h0
+            && let Some(r) = self.strip_runs(body, i, h, (az, uz))
+        {
+            return (r.volume, r.sum_dv * body.inv_n[i]);
+        }
         let (mut vol, mut dv) = (0.0, 0.0);
         for &xi in &body.xi[i] {
             // h + (c_ref + d.z), d.z = a.z + ξ·u.z: exactly h at zero tilt.
@@ -560,6 +645,11 @@ impl Model {
             let u = pose.r * body.axes[i];
             if body.collapse_level
                 && self.level_bag_loads(body, pose, y, i, &a, &u, &mut memo, bags, &mut l)
+            {
+                continue;
+            }
+            if body.closed_form
+                && self.tilted_bag_loads(body, pose, y, i, &a, &u, &mut memo, bags, &mut l)
             {
                 continue;
             }
@@ -824,6 +914,192 @@ impl Model {
         true
     }
 
+    /// The runs of bag `i`'s strips and their sums in closed form, with the state's `h` and
+    /// the heights `(a_z, u_z)` of the bag's mount and axis above the CG
+    /// ([`Self::strip_line`]); `None` for a bag whose volume law is not a polynomial
+    /// ([`crate::run::model::BagModel::volume_poly`]).
+    ///
+    /// Strip `s` stands at `h_s = c + ξ_s·u_z`, `c = h + c_ref + a_z`: affine in `ξ`, and so
+    /// is its rounding monotone. The strips below the flat height, those between it and the
+    /// inflated height and those above are therefore three runs of consecutive strips, found by
+    /// bisection on the heights as the strip-by-strip sums compute them, so that every strip
+    /// is in the same regime in both. Over the shaped run `V = c₁·h + c₂·h²` sums exactly with
+    /// the run's moments `Σ ξᵐ` ([`BodyModel::strip_moments`]):
+    /// `Σ V_s = c₁·H₁ + c₂·H₂`, `Σ V'_s = c₁·n + 2·c₂·H₁`,
+    /// `Σ ξ_s·V'_s = c₁·Σξ + 2·c₂·(c·Σξ + u_z·Σξ²)`, with `H₁ = Σ h_s = n·c + u_z·Σξ` and
+    /// `H₂ = Σ h_s² = n·c² + 2·c·u_z·Σξ + u_z²·Σξ²`. A flat strip holds `V(h_flat)`, a full
+    /// one `V₀`. The difference from the strip-by-strip sums is rounding.
+    #[inline]
+    pub fn strip_runs(
+        &self,
+        body: &BodyModel,
+        i: usize,
+        h: f64,
+        (az, uz): (f64, f64),
+    ) -> Option<StripRuns> {
+        let b = &self.bags[i];
+        let (c1, c2) = b.volume_poly()?;
+        if b.h0 <= body.h_flat {
+            return None;
+        }
+        let xis = &body.xi[i];
+        let n = xis.len();
+        // h + (c_ref + (a_z + ξ·u_z)), as the strip-by-strip sums have it.
+        let hs = |xi: f64| h + (body.c_ref + (az + xi * uz));
+        // The strips below `th`: a prefix where the heights rise along the axis, a suffix
+        // where they fall.
+        let below = |th: f64| {
+            if uz >= 0.0 {
+                0..xis.partition_point(|&x| hs(x) < th)
+            } else {
+                xis.partition_point(|&x| hs(x) >= th)..n
+            }
+        };
+        let flat = below(body.h_flat);
+        let under = below(b.h0);
+        let shaped = if uz >= 0.0 {
+            flat.end..under.end
+        } else {
+            under.start..flat.start
+        };
+        let full = n - under.len();
+        let c = h + (body.c_ref + az);
+        let [m0, m1, m2, _] = body.moments(i, &shaped);
+        let h1 = m0 * c + uz * m1;
+        let h2 = m0 * c * c + 2.0 * c * uz * m1 + uz * uz * m2;
+        let sum_v = c1 * h1 + c2 * h2;
+        let v_flat = if flat.is_empty() {
+            0.0
+        } else {
+            b.volume(body.h_flat).0 * flat.len() as f64
+        };
+        Some(StripRuns {
+            volume: (v_flat + sum_v + full as f64 * b.v0) * body.inv_n[i],
+            sum_dv: c1 * m0 + 2.0 * c2 * h1,
+            sum_xi_dv: c1 * m1 + 2.0 * c2 * (c * m1 + uz * m2),
+            poly: (c1, c2),
+            centre: c,
+            flat,
+            shaped,
+        })
+    }
+
+    /// [`Self::body_loads`] for bag `i` when it is tilted and its volume law is a polynomial:
+    /// the strips' sums in closed form over their runs ([`Self::strip_runs`]). The gas force
+    /// is `(p − p_atm)/N` times `Σ V'_s` and its moment along the bag `Σ ξ_s·V'_s`. A flat
+    /// strip's contact `depth·(k − λ·v_z)/N`, `depth = D − ξ·u_z`, `v_z = v_a + ξ·v_u`, is a
+    /// quadratic in `ξ` while no strip's damper pulls (the factor is affine, so its ends
+    /// bound it), and sums with the run's `Σ ξᵐ`, `m ≤ 3`. Friction, linear in the normal
+    /// force, sums the same way while the slip is the same under every strip (no yaw rate, or
+    /// one of rounding noise: [`ONE_SLIP`]);
+    /// otherwise it is summed strip by strip with each strip's normal force in closed form.
+    /// The difference from the strip-by-strip sums is rounding. Returns false (nothing added)
+    /// for a law that is not a polynomial or a contact whose damper pulls.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn tilted_bag_loads(
+        &self,
+        body: &BodyModel,
+        pose: &Pose,
+        y: &[f64],
+        i: usize,
+        a: &Vector3<f64>,
+        u: &Vector3<f64>,
+        memo: &mut [(f64, f64); MEMO],
+        bags: &mut [(f64, f64)],
+        l: &mut Loads,
+    ) -> bool {
+        let Some(runs) = self.strip_runs(body, i, y[H], (a.z, u.z)) else {
+            return false;
+        };
+        let (v, w) = (pose.vel, pose.w);
+        let va = v.z + w.cross(a).z;
+        let vu = w.cross(u).z;
+        let xis = &body.xi[i];
+        let inv_n = body.inv_n[i];
+        // The flat run's contact, per strip inv_n·(D − ξ·u_z)·(K − λ·v_u·ξ).
+        let (lam, uz) = (body.lambda, u.z);
+        let depth0 = body.h_flat - runs.centre;
+        let k_eff = body.k - lam * va;
+        let (mut sn, mut snx, mut power) = (0.0, 0.0, 0.0);
+        if !runs.flat.is_empty() {
+            let ends = [xis[runs.flat.start], xis[runs.flat.end - 1]];
+            if ends.iter().any(|&xi| body.k - lam * (va + xi * vu) <= 0.0) {
+                return false;
+            }
+            let [m0, m1, m2, m3] = body.moments(i, &runs.flat);
+            let (q0, q1, q2) = (
+                depth0 * k_eff,
+                -(depth0 * lam * vu + uz * k_eff),
+                uz * lam * vu,
+            );
+            sn = inv_n * (q0 * m0 + q1 * m1 + q2 * m2);
+            snx = inv_n * (q0 * m1 + q1 * m2 + q2 * m3);
+            power = va * sn + vu * snx;
+        }
+        let input = (runs.volume, y[self.mass_index(i)]);
+        let (gauge, rho) = self.bag_gas(body, i, input, memo, bags);
+        bags[i] = (gauge, rho);
+        if let Some(m) = memo.get_mut(i) {
+            *m = input;
+        }
+        let sf = gauge * runs.sum_dv * inv_n;
+        let sfx = gauge * runs.sum_xi_dv * inv_n;
+        let (fz, fzx) = (sf + sn, sfx + snx);
+        l.force.z += fz;
+        l.torque += a.cross(&Vector3::new(0.0, 0.0, fz)) + u.cross(&Vector3::new(0.0, 0.0, fzx));
+        l.gas_power += sf * va + sfx * vu;
+        l.contact_power += power;
+        if body.mu > 0.0 {
+            let g0 = Vector3::new(a.x, a.y, -pose.pos.z);
+            let g1 = Vector3::new(u.x, u.y, 0.0);
+            let s0 = v + w.cross(&g0);
+            let s1 = w.cross(&g1);
+            // The gas bears on the ground under the shaped strips only at a gauge pressure.
+            let gas_bears = gauge > 0.0;
+            let (mut f0, mut f1) = (Vector2::zeros(), Vector2::zeros());
+            let slip = Vector2::new(s0.x, s0.y);
+            let sigma = (slip.norm_squared() + body.v_eps * body.v_eps).sqrt();
+            if s1.x.hypot(s1.y) * body.half_span[i] <= ONE_SLIP * sigma {
+                // One slip under every strip: Σ f(N_s) = f(Σ N_s), Σ ξ·f = f(Σ ξ·N_s).
+                let (n0, n1) = if gas_bears {
+                    (sf + sn, sfx + snx)
+                } else {
+                    (sn, snx)
+                };
+                if n0 != 0.0 || n1 != 0.0 {
+                    f0 = friction(body.mu, n0, slip, body.v_eps);
+                    f1 = friction(body.mu, n1, slip, body.v_eps);
+                    l.friction_power += f0.dot(&slip);
+                }
+            } else {
+                let (c1, c2) = runs.poly;
+                let mut strip = |xi: f64, normal: f64| {
+                    if normal > 0.0 {
+                        let slip = Vector2::new(s0.x + xi * s1.x, s0.y + xi * s1.y);
+                        let f = friction(body.mu, normal, slip, body.v_eps);
+                        f0 += f;
+                        f1 += f * xi;
+                        l.friction_power += f.dot(&slip);
+                    }
+                };
+                for &xi in &xis[runs.flat.clone()] {
+                    strip(xi, inv_n * (depth0 - xi * uz) * (k_eff - lam * vu * xi));
+                }
+                if gas_bears {
+                    for &xi in &xis[runs.shaped.clone()] {
+                        let hs = runs.centre + xi * uz;
+                        strip(xi, gauge * (c1 + 2.0 * c2 * hs) * inv_n);
+                    }
+                }
+            }
+            let (f0, f1) = (Vector3::new(f0.x, f0.y, 0.0), Vector3::new(f1.x, f1.y, 0.0));
+            l.force += f0;
+            l.torque += g0.cross(&f0) + g1.cross(&f1);
+        }
+        true
+    }
+
     /// The rigid-body right-hand side.
     pub(crate) fn rhs_body(&self, body: &BodyModel, y: &[f64], dy: &mut [f64]) {
         with_bag_states(self.bags.len(), |st| self.rhs_body_with(body, y, dy, st));
@@ -1034,9 +1310,11 @@ mod tests {
             let fast = m.body_loads(body, y, &mut st);
             let st_fast = st.clone();
             m.body.as_mut().unwrap().collapse_level = false;
+            m.body.as_mut().unwrap().closed_form = false;
             let body = m.body.as_ref().unwrap();
             let slow = m.body_loads(body, y, &mut st);
             m.body.as_mut().unwrap().collapse_level = true;
+            m.body.as_mut().unwrap().closed_form = true;
             let scale = slow.force.norm().max(1.0);
             assert!((fast.force - slow.force).norm() <= 1e-11 * scale, "{y:?}");
             assert!(
@@ -1057,5 +1335,125 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// Tilted bags summed in closed form equal the strip-by-strip sums to rounding, in every
+    /// regime: full, shaped, partly and wholly flat, pitched, rolled and yawed, sliding with
+    /// and without a yaw rate, at a gauge pressure and below ambient.
+    #[test]
+    fn tilted_bags_sum_in_closed_form() {
+        use crate::physics::rigid_body::attitude;
+        let mut d = preset("tl-stream-drift.ron").unwrap().unwrap();
+        // Each shape with a polynomial law, and one without (which keeps the strip sums).
+        let shapes = [
+            d.bags[0].shape.clone(),
+            crate::physics::shape::Shape::HorizontalCylinder {
+                diameter_m: 1.1,
+                length_m: 2.0,
+            },
+            crate::physics::shape::Shape::Box {
+                length_m: 2.0,
+                width_m: 1.0,
+                height_m: 1.1,
+            },
+            crate::physics::shape::Shape::Pillow {
+                diameter_m: 2.0,
+                height_m: 1.1,
+            },
+        ];
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut rand = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut checked, mut taken) = (0, 0);
+        for shape in shapes {
+            d.bags[0].shape = shape;
+            let mut m = Model::new(&d);
+            let y0 = m.initial_state();
+            let e = m.body_index();
+            let nb = m.bags.len();
+            for case in 0..400 {
+                let mut y = y0.clone();
+                let (pitch, roll, yaw) = (
+                    (rand() - 0.5) * 0.6,
+                    (rand() - 0.5) * 0.4,
+                    (rand() - 0.5) * 0.4,
+                );
+                let q = attitude(pitch, roll, yaw);
+                y[H] = -0.3 + 1.6 * rand();
+                y[V] = (rand() - 0.7) * 8.0;
+                y[e] = (rand() - 0.5) * 10.0;
+                y[e + 1] = (rand() - 0.5) * 10.0;
+                y[e + 2..e + 6].copy_from_slice(&[q.w, q.i, q.j, q.k]);
+                y[e + 6] = (rand() - 0.5) * 2.0;
+                y[e + 7] = (rand() - 0.5) * 2.0;
+                // Half the cases without a yaw rate: one slip under every strip.
+                y[e + 8] = if case % 2 == 0 { 0.0 } else { rand() - 0.5 };
+                for i in 0..nb {
+                    // Gas masses from near empty (below ambient) to well above the fill.
+                    y[m.mass_index(i)] *= 0.05 + 1.5 * rand();
+                }
+                let body = m.body.as_ref().unwrap();
+                let mut st = vec![(0.0, 0.0); nb];
+                let fast = m.body_loads(body, &y, &mut st);
+                let st_fast = st.clone();
+                let vols: Vec<_> = (0..nb)
+                    .map(|i| m.body_bag_volume(body, &m.pose(body, &y), i, y[H]))
+                    .collect();
+                m.body.as_mut().unwrap().closed_form = false;
+                let body = m.body.as_ref().unwrap();
+                let slow = m.body_loads(body, &y, &mut st);
+                for (i, fv) in vols.iter().enumerate() {
+                    let sv = m.body_bag_volume(body, &m.pose(body, &y), i, y[H]);
+                    assert!(
+                        (fv.0 - sv.0).abs() <= 1e-12 * sv.0.abs().max(1e-3),
+                        "{fv:?} {sv:?}"
+                    );
+                    assert!(
+                        (fv.1 - sv.1).abs() <= 1e-12 * sv.1.abs().max(1e-3),
+                        "{fv:?} {sv:?}"
+                    );
+                }
+                m.body.as_mut().unwrap().closed_form = true;
+                let scale = slow.force.norm().max(1.0);
+                assert!(
+                    (fast.force - slow.force).norm() <= 1e-11 * scale,
+                    "{case}: {} {}",
+                    fast.force,
+                    slow.force
+                );
+                assert!(
+                    (fast.torque - slow.torque).norm() <= 1e-11 * scale * 5.0,
+                    "{case}: {} {}",
+                    fast.torque,
+                    slow.torque
+                );
+                for (a, b) in [
+                    (fast.gas_power, slow.gas_power),
+                    (fast.contact_power, slow.contact_power),
+                    (fast.friction_power, slow.friction_power),
+                ] {
+                    assert!((a - b).abs() <= 1e-11 * scale * 20.0, "{case}: {a} {b}");
+                }
+                for (a, b) in st_fast.iter().zip(&st) {
+                    assert!(
+                        (a.0 - b.0).abs() <= 1e-9 * b.0.abs().max(1.0),
+                        "{a:?} {b:?}"
+                    );
+                }
+                checked += 1;
+                // The closed form was taken (its rounding differs), or fell back to the strips.
+                taken += usize::from(fast.force != slow.force || fast.torque != slow.torque);
+            }
+        }
+        assert_eq!(checked, 1600);
+        eprintln!("closed form taken in {taken} of {checked}");
+        assert!(
+            taken > 800,
+            "closed form taken in only {taken} of {checked} cases"
+        );
     }
 }

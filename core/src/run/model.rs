@@ -220,6 +220,21 @@ impl BagModel {
         }
     }
 
+    /// The coefficients `(c₁, c₂)` of the volume law `V = c₁·h + c₂·h²` (m², m) below the
+    /// inflated height, for the shapes whose law is that polynomial (box and vertical
+    /// cylinder `(B, 0)`, horizontal cylinder `(π·l·d/2, −π·l/4)`, semicylinder
+    /// `(l·r·k, −l)`; [`Kernel`]); `None` for pillows and tables. The rigid-body model sums
+    /// a tilted bag's strips in closed form with them (`Model::tilted_bag_loads`).
+    #[inline]
+    pub fn volume_poly(&self) -> Option<(f64, f64)> {
+        match self.kernel {
+            Kernel::Prism { base } => Some((base, 0.0)),
+            Kernel::HorizontalCylinder { pi_l, d } => Some((pi_l * d / 2.0, -pi_l / 4.0)),
+            Kernel::Semicylinder { l, rk, .. } => Some((l * rk, -l)),
+            Kernel::General => None,
+        }
+    }
+
     /// `d²V/dh²` (m) at height `h` (m), for the rigid-body model's Jacobian: the polynomial
     /// laws' constant, zero above the inflated height, central differences of
     /// [`Self::volume`] for pillows and tables (one-sided within a step of the top).
