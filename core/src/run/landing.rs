@@ -15,6 +15,9 @@
 //! semicylinder); for vertical cylinders, pillows and tables the law is shared out along the
 //! axis as if it were one. Tilt across a bag's axis does not change its volume (the
 //! bag's own roll stiffness is left out; the roll stiffness of bags side by side is in).
+//! The strip sums are taken in closed form where that is exact to rounding: a level bag's
+//! (`Model::level_bag_loads`), and a tilted bag's with a polynomial volume law over its runs
+//! of flat, shaped and full strips ([`Model::strip_runs`], `Model::tilted_bag_loads`).
 //!
 //! **Ground.** A strip touching the ground carries regularised Coulomb friction
 //! ([`crate::physics::rigid_body::friction`]) at the ground point below it, against the
@@ -66,7 +69,7 @@ pub struct CanopyModel {
 pub const LEVEL_SPREAD: f64 = 1e-13;
 
 /// Spread of the slip along a bag, relative to the friction law's `σ = √(|s|² + v_ε²)`, below
-/// which [`Model::tilted_bag_loads`] takes one slip under every strip: the friction of each
+/// which `Model::tilted_bag_loads` takes one slip under every strip: the friction of each
 /// strip then moves by at most this fraction of `μ·N` (rounding level; a yaw rate of
 /// rounding noise gives such spreads).
 pub const ONE_SLIP: f64 = 1e-13;
@@ -102,10 +105,10 @@ pub struct BodyModel {
     pub strip_step: Vec<f64>,
     /// Prefix sums `(s, Σ j, Σ j², Σ j³)` over the first `s` strips (`N + 1` rows, exact
     /// integers): the moments `Σ ξᵐ = δᵐ·Σ jᵐ` of any run of consecutive strips, for the
-    /// closed-form sums of [`Model::tilted_bag_loads`].
+    /// closed-form sums of `Model::tilted_bag_loads`.
     pub strip_moments: Vec<[f64; 4]>,
     /// Whether tilted bags with polynomial volume laws are summed in closed form
-    /// ([`Model::tilted_bag_loads`]); false forces the strip-by-strip sums (for tests that
+    /// (`Model::tilted_bag_loads`); false forces the strip-by-strip sums (for tests that
     /// compare the two). Default true.
     pub closed_form: bool,
     /// Whether level bags' strips collapse into one (`Model::level_bag_loads`); false forces
