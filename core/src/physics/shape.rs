@@ -319,7 +319,7 @@ fn pillow_flat_radius(diameter: f64, h0: f64, h: f64) -> f64 {
 /// holds `π·a²·h`; the edge is a half disc of radius `r = h/2` (area `π·r²/2`, centroid
 /// `4·r/(3π)` outside the disc edge) swept round the axis at radius `a + 4r/(3π)`, holding
 /// `2π·(a + 4r/(3π))·π·r²/2 = π²·a·r² + (4/3)·π·r³`. So `V = π·a²·h + π²·a·r² + (4/3)·π·r³`
-/// with `a(h)` from [`pillow_flat_radius`]. Differentiating with `da/dh = −π/4`,
+/// with `a(h)` from `pillow_flat_radius`. Differentiating with `da/dh = −π/4`,
 /// `dr/dh = 1/2`: `dV/dh = π·a² + π·h²·(8 − π²)/16` (m²).
 pub fn pillow(diameter: f64, h0: f64, h: f64) -> ShapeState {
     let a = pillow_flat_radius(diameter, h0, h);

@@ -658,7 +658,7 @@ fn same_physics(a: &serde_json::Value, b: &serde_json::Value) -> bool {
 }
 
 /// The built-in case whose design is `design` (the same payload, impact, environment and
-/// bags; see [`physics`]): its published values belong beside the run of `design`
+/// bags; see `physics`): its published values belong beside the run of `design`
 /// ([`compare_summary`]). `None` when no case describes this design, e.g. after an edit.
 pub fn case_for_design(design: &Design) -> Option<&'static BuiltinCase> {
     let p = physics(design)?;
