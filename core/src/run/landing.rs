@@ -337,6 +337,48 @@ pub fn copies(d: &Design) -> Vec<Option<usize>> {
         .collect()
 }
 
+/// A bag's line on the ground: the ground point under its mount `g₀ = (a_x, a_y, −z_cg)` and
+/// its axis's ground projection `g₁ = (u_x, u_y, 0)` (ground frame, from the CG, m and –), so
+/// that the ground point under the strip at `ξ` is `g₀ + ξ·g₁`, and the slip of the body
+/// point there, `s₀ + ξ·s₁` with `s₀ = v + ω × g₀`, `s₁ = ω × g₁` (m/s, 1/s).
+struct GroundLine {
+    g0: Vector3<f64>,
+    g1: Vector3<f64>,
+    s0: Vector3<f64>,
+    s1: Vector3<f64>,
+}
+
+impl GroundLine {
+    /// The line of the bag with rotated mount `a` and axis `u` under the body at `pose`.
+    #[inline(always)]
+    fn of(pose: &Pose, a: &Vector3<f64>, u: &Vector3<f64>) -> Self {
+        let (v, w) = (pose.vel, pose.w);
+        let g0 = Vector3::new(a.x, a.y, -pose.pos.z);
+        let g1 = Vector3::new(u.x, u.y, 0.0);
+        Self {
+            s0: v + w.cross(&g0),
+            s1: w.cross(&g1),
+            g0,
+            g1,
+        }
+    }
+
+    /// Adds the bag's friction `Σ f` (N) and its moment along the line `Σ ξ·f` (N·m), both
+    /// horizontal, to `l`: the force, and the torque `g₀ × Σ f + g₁ × Σ ξ·f` about the CG.
+    #[inline(always)]
+    fn add(
+        g0: &Vector3<f64>,
+        g1: &Vector3<f64>,
+        f0: Vector2<f64>,
+        f1: Vector2<f64>,
+        l: &mut Loads,
+    ) {
+        let (f0, f1) = (Vector3::new(f0.x, f0.y, 0.0), Vector3::new(f1.x, f1.y, 0.0));
+        l.force += f0;
+        l.torque += g0.cross(&f0) + g1.cross(&f1);
+    }
+}
+
 /// A tilted bag's strips in three runs of consecutive strips and its volume sums over them
 /// ([`Model::strip_runs`]).
 #[derive(Clone, Debug, PartialEq)]
@@ -638,7 +680,6 @@ impl Model {
     ) -> Loads {
         let h = y[H];
         let (v, w) = (pose.vel, pose.w);
-        let zc = pose.pos.z;
         let mut l = Loads::default();
         let friction_on = body.mu > 0.0;
         // Each bag's gas-state inputs `(V, m)`, for its copies ([`copies`]).
@@ -684,10 +725,7 @@ impl Model {
             let va = v.z + w.cross(&a).z;
             let vu = w.cross(&u).z;
             // Slip at the ground point below the strip at ξ: s0 + ξ·s1.
-            let g0 = Vector3::new(a.x, a.y, -zc);
-            let g1 = Vector3::new(u.x, u.y, 0.0);
-            let s0 = v + w.cross(&g0);
-            let s1 = w.cross(&g1);
+            let GroundLine { g0, g1, s0, s1 } = GroundLine::of(pose, &a, &u);
             let (mut sf, mut sfx, mut sn, mut snx) = (0.0, 0.0, 0.0, 0.0);
             let (mut f0, mut f1) = (Vector2::zeros(), Vector2::zeros());
             for (k, &xi) in xis.iter().enumerate() {
@@ -730,9 +768,7 @@ impl Model {
                 a.cross(&Vector3::new(0.0, 0.0, fz)) + u.cross(&Vector3::new(0.0, 0.0, fzx));
             l.gas_power += sf * va + sfx * vu;
             if friction_on {
-                let (f0, f1) = (Vector3::new(f0.x, f0.y, 0.0), Vector3::new(f1.x, f1.y, 0.0));
-                l.force += f0;
-                l.torque += g0.cross(&f0) + g1.cross(&f1);
+                GroundLine::add(&g0, &g1, f0, f1, &mut l);
             }
         }
         for (_, r) in &body.points {
@@ -887,10 +923,7 @@ impl Model {
         l.gas_power += fz * va;
         l.contact_power += power;
         if friction_on && n_lo > 0.0 {
-            let g0 = Vector3::new(a.x, a.y, -pose.pos.z);
-            let g1 = Vector3::new(u.x, u.y, 0.0);
-            let s0 = v + w.cross(&g0);
-            let s1 = w.cross(&g1);
+            let GroundLine { g0, g1, s0, s1 } = GroundLine::of(pose, a, u);
             let (mut f0, mut f1) = (Vector2::zeros(), Vector2::zeros());
             if s1.x.hypot(s1.y) * half <= NOISE_SPEED {
                 // Friction is linear in the normal force: Σ f(N_s) = f(Σ N_s), Σ ξ·f = f(Σ ξ·N_s).
@@ -910,9 +943,7 @@ impl Model {
                     l.friction_power += f.dot(&slip);
                 }
             }
-            let (f0, f1) = (Vector3::new(f0.x, f0.y, 0.0), Vector3::new(f1.x, f1.y, 0.0));
-            l.force += f0;
-            l.torque += g0.cross(&f0) + g1.cross(&f1);
+            GroundLine::add(&g0, &g1, f0, f1, l);
         }
         true
     }
@@ -1054,10 +1085,7 @@ impl Model {
         l.gas_power += sf * va + sfx * vu;
         l.contact_power += power;
         if body.mu > 0.0 {
-            let g0 = Vector3::new(a.x, a.y, -pose.pos.z);
-            let g1 = Vector3::new(u.x, u.y, 0.0);
-            let s0 = v + w.cross(&g0);
-            let s1 = w.cross(&g1);
+            let GroundLine { g0, g1, s0, s1 } = GroundLine::of(pose, a, u);
             // The gas bears on the ground under the shaped strips only at a gauge pressure.
             let gas_bears = gauge > 0.0;
             let (mut f0, mut f1) = (Vector2::zeros(), Vector2::zeros());
@@ -1096,9 +1124,7 @@ impl Model {
                     }
                 }
             }
-            let (f0, f1) = (Vector3::new(f0.x, f0.y, 0.0), Vector3::new(f1.x, f1.y, 0.0));
-            l.force += f0;
-            l.torque += g0.cross(&f0) + g1.cross(&f1);
+            GroundLine::add(&g0, &g1, f0, f1, l);
         }
         true
     }
