@@ -3,7 +3,8 @@
 //!
 //! `cargo bench -p airbag_core --bench landing`. "vertical" is `tl-stream.ron` as it runs
 //! (its three similar bags as one) and bag by bag; the landings are the rigid-body presets
-//! (the canopy drag's followed 3 s after the stroke, not 1.5). Summary mode (no trace), one
+//! (the canopy drag's followed 3 s after the stroke, not 1.5), and the drift cut into 64 strips
+//! a bag instead of 16. Summary mode (no trace), one
 //! reused `Simulator`, as a sweep runs them; then the vertical and the level runs with the
 //! workbench's plot trace, as an edit reruns them.
 
@@ -34,6 +35,15 @@ fn bench(c: &mut Criterion) {
         ("drift", load("tl-stream-drift.ron")),
         ("crosswind", load("tl-stream-crosswind.ron")),
         ("canopy drag", load("tl-stream-canopy-drag.ron")),
+        // The strip-convergence check's cut: a tilted bag's sums are in closed form, so four
+        // times the strips should cost about the same.
+        ("drift, 64 strips", {
+            let mut d = load("tl-stream-drift.ron");
+            if let Some(l) = d.landing.as_mut() {
+                l.strips = 64;
+            }
+            d
+        }),
     ] {
         let mut sim = Simulator::new();
         g.bench_function(label, |b| {
