@@ -45,6 +45,9 @@ pub(crate) struct Watch {
     order: Vec<usize>,
     sorted: Vec<Vector2<f64>>,
     hull: Vec<Vector2<f64>>,
+    /// The last observation's attitude and ground position, as bits: the rotation, the CG's
+    /// ground point and its projection along gravity ([`Self::observe`]).
+    last_key: Option<[u64; 13]>,
     /// Since when the body has been at rest (s), if it is.
     rest_since: Option<f64>,
     last_t: f64,
@@ -100,6 +103,7 @@ impl Watch {
             order: Vec::new(),
             sorted: Vec::new(),
             hull: Vec::new(),
+            last_key: None,
             rest_since: None,
             last_t: 0.0,
             canopy_peak: body
@@ -163,6 +167,24 @@ impl Watch {
             None
         };
         self.last_t = t;
+        // The attitude's extremes, the tilt and the support margin are functions of the
+        // rotation, the CG's ground point and its projection along gravity alone: where those
+        // are the same to the bit as at the last observation (a level landing stays level),
+        // so are they, and nothing new is reached.
+        let cg = self.cg_projection(body, pose);
+        let mut key = [0u64; 13];
+        for (k, v) in pose
+            .r
+            .iter()
+            .chain(&[pose.pos.x, pose.pos.y, cg.x, cg.y])
+            .enumerate()
+        {
+            key[k] = v.to_bits();
+        }
+        if self.last_key == Some(key) {
+            return;
+        }
+        self.last_key = Some(key);
         let (pitch, roll, _) = euler(&pose.r);
         if pitch.abs() > self.max_pitch.0 {
             self.max_pitch = (pitch.abs(), t);
@@ -171,12 +193,21 @@ impl Watch {
             self.max_roll = (roll.abs(), t);
         }
         self.last_tilt = tilt(&pose.r);
-        self.last_margin = self.margin(body, pose);
+        self.last_margin = self.margin(body, pose, cg);
         self.min_margin = self.min_margin.min(self.last_margin);
     }
 
-    /// The support margin with the body at `pose` (m), see the module docs.
-    fn margin(&mut self, body: &BodyModel, pose: &Pose) -> f64 {
+    /// The CG's projection along gravity onto the ground (m, ground frame).
+    #[inline]
+    fn cg_projection(&self, body: &BodyModel, pose: &Pose) -> Vector2<f64> {
+        let g = body.gravity;
+        let k = pose.pos.z / g.z;
+        Vector2::new(pose.pos.x - g.x * k, pose.pos.y - g.y * k)
+    }
+
+    /// The support margin with the body at `pose` and the CG's projection `cg` (m), see the
+    /// module docs.
+    fn margin(&mut self, body: &BodyModel, pose: &Pose, cg: Vector2<f64>) -> f64 {
         let c = Vector2::new(pose.pos.x, pose.pos.y);
         self.pts.clear();
         for (strips, e) in body.strips.iter().zip(&body.edges) {
@@ -209,9 +240,6 @@ impl Watch {
         self.sorted.clear();
         self.sorted.extend(self.order.iter().map(|&k| pts[k]));
         convex_hull_of_sorted(&self.sorted, &mut self.hull);
-        let g = body.gravity;
-        let k = pose.pos.z / g.z;
-        let cg = Vector2::new(pose.pos.x - g.x * k, pose.pos.y - g.y * k);
         support_margin(&self.hull, cg)
     }
 
@@ -347,5 +375,46 @@ pub(crate) fn record(
             .sum::<f64>()
             / strips.len().max(1) as f64;
         s.values.push(b.h0 - mean);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::document::presets::preset;
+    use crate::physics::rigid_body::attitude;
+
+    /// A watch that skips a pose it has just seen keeps the extremes, tilt and margin a
+    /// watch computing every pose afresh keeps, through repeated and changing poses.
+    #[test]
+    fn a_repeated_pose_is_observed_alike() {
+        let d = preset("tl-stream-drift.ron").unwrap().unwrap();
+        let m = Model::new(&d);
+        let body = m.body.as_ref().unwrap();
+        let y0 = m.initial_state();
+        let e = m.body_index();
+        let mut cached = Watch::new(&m, body, &y0);
+        let mut fresh = cached.clone();
+        let mut skipped = 0;
+        for k in 0..40 {
+            let mut y = y0.clone();
+            // Each pose twice, then a new one: pitch and roll grow, the CG moves.
+            let s = (k / 2) as f64;
+            let q = attitude(0.05 * s, -0.03 * s, 0.01 * s);
+            y[e + 2..e + 6].copy_from_slice(&[q.w, q.i, q.j, q.k]);
+            y[m.position_index()] = 0.1 * s;
+            let pose = m.pose(body, &y);
+            let before = cached.last_key;
+            cached.observe(body, &pose, k as f64);
+            skipped += usize::from(before == cached.last_key && before.is_some());
+            fresh.last_key = None;
+            fresh.observe(body, &pose, k as f64);
+            assert_eq!(cached.max_pitch, fresh.max_pitch);
+            assert_eq!(cached.max_roll, fresh.max_roll);
+            assert_eq!(cached.last_tilt.to_bits(), fresh.last_tilt.to_bits());
+            assert_eq!(cached.last_margin.to_bits(), fresh.last_margin.to_bits());
+            assert_eq!(cached.min_margin.to_bits(), fresh.min_margin.to_bits());
+        }
+        assert_eq!(skipped, 20, "every second pose repeats the one before");
     }
 }
