@@ -368,12 +368,15 @@ pub(crate) fn record(
     }
     for (i, s) in tr.bag_stroke_m.iter_mut().enumerate() {
         let b = &model.bags[i];
-        let strips = &body.strips[i];
-        let mean: f64 = strips
+        // The strips' heights as the loads have them (`Model::strip_line`).
+        let (az, uz) = model.strip_line(body, pose, i);
+        let h = y[crate::run::model::H];
+        let xis = &body.xi[i];
+        let mean: f64 = xis
             .iter()
-            .map(|st| (y[crate::run::model::H] + (body.c_ref + pose.offset(&st.r).z)).min(b.h0))
+            .map(|&xi| (h + (body.c_ref + (az + xi * uz))).min(b.h0))
             .sum::<f64>()
-            / strips.len().max(1) as f64;
+            / xis.len().max(1) as f64;
         s.values.push(b.h0 - mean);
     }
 }
