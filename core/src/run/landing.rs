@@ -568,6 +568,13 @@ impl Model {
         (v, if hs < body.h_flat { 0.0 } else { d })
     }
 
+    /// Whether bag `i`, whose axis rises `u_z` (–) over the ground, lies level: its strips'
+    /// heights differ by at most [`LEVEL_SPREAD`] of its height.
+    #[inline(always)]
+    pub(crate) fn bag_is_level(&self, body: &BodyModel, i: usize, uz: f64) -> bool {
+        (uz * body.half_span[i]).abs() <= LEVEL_SPREAD * self.bags[i].h0
+    }
+
     /// Bag `i`'s volume (m³) and summed `dV/dh` (m²) under the body at state `y`: in closed
     /// form for a tilted bag with a polynomial law ([`Self::strip_runs`]), strip by strip
     /// otherwise.
@@ -576,7 +583,7 @@ impl Model {
         let (az, uz) = ((pose.r * body.mounts[i]).z, (pose.r * body.axes[i]).z);
         // A tilted bag as its loads have it ([`Self::tilted_bag_loads`]).
         if body.closed_form
-            && (uz * body.half_span[i]).abs() > LEVEL_SPREAD * self.bags[i].h0
+            && !self.bag_is_level(body, i, uz)
             && let Some(r) = self.strip_runs(body, i, h, (az, uz))
         {
             return (r.volume, r.sum_dv * body.inv_n[i]);
@@ -716,11 +723,7 @@ impl Model {
             }
             let inv_n = body.inv_n[i];
             let input = (vol * inv_n, y[self.mass_index(i)]);
-            let (gauge, rho) = self.bag_gas(body, i, input, &memo, bags);
-            bags[i] = (gauge, rho);
-            if let Some(m) = memo.get_mut(i) {
-                *m = input;
-            }
+            let (gauge, _) = self.bag_gas(body, i, input, &mut memo, bags);
             // Vertical velocity of the strip at ξ: va + ξ·vu.
             let va = v.z + w.cross(&a).z;
             let vu = w.cross(&u).z;
@@ -789,23 +792,29 @@ impl Model {
     /// Bag `i`'s gauge pressure (Pa) and gas density (kg/m³) at the gas-state inputs `(V, m)`
     /// (m³, kg): its copy's, already in `bags`, when the copy's inputs in `memo` are the
     /// same to the bit ([`copies`]); [`crate::run::model::BagModel::gas_state`] otherwise.
+    /// Recorded as bag `i`'s in `bags` and its inputs in `memo`, for its own copies. (A path
+    /// that then declines the bag leaves them to the strip sums, which record theirs.)
     #[inline(always)]
     fn bag_gas(
         &self,
         body: &BodyModel,
         i: usize,
-        (vg, m): (f64, f64),
-        memo: &[(f64, f64); MEMO],
-        bags: &[(f64, f64)],
+        input: (f64, f64),
+        memo: &mut [(f64, f64); MEMO],
+        bags: &mut [(f64, f64)],
     ) -> (f64, f64) {
-        if body.share_copies
-            && let Some(j) = body.copies[i]
-            && memo.get(j) == Some(&(vg, m))
-        {
-            return bags[j];
+        let state = match body.copies[i] {
+            Some(j) if body.share_copies && memo.get(j) == Some(&input) => bags[j],
+            _ => {
+                let (p, _, rho) = self.bags[i].gas_state(input.0, input.1, self.p_atm);
+                (p - self.p_atm, rho)
+            }
+        };
+        bags[i] = state;
+        if let Some(m) = memo.get_mut(i) {
+            *m = input;
         }
-        let (p, _, rho) = self.bags[i].gas_state(vg, m, self.p_atm);
-        (p - self.p_atm, rho)
+        state
     }
 
     /// The canopy's pull at state `y` with the body at `pose`: the riser attachment's offset
@@ -870,7 +879,7 @@ impl Model {
     ) -> bool {
         let b = &self.bags[i];
         let half = body.half_span[i];
-        if (u.z * half).abs() > LEVEL_SPREAD * b.h0 {
+        if !self.bag_is_level(body, i, u.z) {
             return false;
         }
         let (v, w) = (pose.vel, pose.w);
@@ -893,7 +902,7 @@ impl Model {
         }
         let (vs, dv) = self.strip_volume(body, i, hs);
         let input = (vs, y[self.mass_index(i)]);
-        let (gauge, rho) = self.bag_gas(body, i, input, memo, bags);
+        let (gauge, _) = self.bag_gas(body, i, input, memo, bags);
         // The gas's normal share under the strips (only while the bag is below its height).
         let fz = gauge * dv;
         let normal_gas = if fz != 0.0 && hs < b.h0 { fz } else { 0.0 };
@@ -912,10 +921,6 @@ impl Model {
         if friction_on && n_lo <= 0.0 && n_hi > 0.0 {
             // Some strips slip under load, some not: strip by strip.
             return false;
-        }
-        bags[i] = (gauge, rho);
-        if let Some(m) = memo.get_mut(i) {
-            *m = input;
         }
         let f_z = fz + sn;
         l.force.z += f_z;
@@ -1072,11 +1077,7 @@ impl Model {
             power = va * sn + vu * snx;
         }
         let input = (runs.volume, y[self.mass_index(i)]);
-        let (gauge, rho) = self.bag_gas(body, i, input, memo, bags);
-        bags[i] = (gauge, rho);
-        if let Some(m) = memo.get_mut(i) {
-            *m = input;
-        }
+        let (gauge, _) = self.bag_gas(body, i, input, memo, bags);
         let sf = gauge * runs.sum_dv * inv_n;
         let sfx = gauge * runs.sum_xi_dv * inv_n;
         let (fz, fzx) = (sf + sn, sfx + snx);

@@ -40,7 +40,7 @@
 //! with one over the step; the step after every such cut then failed repeatedly.
 
 use crate::physics::rigid_body::{NOISE_SPEED, friction_derivatives};
-use crate::run::landing::{BodyModel, EXTRA, LEVEL_SPREAD};
+use crate::run::landing::{BodyModel, EXTRA};
 use crate::run::model::{H, Model, V};
 use nalgebra::{Matrix2, Matrix3, SVector, Vector2, Vector3};
 
@@ -524,7 +524,7 @@ impl Model {
         let count = body.xi[i].len() as f64;
         let uniform = {
             let hs = h + (body.c_ref + a.z);
-            let level = (u.z * half).abs() <= LEVEL_SPREAD * b.h0;
+            let level = self.bag_is_level(body, i, u.z);
             let one_slip = s1.norm() * half <= NOISE_SPEED;
             let (mut base, mut spread, mut contact_ok) = (0.0, 0.0, true);
             if hs < body.h_flat {
