@@ -1239,6 +1239,13 @@ impl Model {
         self.accelerations_of(body, &pose, &l)
     }
 
+    /// The CG's acceleration along the ground's normal under the loads `l` (m/s², up
+    /// positive): `F_z/m + g_z`, Newton's second law.
+    #[inline]
+    pub fn heave_acceleration(&self, body: &BodyModel, l: &Loads) -> f64 {
+        l.force.z / self.mass + body.gravity.z
+    }
+
     /// [`Self::body_accelerations`] from the body's `pose` and the loads `l` at one state.
     pub fn accelerations_of(
         &self,
@@ -1269,7 +1276,7 @@ impl Model {
             }
             l
         });
-        let accel = (l.force.z / self.mass + body.gravity.z) / self.g;
+        let accel = self.heave_acceleration(body, &l) / self.g;
         (pose, l, accel)
     }
 

@@ -685,7 +685,7 @@ impl Model {
                 for (o, (g, _)) in out.iter_mut().zip(st.iter()) {
                     *o = *g;
                 }
-                (l.force.z / self.mass + body.gravity.z) / self.g
+                self.heave_acceleration(body, &l) / self.g
             });
         }
         let mut force = 0.0;
@@ -796,7 +796,7 @@ impl Model {
     pub fn acceleration(&self, y: &[f64]) -> f64 {
         if let Some(body) = &self.body {
             let l = self.body_loads_only(body, y);
-            return l.force.z / self.mass + body.gravity.z;
+            return self.heave_acceleration(body, &l);
         }
         let mut force = 0.0;
         for i in 0..self.bags.len() {

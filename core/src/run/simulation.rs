@@ -1340,7 +1340,7 @@ impl<'a> Simulation<'a> {
             (pose, model.body_loads_at_pose(body, &pose, y))
         });
         let acc = match (&model.body, &body_at) {
-            (Some(body), Some((_, l))) => l.force.z / model.mass + body.gravity.z,
+            (Some(body), Some((_, l))) => model.heave_acceleration(body, l),
             _ => model.acceleration(y),
         };
         tr.time_s.push(t);
