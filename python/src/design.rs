@@ -100,10 +100,7 @@ impl PyDesign {
     #[classmethod]
     fn from_dict(_cls: &Bound<'_, PyType>, d: &Bound<'_, PyDict>) -> PyResult<Self> {
         let py = d.py();
-        let text: String = py
-            .import("json")?
-            .call_method1("dumps", (d,))?
-            .extract()?;
+        let text: String = py.import("json")?.call_method1("dumps", (d,))?.extract()?;
         Ok(parse(&text, Format::Json, Some("<dict>"))?)
     }
 
@@ -119,8 +116,7 @@ impl PyDesign {
 
     /// The design as a dict (``Design.from_dict`` reads it back).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        py.import("json")?
-            .call_method1("loads", (self.to_json(),))
+        py.import("json")?.call_method1("loads", (self.to_json(),))
     }
 
     /// A new design with ``value`` written at the parameter ``path``, e.g.

@@ -92,9 +92,7 @@ impl From<SimError> for Error {
 static ERRORS: PyOnceLock<Py<PyModule>> = PyOnceLock::new();
 
 fn class<'py>(py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyType>> {
-    let m = ERRORS.get_or_try_init(py, || {
-        py.import("airbag._errors").map(Bound::unbind)
-    })?;
+    let m = ERRORS.get_or_try_init(py, || py.import("airbag._errors").map(Bound::unbind))?;
     Ok(m.bind(py).getattr(name)?.cast_into::<PyType>()?)
 }
 

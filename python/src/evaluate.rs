@@ -70,8 +70,8 @@ fn row(
             )
         })
         .collect();
-    let why = (!missing.is_empty())
-        .then(|| format!("this run does not report {}", missing.join(", ")));
+    let why =
+        (!missing.is_empty()).then(|| format!("this run does not report {}", missing.join(", ")));
     (values, why, out.into_iter().map(|o| o.key).collect())
 }
 
@@ -88,17 +88,15 @@ pub fn evaluate_rows(
     let rows: Vec<(Vec<f64>, Option<String>, Vec<String>)> = x
         .par_chunks(width)
         .map_init(Simulator::new, |sim, xi| {
-            catch_unwind(AssertUnwindSafe(|| row(sim, base, paths, xi, keys))).unwrap_or_else(
-                |p| {
-                    // The simulator may be half-way through a run: start the next row afresh.
-                    *sim = Simulator::new();
-                    (
-                        vec![f64::NAN; keys.len()],
-                        Some(panic_message(&*p)),
-                        Vec::new(),
-                    )
-                },
-            )
+            catch_unwind(AssertUnwindSafe(|| row(sim, base, paths, xi, keys))).unwrap_or_else(|p| {
+                // The simulator may be half-way through a run: start the next row afresh.
+                *sim = Simulator::new();
+                (
+                    vec![f64::NAN; keys.len()],
+                    Some(panic_message(&*p)),
+                    Vec::new(),
+                )
+            })
         })
         .collect();
     let mut reported: Vec<String> = Vec::new();
@@ -178,6 +176,9 @@ pub fn evaluate_checked(
     })
 }
 
+/// What `evaluate` returns to Python: the `(rows, outputs)` array and the per-row reasons.
+type Evaluated<'py> = (Bound<'py, PyArray2<f64>>, Vec<Option<String>>);
+
 /// Evaluates a batch: returns the ``(rows, outputs)`` array and the per-row reasons.
 #[pyfunction]
 #[pyo3(signature = (design, paths, x, outputs, threads = None))]
@@ -188,7 +189,7 @@ pub fn evaluate<'py>(
     x: PyReadonlyArray2<'py, f64>,
     outputs: Vec<String>,
     threads: Option<usize>,
-) -> PyResult<(Bound<'py, PyArray2<f64>>, Vec<Option<String>>)> {
+) -> PyResult<Evaluated<'py>> {
     let view = x.as_array();
     let (rows, cols) = view.dim();
     if cols != paths.len() {
@@ -244,7 +245,12 @@ mod tests {
             one.errors[2].as_deref(),
             Some("payload.mass_kg: must be positive, got -1")
         );
-        assert!(one.errors[3].as_deref().unwrap().contains("not a finite number"));
+        assert!(
+            one.errors[3]
+                .as_deref()
+                .unwrap()
+                .contains("not a finite number")
+        );
     }
 
     #[test]
@@ -255,8 +261,14 @@ mod tests {
             Err(Error::Output(m)) => assert!(m.contains("peak_g,"), "{m}"),
             other => panic!("{other:?}"),
         }
-        match evaluate_checked(&base, &keys(&["bags[3].shape.radius_m"]), &[1.0], 1, &paths, None)
-        {
+        match evaluate_checked(
+            &base,
+            &keys(&["bags[3].shape.radius_m"]),
+            &[1.0],
+            1,
+            &paths,
+            None,
+        ) {
             Err(Error::Design { problems, .. }) => {
                 assert_eq!(problems[0].0, "bags[3].shape.radius_m");
             }

@@ -21,7 +21,9 @@ use pyo3::prelude::*;
 /// reaches Python as `airbag.InternalError` and not as a crash.
 #[pyfunction]
 fn _panic_for_test(message: &str) -> PyResult<()> {
-    Ok(errors::guard(|| -> errors::Result<()> { panic!("{message}") })?)
+    Ok(errors::guard(|| -> errors::Result<()> {
+        panic!("{message}")
+    })?)
 }
 
 /// The extension module.

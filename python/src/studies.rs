@@ -18,8 +18,8 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use serde::de::DeserializeOwned;
 use std::path::Path;
-use std::sync::atomic::Ordering;
 use std::sync::Mutex;
+use std::sync::atomic::Ordering;
 
 /// A spec read from text: `format` is `"ron"` or `"json"`, `source` the file it came from.
 fn parse_spec<T: DeserializeOwned>(text: &str, format: &str, source: Option<&str>) -> Result<T> {
@@ -33,7 +33,11 @@ fn parse_spec<T: DeserializeOwned>(text: &str, format: &str, source: Option<&str
 
 /// The base design: the one given, else the file the spec names (relative to the spec's
 /// file). It must be valid.
-fn base_design(given: Option<&PyDesign>, named: Option<&str>, source: Option<&str>) -> Result<Design> {
+fn base_design(
+    given: Option<&PyDesign>,
+    named: Option<&str>,
+    source: Option<&str>,
+) -> Result<Design> {
     let d = match (given, named) {
         (Some(d), _) => d.design.clone(),
         (None, Some(file)) => {
@@ -136,7 +140,10 @@ pub fn sweep<'py>(
     };
     out.set_item("valid", PyArray1::from_vec(py, flags(|m| m.valid)))?;
     out.set_item("passes", PyArray1::from_vec(py, flags(|m| m.passes)))?;
-    out.set_item("oscillating", PyArray1::from_vec(py, flags(|m| m.oscillating)))?;
+    out.set_item(
+        "oscillating",
+        PyArray1::from_vec(py, flags(|m| m.oscillating)),
+    )?;
     let status: Vec<&str> = rows
         .iter()
         .map(|r| match r.outcome {
@@ -153,7 +160,10 @@ pub fn sweep<'py>(
         }
     }
     out.set_item("errors", errors)?;
-    out.set_item("best", report.best.iter().map(|r| r.index).collect::<Vec<_>>())?;
+    out.set_item(
+        "best",
+        report.best.iter().map(|r| r.index).collect::<Vec<_>>(),
+    )?;
     for (k, v) in [
         ("total", report.total),
         ("evaluated", report.evaluated),
@@ -215,11 +225,15 @@ pub fn dispersion<'py>(
         return Err(e);
     }
     let out = PyDict::new(py);
-    let report_text =
-        serde_json::to_string(&report).map_err(|e| Error::Internal(e.to_string()))?;
+    let report_text = serde_json::to_string(&report).map_err(|e| Error::Internal(e.to_string()))?;
     out.set_item("report", report_text)?;
     let n = part.evaluated as usize;
-    let paths: Vec<String> = study.spec().parameters.iter().map(|p| p.path.clone()).collect();
+    let paths: Vec<String> = study
+        .spec()
+        .parameters
+        .iter()
+        .map(|p| p.path.clone())
+        .collect();
     let inputs: Vec<f64> = (0..part.evaluated)
         .flat_map(|i| study.inputs(part.start + i))
         .collect();

@@ -52,7 +52,12 @@ pub fn columns(trace: &Trace) -> Vec<Column> {
     for (i, b) in trace.bags.iter().enumerate() {
         let (k, n) = (format!("bags[{i}]"), &b.name);
         for (field, unit, what, values) in [
-            ("gauge_pressure_pa", "Pa", "gauge pressure", &b.gauge_pressure_pa),
+            (
+                "gauge_pressure_pa",
+                "Pa",
+                "gauge pressure",
+                &b.gauge_pressure_pa,
+            ),
             ("volume_m3", "m^3", "volume", &b.volume_m3),
             ("gas_mass_kg", "kg", "gas mass", &b.gas_mass_kg),
             ("temperature_k", "K", "temperature", &b.temperature_k),
@@ -106,7 +111,12 @@ pub fn columns(trace: &Trace) -> Vec<Column> {
             ("x_m", "m", "CG x", &l.x_m),
             ("y_m", "m", "CG y", &l.y_m),
             ("z_m", "m", "CG height", &l.z_m),
-            ("ground_speed_mps", "m/s", "ground speed", &l.ground_speed_mps),
+            (
+                "ground_speed_mps",
+                "m/s",
+                "ground speed",
+                &l.ground_speed_mps,
+            ),
         ] {
             out.push(column(key.into(), unit, label.into(), values));
         }
