@@ -93,7 +93,7 @@ class Result:
         self.summary: Dict[str, float] = raw["summary"]
         self.units: Dict[str, str] = raw["units"]
         self.passed: bool = raw["passed"]
-        self.checks: List[Check] = [Check(**c) for c in raw["checks"]]
+        self.checks: List[Check] = list(map(Check._make, raw["checks"]))
         self.warnings: List[str] = raw["warnings"]
         self.end_reason: str = raw["end_reason"]
         self.trace: Optional[Trace] = Trace(raw["trace"]) if raw["trace"] is not None else None

@@ -7,8 +7,9 @@ use airbag_core::document::io::{self, Format};
 use airbag_core::document::param::{ParamPath, Split, set};
 use airbag_core::document::presets::PRESETS;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyTuple, PyType};
+use pyo3::types::{PyDict, PyString, PyTuple, PyType};
 use std::path::Path;
+use std::sync::Mutex;
 
 /// An airbag design: payload, impact, environment, bags and their vents, solver settings,
 /// criteria and the optional rigid-body landing section. Immutable: ``set`` returns a new
@@ -16,16 +17,37 @@ use std::path::Path;
 /// ``Design.from_json`` or ``Design.from_dict``. SI units throughout (the unit is the suffix of
 /// each field name: ``mass_kg``, ``area_m2``, ``open_pressure_pa``).
 #[pyclass(frozen, module = "airbag", name = "Design", from_py_object)]
-#[derive(Clone)]
 pub struct PyDesign {
     /// The document.
     pub design: Design,
+    /// The Python strings of the output keys and units of this design's last run (the next
+    /// run of the same design reports the same keys: `simulate` reuses them).
+    pub strings: Mutex<Option<KeyStrings>>,
+}
+
+/// Output keys with their Python strings and units.
+pub struct KeyStrings {
+    /// The keys, in order.
+    pub keys: Vec<String>,
+    /// Each key as a Python string.
+    pub py_keys: Vec<Py<PyString>>,
+    /// Each key's unit as a Python string.
+    pub py_units: Vec<Py<PyString>>,
+}
+
+impl Clone for PyDesign {
+    fn clone(&self) -> Self {
+        Self::new(self.design.clone())
+    }
 }
 
 impl PyDesign {
     /// Wraps a design.
     pub fn new(design: Design) -> Self {
-        Self { design }
+        Self {
+            design,
+            strings: Mutex::new(None),
+        }
     }
 }
 

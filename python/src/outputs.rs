@@ -39,6 +39,7 @@ pub const CREW_KEYS: [&str; 7] = [
 /// Every number a run of `design` reports, by key, in the order `simulate --json` prints
 /// them (the summary, then the crew tolerance, then the flags). The crew-tolerance keys are
 /// reported only when the run has a trace.
+#[inline(never)]
 pub fn outputs(design: &Design, run: &Run) -> Vec<Output> {
     let s = &run.summary;
     let mut out: Vec<Output> = s
