@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any, Dict, Iterator, List, Mapping, NamedTuple, Optional
+from typing import Any, Dict, Iterator, List, Mapping, NamedTuple, Optional, Tuple
 
 import numpy as np
 
@@ -77,7 +77,7 @@ class Result:
         summary: every number of the run by key (floats; flags such as ``passes`` are 1.0/0.0,
             a value that JSON would print as ``null`` is NaN). Equal to the numeric keys of
             ``airbag simulate --json`` to the bit.
-        units: each summary key's unit (``""`` for ratios, counts and flags).
+        units: each summary key's unit (``""`` for ratios, counts and flags), read-only.
         passed: every check passed.
         checks: the ``Check`` of each criterion.
         warnings: the model's warnings (e.g. a discharge fit used outside its range).
@@ -88,15 +88,16 @@ class Result:
 
     __slots__ = ("name", "summary", "units", "passed", "checks", "warnings", "end_reason", "trace")
 
-    def __init__(self, raw: Dict[str, Any]) -> None:
-        self.name: str = raw["name"]
-        self.summary: Dict[str, float] = raw["summary"]
-        self.units: Dict[str, str] = raw["units"]
-        self.passed: bool = raw["passed"]
-        self.checks: List[Check] = list(map(Check._make, raw["checks"]))
-        self.warnings: List[str] = raw["warnings"]
-        self.end_reason: str = raw["end_reason"]
-        self.trace: Optional[Trace] = Trace(raw["trace"]) if raw["trace"] is not None else None
+    def __init__(self, raw: Tuple[Any, ...]) -> None:
+        name, summary, units, passed, checks, warnings, end_reason, trace = raw
+        self.name: str = name
+        self.summary: Dict[str, float] = summary
+        self.units: Mapping[str, str] = units
+        self.passed: bool = passed
+        self.checks: List[Check] = list(map(Check._make, checks))
+        self.warnings: List[str] = warnings
+        self.end_reason: str = end_reason
+        self.trace: Optional[Trace] = None if trace is None else Trace(trace)
 
     def __getitem__(self, key: str) -> float:
         """``result["peak_g"]`` is ``result.summary["peak_g"]``."""

@@ -31,8 +31,10 @@ pub struct KeyStrings {
     pub keys: Vec<String>,
     /// Each key as a Python string.
     pub py_keys: Vec<Py<PyString>>,
-    /// Each key's unit as a Python string.
-    pub py_units: Vec<Py<PyString>>,
+    /// A dict with every key (values `None`), copied for each run's summary.
+    pub template: Py<PyDict>,
+    /// Key → unit, a read-only mapping (`types.MappingProxyType`).
+    pub units: Py<PyAny>,
 }
 
 impl Clone for PyDesign {

@@ -22,21 +22,37 @@ pub struct Batch {
     pub values: Vec<f64>,
     /// Per row, why it has NaN (`None`: it ran and reported every key).
     pub errors: Vec<Option<String>>,
-    /// Every key a row that ran reported, in order of first appearance (empty when no row
-    /// ran).
-    pub reported: Vec<String>,
+    /// Per output key, whether some row reported it.
+    pub found: Vec<bool>,
+    /// Every key of the first run that did not report one of the outputs (empty when every
+    /// run reported all of them).
+    pub known: Vec<String>,
 }
 
-/// One row: the outputs (NaN where missing) and the reason for any NaN, and the keys the run
-/// reported.
+/// One row's outcome.
+struct Row {
+    values: Vec<f64>,
+    error: Option<String>,
+    /// Per output key, whether the run reported it (all false when it did not run).
+    found: Vec<bool>,
+    /// The keys the run reported, when it missed one of the outputs.
+    known: Option<Vec<String>>,
+}
+
+/// One row: the base with the row's values, run and read at `keys`.
 fn row(
     sim: &mut Simulator,
     base: &Design,
     paths: &[(String, ParamPath)],
     x: &[f64],
     keys: &[String],
-) -> (Vec<f64>, Option<String>, Vec<String>) {
-    let nan = |why: String| (vec![f64::NAN; keys.len()], Some(why), Vec::new());
+) -> Row {
+    let nan = |why: String| Row {
+        values: vec![f64::NAN; keys.len()],
+        error: Some(why),
+        found: vec![false; keys.len()],
+        known: None,
+    };
     let mut d = base.clone();
     for ((name, p), v) in paths.iter().zip(x) {
         if !v.is_finite() {
@@ -47,7 +63,9 @@ fn row(
     let trace = needs_trace(&d, keys);
     let run = match sim.run(&d, RunOptions { trace }) {
         Ok(mut run) => {
-            airbag_core::sizing::crew::append_dri_check(&d, &mut run);
+            if d.criteria.max_dri.is_some() {
+                airbag_core::sizing::crew::append_dri_check(&d, &mut run);
+            }
             run
         }
         Err(airbag_core::SimError::Invalid(p)) => {
@@ -57,22 +75,38 @@ fn row(
         Err(e) => return nan(e.to_string()),
     };
     let out = outputs(&d, &run);
-    let mut missing = Vec::new();
+    let mut found = vec![true; keys.len()];
     let values = keys
         .iter()
-        .map(|k| {
-            out.iter().find(|o| &o.key == k).map_or_else(
-                || {
-                    missing.push(k.as_str());
-                    f64::NAN
-                },
-                |o| o.value,
-            )
+        .zip(&mut found)
+        .map(|(k, f)| match out.iter().find(|o| &o.key == k) {
+            Some(o) => o.value,
+            None => {
+                *f = false;
+                f64::NAN
+            }
         })
         .collect();
-    let why =
-        (!missing.is_empty()).then(|| format!("this run does not report {}", missing.join(", ")));
-    (values, why, out.into_iter().map(|o| o.key).collect())
+    if found.iter().all(|f| *f) {
+        return Row {
+            values,
+            error: None,
+            found,
+            known: None,
+        };
+    }
+    let missing: Vec<&str> = keys
+        .iter()
+        .zip(&found)
+        .filter(|(_, f)| !**f)
+        .map(|(k, _)| k.as_str())
+        .collect();
+    Row {
+        values,
+        error: Some(format!("this run does not report {}", missing.join(", "))),
+        found,
+        known: Some(out.into_iter().map(|o| o.key).collect()),
+    }
 }
 
 /// Runs every row of `x` (`rows × paths.len()`, row-major) on the current rayon pool, one
@@ -85,38 +119,40 @@ pub fn evaluate_rows(
     keys: &[String],
 ) -> Batch {
     let width = paths.len().max(1);
-    let rows: Vec<(Vec<f64>, Option<String>, Vec<String>)> = x
+    let rows: Vec<Row> = x
         .par_chunks(width)
         .map_init(Simulator::new, |sim, xi| {
             catch_unwind(AssertUnwindSafe(|| row(sim, base, paths, xi, keys))).unwrap_or_else(|p| {
                 // The simulator may be half-way through a run: start the next row afresh.
                 *sim = Simulator::new();
-                (
-                    vec![f64::NAN; keys.len()],
-                    Some(panic_message(&*p)),
-                    Vec::new(),
-                )
+                Row {
+                    values: vec![f64::NAN; keys.len()],
+                    error: Some(panic_message(&*p)),
+                    found: vec![false; keys.len()],
+                    known: None,
+                }
             })
         })
         .collect();
-    let mut reported: Vec<String> = Vec::new();
-    let mut known = std::collections::HashSet::new();
-    let mut values = Vec::with_capacity(rows.len() * keys.len());
-    let mut errors = Vec::with_capacity(rows.len());
-    for (v, e, rep) in rows {
-        for k in rep {
-            if known.insert(k.clone()) {
-                reported.push(k);
-            }
+    let mut batch = Batch {
+        values: Vec::with_capacity(rows.len() * keys.len()),
+        errors: Vec::with_capacity(rows.len()),
+        found: vec![false; keys.len()],
+        known: Vec::new(),
+    };
+    for r in rows {
+        for (a, b) in batch.found.iter_mut().zip(&r.found) {
+            *a |= b;
         }
-        values.extend(v);
-        errors.push(e);
+        if batch.known.is_empty()
+            && let Some(k) = r.known
+        {
+            batch.known = k;
+        }
+        batch.values.extend(r.values);
+        batch.errors.push(r.error);
     }
-    Batch {
-        values,
-        errors,
-        reported,
-    }
+    batch
 }
 
 /// Checks the paths against the base design: each must parse and select a field.
@@ -164,12 +200,12 @@ pub fn evaluate_checked(
                 .install(go),
             None => go(),
         };
-        if !batch.reported.is_empty()
-            && let Some(k) = keys.iter().find(|k| !batch.reported.contains(k))
+        if !batch.known.is_empty()
+            && let Some((k, _)) = keys.iter().zip(&batch.found).find(|(_, f)| !**f)
         {
             return Err(Error::Output(format!(
                 "output `{k}` is not a key of this design's summary; known: {}",
-                batch.reported.join(", ")
+                batch.known.join(", ")
             )));
         }
         Ok(batch)
@@ -230,7 +266,7 @@ mod tests {
         let two = evaluate_checked(&base, &paths, &x, 4, &k, Some(2)).unwrap();
         let bits = |b: &Batch| b.values.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
         assert_eq!(bits(&one), bits(&two));
-        assert_eq!((&one.errors, &one.reported), (&two.errors, &two.reported));
+        assert_eq!((&one.errors, &one.found), (&two.errors, &two.found));
         let d = base
             .clone()
             .tap_set("payload.mass_kg", 650.0)

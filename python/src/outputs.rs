@@ -17,8 +17,6 @@ use airbag_core::{Design, Run};
 pub struct Output {
     /// Key, e.g. `peak_g`, `bags[0].peak_pressure_pa`, `checks[max_g].value`.
     pub key: String,
-    /// Unit, e.g. `g`, `Pa`, `m/s`; empty for a ratio, a count or a flag.
-    pub unit: String,
     /// The value.
     pub value: f64,
 }
@@ -45,16 +43,12 @@ pub fn outputs(design: &Design, run: &Run) -> Vec<Output> {
     let mut out: Vec<Output> = s
         .numbers()
         .into_iter()
-        .map(|(key, value)| {
-            let unit = check_unit(run, &key).unwrap_or_else(|| unit_of(&key).to_owned());
-            Output { key, unit, value }
-        })
+        .map(|(key, value)| Output { key, value })
         .collect();
     let mut push = |key: &str, value: f64| {
         if !out.iter().any(|o| o.key == key) {
             out.push(Output {
                 key: key.to_owned(),
-                unit: unit_of(key).to_owned(),
                 value,
             });
         }
@@ -94,6 +88,12 @@ fn json_number(v: &serde_json::Value) -> Option<f64> {
 
 fn flag(b: bool) -> f64 {
     if b { 1.0 } else { 0.0 }
+}
+
+/// The unit of a key a run of `run`'s design reports, e.g. `g`, `Pa`, `m/s`; empty for a
+/// ratio, a count or a flag.
+pub fn unit(run: &Run, key: &str) -> String {
+    check_unit(run, key).unwrap_or_else(|| unit_of(key).to_owned())
 }
 
 /// The unit of a check's value or limit (`checks[KEY].value`): the check's own.
@@ -167,12 +167,12 @@ mod tests {
         assert_eq!(unique.len(), keys.len(), "a key reported twice");
         let get = |k: &str| out.iter().find(|o| o.key == k).unwrap();
         assert_eq!(get("passes").value, flag(run.summary.passes));
-        assert_eq!(get("peak_g").unit, "g");
-        assert_eq!(get("bags[0].peak_pressure_pa").unit, "Pa");
-        assert_eq!(get("end_velocity_mps").unit, "m/s");
-        assert_eq!(get("work_ratio").unit, "");
-        assert_eq!(get("checks[max_g].limit").unit, "g");
         assert!(get("dri").value > 0.0);
+        assert_eq!(unit(&run, "peak_g"), "g");
+        assert_eq!(unit(&run, "bags[0].peak_pressure_pa"), "Pa");
+        assert_eq!(unit(&run, "end_velocity_mps"), "m/s");
+        assert_eq!(unit(&run, "work_ratio"), "");
+        assert_eq!(unit(&run, "checks[max_g].limit"), "g");
     }
 
     #[test]

@@ -3,15 +3,15 @@
 //! pure-Python layer.
 
 use crate::design::{KeyStrings, PyDesign};
-use crate::errors::{Result, guard};
-use crate::outputs::outputs;
+use crate::errors::{Error, Result, guard};
+use crate::outputs::{Output, outputs, unit};
 use crate::trace_columns::columns;
 use airbag_core::{Design, Run};
 use numpy::PyArray1;
 use pyo3::intern;
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
-use pyo3::types::{PyDict, PyList, PyString};
+use pyo3::types::{PyDict, PyList, PyString, PyTuple};
 use std::collections::HashMap;
 use std::sync::Mutex;
 
@@ -44,9 +44,46 @@ pub fn run_design(design: &Design) -> Result<Run> {
     })
 }
 
-/// Simulates a design; returns a dict with ``name``, ``summary`` (key → value), ``units``
-/// (key → unit), ``passed``, ``checks`` as ``(key, label, value, limit, unit, passed)``
-/// tuples, ``warnings``, ``end_reason`` and, with ``trace``, ``trace`` as
+/// The Python strings of a run's output keys and units for `design`: those of its last run
+/// when the keys are the same (they are, for the same design), else made anew and kept.
+fn key_strings<'a>(
+    py: Python<'_>,
+    slot: &'a mut Option<KeyStrings>,
+    outs: &[Output],
+    run: &Run,
+) -> PyResult<&'a KeyStrings> {
+    let same = slot.as_ref().is_some_and(|k| {
+        k.keys.len() == outs.len() && k.keys.iter().zip(outs).all(|(a, o)| *a == o.key)
+    });
+    if !same {
+        let template = PyDict::new(py);
+        let units = PyDict::new(py);
+        let mut py_keys = Vec::with_capacity(outs.len());
+        for o in outs {
+            let key = cached(py, &o.key);
+            template.set_item(&key, py.None())?;
+            units.set_item(&key, cached(py, &unit(run, &o.key)))?;
+            py_keys.push(key.unbind());
+        }
+        let units = py
+            .import(intern!(py, "types"))?
+            .getattr(intern!(py, "MappingProxyType"))?
+            .call1((units,))?;
+        *slot = Some(KeyStrings {
+            keys: outs.iter().map(|o| o.key.clone()).collect(),
+            py_keys,
+            template: template.unbind(),
+            units: units.unbind(),
+        });
+    }
+    slot.as_ref()
+        .ok_or_else(|| Error::Internal("no key strings".into()).into())
+}
+
+/// Simulates a design; returns the tuple ``(name, summary, units, passed, checks, warnings,
+/// end_reason, trace)``: ``summary`` a new dict of key → value, ``units`` a read-only
+/// mapping of key → unit (shared by the runs of the design), ``checks`` as
+/// ``(key, label, value, limit, unit, passed)`` tuples, ``trace`` ``None`` or
 /// ``(key, unit, label, array)`` tuples.
 #[pyfunction]
 #[pyo3(signature = (design, trace = false))]
@@ -54,46 +91,24 @@ pub fn simulate<'py>(
     py: Python<'py>,
     design: &Bound<'py, PyDesign>,
     trace: bool,
-) -> PyResult<Bound<'py, PyDict>> {
+) -> PyResult<Bound<'py, PyTuple>> {
     let d = &design.get().design;
     let run = py.detach(|| run_design(d))?;
-    let out = PyDict::new(py);
-    let summary = PyDict::new(py);
-    let units = PyDict::new(py);
     let outs = outputs(d, &run);
-    let mut strings = design.get().strings.lock().ok();
-    let slot = strings.as_deref_mut();
-    let reuse = slot.as_ref().and_then(|s| s.as_ref()).is_some_and(|k| {
-        k.keys.len() == outs.len() && k.keys.iter().zip(&outs).all(|(a, o)| *a == o.key)
-    });
-    if !reuse && let Some(slot) = slot {
-        *slot = Some(KeyStrings {
-            keys: outs.iter().map(|o| o.key.clone()).collect(),
-            py_keys: outs.iter().map(|o| cached(py, &o.key).unbind()).collect(),
-            py_units: outs.iter().map(|o| cached(py, &o.unit).unbind()).collect(),
-        });
+    let mut lock = design
+        .get()
+        .strings
+        .lock()
+        .map_err(|_| Error::Internal("a design's string cache is poisoned".into()))?;
+    let k = key_strings(py, &mut lock, &outs, &run)?;
+    // A copy of the template has every key in place: setting a value replaces, never grows.
+    let summary = k.template.bind(py).copy()?;
+    for (o, key) in outs.iter().zip(&k.py_keys) {
+        summary.set_item(key.bind(py), o.value)?;
     }
-    match strings.as_deref().and_then(Option::as_ref) {
-        Some(k) => {
-            for ((o, key), unit) in outs.iter().zip(&k.py_keys).zip(&k.py_units) {
-                summary.set_item(key.bind(py), o.value)?;
-                units.set_item(key.bind(py), unit.bind(py))?;
-            }
-        }
-        None => {
-            for o in &outs {
-                let key = cached(py, &o.key);
-                summary.set_item(&key, o.value)?;
-                units.set_item(key, cached(py, &o.unit))?;
-            }
-        }
-    }
-    drop(strings);
+    let units = k.units.clone_ref(py);
+    drop(lock);
     let s = &run.summary;
-    out.set_item(intern!(py, "name"), &d.name)?;
-    out.set_item(intern!(py, "summary"), summary)?;
-    out.set_item(intern!(py, "units"), units)?;
-    out.set_item(intern!(py, "passed"), s.passes)?;
     let checks = PyList::empty(py);
     for c in &s.checks {
         checks.append((
@@ -105,18 +120,25 @@ pub fn simulate<'py>(
             c.passed,
         ))?;
     }
-    out.set_item(intern!(py, "checks"), checks)?;
-    out.set_item(intern!(py, "warnings"), &s.warnings)?;
-    out.set_item(intern!(py, "end_reason"), s.end_reason.as_str())?;
-    if trace {
+    let trace = if trace {
         let cols = PyList::empty(py);
         for c in columns(&run.trace) {
             let array = PyArray1::from_vec(py, c.values);
             cols.append((c.key, c.unit, c.label, array))?;
         }
-        out.set_item(intern!(py, "trace"), cols)?;
+        cols.into_any()
     } else {
-        out.set_item(intern!(py, "trace"), py.None())?;
-    }
-    Ok(out)
+        py.None().into_bound(py)
+    };
+    (
+        &d.name,
+        summary,
+        units,
+        s.passes,
+        checks,
+        &s.warnings,
+        s.end_reason.as_str(),
+        trace,
+    )
+        .into_pyobject(py)
 }
