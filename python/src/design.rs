@@ -7,9 +7,8 @@ use airbag_core::document::io::{self, Format};
 use airbag_core::document::param::{ParamPath, Split, set};
 use airbag_core::document::presets::PRESETS;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyString, PyTuple, PyType};
+use pyo3::types::{PyDict, PyTuple, PyType};
 use std::path::Path;
-use std::sync::Mutex;
 
 /// An airbag design: payload, impact, environment, bags and their vents, solver settings,
 /// criteria and the optional rigid-body landing section. Immutable: ``set`` returns a new
@@ -17,39 +16,16 @@ use std::sync::Mutex;
 /// ``Design.from_json`` or ``Design.from_dict``. SI units throughout (the unit is the suffix of
 /// each field name: ``mass_kg``, ``area_m2``, ``open_pressure_pa``).
 #[pyclass(frozen, module = "airbag", name = "Design", from_py_object)]
+#[derive(Clone)]
 pub struct PyDesign {
     /// The document.
     pub design: Design,
-    /// The Python strings of the output keys and units of this design's last run (the next
-    /// run of the same design reports the same keys: `simulate` reuses them).
-    pub strings: Mutex<Option<KeyStrings>>,
-}
-
-/// Output keys with their Python strings and units.
-pub struct KeyStrings {
-    /// The keys, in order.
-    pub keys: Vec<String>,
-    /// Each key as a Python string.
-    pub py_keys: Vec<Py<PyString>>,
-    /// A dict with every key (values `None`), copied for each run's summary.
-    pub template: Py<PyDict>,
-    /// Key → unit, a read-only mapping (`types.MappingProxyType`).
-    pub units: Py<PyAny>,
-}
-
-impl Clone for PyDesign {
-    fn clone(&self) -> Self {
-        Self::new(self.design.clone())
-    }
 }
 
 impl PyDesign {
     /// Wraps a design.
     pub fn new(design: Design) -> Self {
-        Self {
-            design,
-            strings: Mutex::new(None),
-        }
+        Self { design }
     }
 }
 

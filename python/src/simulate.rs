@@ -2,13 +2,12 @@
 //! criterion appended), returned as plain Python data for the `Result` class of the
 //! pure-Python layer.
 
-use crate::design::{KeyStrings, PyDesign};
+use crate::design::PyDesign;
 use crate::errors::{Error, Result, guard};
 use crate::outputs::{Output, outputs, unit};
 use crate::trace_columns::columns;
 use airbag_core::{Design, Run};
 use numpy::PyArray1;
-use pyo3::intern;
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyDict, PyList, PyString, PyTuple};
@@ -44,40 +43,82 @@ pub fn run_design(design: &Design) -> Result<Run> {
     })
 }
 
-/// The Python strings of a run's output keys and units for `design`: those of its last run
-/// when the keys are the same (they are, for the same design), else made anew and kept.
-fn key_strings<'a>(
-    py: Python<'_>,
-    slot: &'a mut Option<KeyStrings>,
+/// Output keys with their Python strings, a summary template and the units.
+pub struct KeyStrings {
+    /// The keys, in order.
+    keys: Vec<String>,
+    /// Each key as a Python string.
+    py_keys: Vec<Py<PyString>>,
+    /// A dict with every key (values `None`), copied for each run's summary.
+    template: Py<PyDict>,
+    /// Key → unit, a read-only mapping (`types.MappingProxyType`).
+    units: Py<PyAny>,
+}
+
+/// The key sets of the latest runs, most recent first: runs of one design, or of designs that
+/// differ only in values, report the same keys (and so the same units).
+static KEY_SETS: PyOnceLock<Mutex<Vec<KeyStrings>>> = PyOnceLock::new();
+
+/// `types.MappingProxyType`, which makes the units read-only.
+static MAPPING_PROXY: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
+
+/// How many key sets [`KEY_SETS`] keeps.
+const KEEP_KEY_SETS: usize = 16;
+
+/// The Python strings of `outs`' keys (found in [`KEY_SETS`] or made and kept there) and
+/// what `f` makes of them.
+fn with_key_strings<'py, T>(
+    py: Python<'py>,
     outs: &[Output],
     run: &Run,
-) -> PyResult<&'a KeyStrings> {
-    let same = slot.as_ref().is_some_and(|k| {
+    f: impl FnOnce(&KeyStrings) -> PyResult<T>,
+) -> PyResult<T> {
+    // Looked up before the lock is taken: an import may run Python code, which may let
+    // another thread in, which may be waiting for the lock.
+    let proxy = MAPPING_PROXY
+        .get_or_try_init(py, || {
+            py.import("types")?
+                .getattr("MappingProxyType")
+                .map(Bound::unbind)
+        })?
+        .bind(py);
+    let sets = KEY_SETS.get_or_init(py, || Mutex::new(Vec::new()));
+    let mut sets = sets
+        .lock()
+        .map_err(|_| Error::Internal("the key-set cache is poisoned".into()))?;
+    let same = |k: &KeyStrings| {
         k.keys.len() == outs.len() && k.keys.iter().zip(outs).all(|(a, o)| *a == o.key)
-    });
-    if !same {
-        let template = PyDict::new(py);
-        let units = PyDict::new(py);
-        let mut py_keys = Vec::with_capacity(outs.len());
-        for o in outs {
-            let key = cached(py, &o.key);
-            template.set_item(&key, py.None())?;
-            units.set_item(&key, cached(py, &unit(run, &o.key)))?;
-            py_keys.push(key.unbind());
+    };
+    match sets.iter().position(same) {
+        Some(0) => {}
+        Some(i) => {
+            let k = sets.remove(i);
+            sets.insert(0, k);
         }
-        let units = py
-            .import(intern!(py, "types"))?
-            .getattr(intern!(py, "MappingProxyType"))?
-            .call1((units,))?;
-        *slot = Some(KeyStrings {
-            keys: outs.iter().map(|o| o.key.clone()).collect(),
-            py_keys,
-            template: template.unbind(),
-            units: units.unbind(),
-        });
+        None => {
+            let template = PyDict::new(py);
+            let units = PyDict::new(py);
+            let mut py_keys = Vec::with_capacity(outs.len());
+            for o in outs {
+                let key = cached(py, &o.key);
+                template.set_item(&key, py.None())?;
+                units.set_item(&key, cached(py, &unit(run, &o.key)))?;
+                py_keys.push(key.unbind());
+            }
+            let units = proxy.call1((units,))?;
+            sets.insert(
+                0,
+                KeyStrings {
+                    keys: outs.iter().map(|o| o.key.clone()).collect(),
+                    py_keys,
+                    template: template.unbind(),
+                    units: units.unbind(),
+                },
+            );
+            sets.truncate(KEEP_KEY_SETS);
+        }
     }
-    slot.as_ref()
-        .ok_or_else(|| Error::Internal("no key strings".into()).into())
+    f(&sets[0])
 }
 
 /// Simulates a design; returns the tuple ``(name, summary, units, passed, checks, warnings,
@@ -95,19 +136,15 @@ pub fn simulate<'py>(
     let d = &design.get().design;
     let run = py.detach(|| run_design(d))?;
     let outs = outputs(d, &run);
-    let mut lock = design
-        .get()
-        .strings
-        .lock()
-        .map_err(|_| Error::Internal("a design's string cache is poisoned".into()))?;
-    let k = key_strings(py, &mut lock, &outs, &run)?;
-    // A copy of the template has every key in place: setting a value replaces, never grows.
-    let summary = k.template.bind(py).copy()?;
-    for (o, key) in outs.iter().zip(&k.py_keys) {
-        summary.set_item(key.bind(py), o.value)?;
-    }
-    let units = k.units.clone_ref(py);
-    drop(lock);
+    let (summary, units) = with_key_strings(py, &outs, &run, |k| {
+        // A copy of the template has every key in place: setting a value replaces, never
+        // grows the dict.
+        let summary = k.template.bind(py).copy()?;
+        for (o, key) in outs.iter().zip(&k.py_keys) {
+            summary.set_item(key.bind(py), o.value)?;
+        }
+        Ok((summary, k.units.clone_ref(py)))
+    })?;
     let s = &run.summary;
     let checks = PyList::empty(py);
     for c in &s.checks {
