@@ -2,6 +2,7 @@
 
 use airbag_core::document::io::{Format, parse};
 use airbag_core::document::presets::preset;
+use airbag_core::run::outputs::{PEAK_G, WORK};
 use airbag_core::study::sweep::{Grid, Outcome, SweepControl, SweepSpec, run_sweep};
 
 fn spec() -> SweepSpec {
@@ -60,19 +61,15 @@ fn the_2592_design_search_counts_and_ranks() {
     assert!(r.valid > 32);
     // Table 2's 2524 and 2104 pass here; 2581 and 2509 exceed 15 g in this model.
     let status = |id: usize| match &rows[id].outcome {
-        Outcome::Ran(m) => (m.valid, m.peak_g),
+        Outcome::Ran(m) => (m.valid, m.value(&PEAK_G).unwrap()),
         other => panic!("{id}: {other:?}"),
     };
     assert!(status(2524).0 && status(2104).0);
     assert!(!status(2581).0 && status(2581).1 > 15.0);
     assert!(!status(2509).0 && status(2509).1 > 15.0);
     // The best by W is within 0.1 % of Table 2's 2524.
-    let best = r.best[0].metrics().unwrap();
-    assert!(
-        (best.work_j / 49312.0 - 1.0).abs() < 0.01,
-        "{}",
-        best.work_j
-    );
+    let best = r.best[0].metrics().unwrap().value(&WORK).unwrap();
+    assert!((best / 49312.0 - 1.0).abs() < 0.01, "{best}");
 }
 
 #[test]
@@ -153,8 +150,9 @@ fn a_rigid_body_design_sweeps_drift_speed_by_direction() {
         o => panic!("{o:?}"),
     };
     // Without drift the direction changes nothing; with drift it does.
-    assert_eq!(ran(0).peak_g, ran(1).peak_g);
-    assert!(ran(2).peak_g.is_finite() && ran(3).peak_g.is_finite());
+    let g = |i: usize| ran(i).value(&PEAK_G).unwrap();
+    assert_eq!(g(0), g(1));
+    assert!(g(2).is_finite() && g(3).is_finite());
     // A vertical design has no such parameter: a clear error, not a panic.
     let vertical = preset("tl-stream.ron").unwrap().unwrap();
     assert!(run_sweep(&vertical, &spec, &SweepControl::default(), |_| {}).is_err());

@@ -268,7 +268,7 @@ fn published(file: &str, key: &str) -> String {
 fn the_results_show_table_2s_published_values_for_a_table_2_preset() {
     // The default design is Table 2's set 2524: the paper's n_max beside ours.
     let mut h = harness(WorkbenchApp::default());
-    let shown = result(&h, "Published peak deceleration n_max");
+    let shown = result(&h, "Published Peak deceleration n_max");
     let peak = airbag_core::simulate(&airbag_core::document::presets::default_design())
         .unwrap()
         .summary
@@ -293,7 +293,7 @@ fn the_results_show_table_2s_published_values_for_a_table_2_preset() {
     h.run();
     h.get_by_label("tl-stream-2509.ron").click();
     h.run();
-    let shown = result(&h, "Published peak deceleration n_max");
+    let shown = result(&h, "Published Peak deceleration n_max");
     assert!(
         shown.starts_with(&format!(
             "{} g · here ",
@@ -301,7 +301,7 @@ fn the_results_show_table_2s_published_values_for_a_table_2_preset() {
         )),
         "{shown}"
     );
-    let w = result(&h, "Published work W");
+    let w = result(&h, "Published Work W");
     assert!(
         w.starts_with(&published("tl-stream-2509.ron", "work_j")),
         "{w}"
@@ -311,7 +311,7 @@ fn the_results_show_table_2s_published_values_for_a_table_2_preset() {
         .set_value_accesskit(700.0);
     h.run();
     assert!(
-        h.query_by(|n| n.label().as_deref() == Some("Published peak deceleration n_max"))
+        h.query_by(|n| n.label().as_deref() == Some("Published Peak deceleration n_max"))
             .is_none()
     );
 }

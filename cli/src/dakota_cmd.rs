@@ -3,13 +3,15 @@
 //! `ExternalCodeComp`, which exchange whitespace matrices).
 //!
 //! Inputs are parameter paths (`payload.mass_kg`, `bags[*].vents[lid].open_pressure_pa`, ...;
-//! every selected field is set to the value); responses are numeric keys of
-//! `airbag simulate --json` (`peak_g`, `work_j`, `dri`, ...).
+//! every selected field is set to the value); responses are keys of the output table
+//! (`peak_g`, `work_j`, `dri`, `bags[main].peak_pressure_pa`, `checks[max_g].value`, ...;
+//! `airbag outputs` lists them), read from each run through the table's getters.
 
 use crate::failure::Failure;
 use crate::input::read_design;
-use airbag_core::Design;
 use airbag_core::document::io;
+use airbag_core::run::outputs;
+use airbag_core::{Design, Run};
 use airbag_core::document::param::{ParamPath, Split, set};
 use rayon::prelude::*;
 use std::path::PathBuf;
@@ -34,13 +36,14 @@ pub struct EvalArgs {
     /// Whitespace matrix, one row per evaluation, one column per parameter (`#` comments).
     #[arg(long, value_name = "X.txt")]
     pub input: PathBuf,
-    /// Where to write the responses, one row per input row (`nan` for a failed row).
+    /// Where to write the responses, one row per input row (`nan` for a failed row, and for
+    /// a response the run has no value of).
     #[arg(long, value_name = "Y.txt")]
     pub output: PathBuf,
     /// The input columns' parameter paths, comma separated.
     #[arg(long, value_delimiter = ',', required = true)]
     pub parameters: Vec<String>,
-    /// The output columns: numeric keys of `simulate --json`, comma separated.
+    /// The output columns: keys of the output table (`airbag outputs`), comma separated.
     #[arg(long, value_delimiter = ',', required = true)]
     pub responses: Vec<String>,
 }
@@ -145,13 +148,9 @@ pub fn parse_params(text: &str, path: &str) -> Result<Vec<DakotaEval>, Failure> 
     Ok(evals)
 }
 
-/// Runs `base` with `values` at `paths`: the numbers of `simulate --json` by key, or `None`
-/// for an invalid design or a failed run.
-fn evaluate(
-    base: &Design,
-    paths: &[ParamPath],
-    values: &[f64],
-) -> Option<serde_json::Map<String, serde_json::Value>> {
+/// Runs `base` with `values` at `paths` (with the DRI check when the design sets its
+/// criterion), or `None` for an invalid design or a failed run.
+fn evaluate(base: &Design, paths: &[ParamPath], values: &[f64]) -> Option<Run> {
     let mut d = base.clone();
     for (p, v) in paths.iter().zip(values) {
         set(&mut d, p, *v, Split::Each);
@@ -159,10 +158,7 @@ fn evaluate(
     d.validate().ok()?;
     let mut run = airbag_core::simulate(&d).ok()?;
     airbag_core::sizing::crew::append_dri_check(&d, &mut run);
-    match serde_json::from_str(&crate::summary_json(&d, &run)) {
-        Ok(serde_json::Value::Object(m)) => Some(m),
-        _ => None,
-    }
+    Some(run)
 }
 
 fn parse_paths(names: &[String]) -> Result<Vec<ParamPath>, Failure> {
@@ -172,41 +168,51 @@ fn parse_paths(names: &[String]) -> Result<Vec<ParamPath>, Failure> {
         .collect()
 }
 
-/// A response's value, or an error naming the numeric keys when it is not one.
-fn response(m: &serde_json::Map<String, serde_json::Value>, key: &str) -> Result<f64, Failure> {
-    m.get(key)
-        .and_then(serde_json::Value::as_f64)
-        .ok_or_else(|| {
-            let numeric: Vec<&str> = m
-                .iter()
-                .filter(|(_, v)| v.is_number())
-                .map(|(k, _)| k.as_str())
-                .collect();
-            Failure::usage(format!(
-                "response `{key}` is not a numeric key of simulate --json; known: {}",
-                numeric.join(", ")
-            ))
+/// The responses' outputs, or a usage error for a key that names none, or one of the
+/// rigid-body landing model asked of a design without a `landing` section.
+fn parse_responses<'a>(
+    base: &Design,
+    keys: impl IntoIterator<Item = &'a String>,
+) -> Result<Vec<outputs::Query>, Failure> {
+    keys.into_iter()
+        .map(|k| {
+            let q = outputs::parse(k).map_err(|e| {
+                let known: Vec<String> = outputs::TABLE.iter().map(|o| o.generic_key()).collect();
+                Failure::usage(format!("response {e}; known: {}", known.join(", ")))
+            })?;
+            if q.output.landing_only() && base.landing.is_none() {
+                return Err(Failure::usage(format!(
+                    "response `{k}` is an output of the rigid-body landing model and this \
+                     design has no `landing` section"
+                )));
+            }
+            Ok(q)
         })
+        .collect()
 }
 
 /// The results file of one evaluation: `value descriptor` per response whose active-set value
-/// asks for the value (bit 1), or `fail`.
+/// asks for the value (bit 1), or `fail` when the design is invalid, the run fails or a
+/// response has no value in the run (a vent that never opened has no burst time).
 fn results_block(base: &Design, e: &DakotaEval) -> Result<String, Failure> {
     let paths = parse_paths(&e.variables.iter().map(|v| v.0.clone()).collect::<Vec<_>>())?;
+    let queries = parse_responses(base, e.responses.iter().map(|r| &r.0))?;
+    if let Some((name, _)) = e.responses.iter().find(|(_, asv)| asv & 6 != 0) {
+        return Err(Failure::usage(format!(
+            "response {name}: gradients and Hessians are not provided (use numerical_gradients)"
+        )));
+    }
     let values: Vec<f64> = e.variables.iter().map(|v| v.1).collect();
-    let Some(m) = evaluate(base, &paths, &values) else {
+    let Some(run) = evaluate(base, &paths, &values) else {
         return Ok("fail\n".into());
     };
     let mut out = String::new();
-    for (name, asv) in &e.responses {
+    for ((name, asv), q) in e.responses.iter().zip(&queries) {
         if asv & 1 != 0 {
-            let v = response(&m, name)?;
+            let Some(v) = q.value_of(&run) else {
+                return Ok("fail\n".into());
+            };
             out.push_str(&format!("{v:.17e} {name}\n"));
-        }
-        if asv & 6 != 0 {
-            return Err(Failure::usage(format!(
-                "response {name}: gradients and Hessians are not provided (use numerical_gradients)"
-            )));
         }
     }
     Ok(out)
@@ -261,20 +267,20 @@ pub fn run_eval(args: EvalArgs) -> Result<(), Failure> {
         }
         rows.push(row);
     }
-    let results: Vec<Option<serde_json::Map<String, serde_json::Value>>> = rows
+    let queries = parse_responses(&base, &args.responses)?;
+    let results: Vec<Vec<Option<f64>>> = rows
         .par_iter()
-        .map(|r| evaluate(&base, &paths, r))
+        .map(|r| match evaluate(&base, &paths, r) {
+            Some(run) => queries.iter().map(|q| q.value_of(&run)).collect(),
+            None => vec![None; queries.len()],
+        })
         .collect();
     let mut out = String::new();
     for r in &results {
-        let line: Vec<String> = match r {
-            Some(m) => args
-                .responses
-                .iter()
-                .map(|k| response(m, k).map(|v| format!("{v:.17e}")))
-                .collect::<Result<_, _>>()?,
-            None => vec!["nan".to_owned(); args.responses.len()],
-        };
+        let line: Vec<String> = r
+            .iter()
+            .map(|v| v.map_or("nan".to_owned(), |v| format!("{v:.17e}")))
+            .collect();
         out.push_str(&line.join(" "));
         out.push('\n');
     }

@@ -1,9 +1,9 @@
 //! `airbag dispersion` and `airbag merge`: landing dispersions, split into shards (e.g. SLURM
 //! array tasks) and merged back into exactly the single run's result.
 
+use crate::batch;
 use crate::failure::Failure;
 use crate::input::read_base_design;
-use crate::sweep_cmd::{self, CsvOut, pool};
 use airbag_core::Design;
 use airbag_core::document::io::{self, Format};
 use airbag_core::study::dispersion::{
@@ -52,56 +52,6 @@ pub struct DispersionArgs {
     pub worst_dir: Option<PathBuf>,
 }
 
-/// Arguments of `airbag merge`.
-#[derive(clap::Args)]
-pub struct MergeArgs {
-    /// The shards' `--json` outputs (dispersion or sweep parts), in any order.
-    #[arg(required = true)]
-    pub parts: Vec<PathBuf>,
-}
-
-/// `I/N` from the argument, or from SLURM's array variables, or none.
-pub fn shard_of(arg: Option<&str>) -> Result<Option<(u64, u64)>, Failure> {
-    let parse = |s: &str, what: &str| {
-        s.trim()
-            .parse::<u64>()
-            .map_err(|_| Failure::usage(format!("{what}: `{s}` is not a whole number")))
-    };
-    if let Some(a) = arg {
-        let (i, n) = a
-            .split_once('/')
-            .ok_or_else(|| Failure::usage(format!("--shard `{a}`: expected I/N, e.g. 3/64")))?;
-        let (i, n) = (parse(i, "--shard")?, parse(n, "--shard")?);
-        if n == 0 || i >= n {
-            return Err(Failure::usage(format!("--shard {i}/{n}: need 0 <= I < N")));
-        }
-        return Ok(Some((i, n)));
-    }
-    match (
-        std::env::var("SLURM_ARRAY_TASK_ID"),
-        std::env::var("SLURM_ARRAY_TASK_COUNT"),
-    ) {
-        (Ok(id), Ok(count)) => {
-            let min = match std::env::var("SLURM_ARRAY_TASK_MIN") {
-                Ok(m) => parse(&m, "SLURM_ARRAY_TASK_MIN")?,
-                Err(_) => 0,
-            };
-            let (id, n) = (
-                parse(&id, "SLURM_ARRAY_TASK_ID")?,
-                parse(&count, "SLURM_ARRAY_TASK_COUNT")?,
-            );
-            let i = id.checked_sub(min).filter(|i| *i < n).ok_or_else(|| {
-                Failure::usage(format!(
-                    "SLURM array task {id} (min {min}) is not one of {n} shards; use --array=0-{}",
-                    n.saturating_sub(1)
-                ))
-            })?;
-            Ok(Some((i, n)))
-        }
-        _ => Ok(None),
-    }
-}
-
 /// Loads a dispersion spec and its base design (relative to the spec's folder).
 fn load(file: &Path) -> Result<(DispersionSpec, Design), Failure> {
     let text = std::fs::read_to_string(file)
@@ -142,8 +92,8 @@ pub fn run(args: DispersionArgs) -> Result<(), Failure> {
     if let Some(s) = args.seed {
         spec.seed = s;
     }
-    let shard = shard_of(args.shard.as_deref())?;
-    let pool = pool(args.threads)?;
+    let shard = batch::shard_of(args.shard.as_deref())?;
+    let pool = batch::pool(args.threads)?;
     let study = Study::new(&base, &spec)
         .map_err(|e| Failure::usage(format!("{}: {e}", args.file.display())))?;
     let range = match shard {
@@ -152,10 +102,7 @@ pub fn run(args: DispersionArgs) -> Result<(), Failure> {
         }
         None => 0..spec.samples,
     };
-    let mut csv = match &args.csv {
-        Some(path) => Some(CsvOut::create(path)?),
-        None => None,
-    };
+    let mut csv = batch::csv_out(args.csv.as_deref())?;
     if let Some(c) = csv.as_mut() {
         let mut h = String::from("index,");
         for p in &spec.parameters {
@@ -172,13 +119,8 @@ pub fn run(args: DispersionArgs) -> Result<(), Failure> {
     let started = Instant::now();
     let total = (range.end - range.start) as usize;
     let show_progress = args.progress || std::io::stderr().is_terminal();
-    let done_flag = std::sync::atomic::AtomicBool::new(false);
-    let part = std::thread::scope(|scope| {
-        if show_progress {
-            let (control, done_flag) = (&control, &done_flag);
-            scope.spawn(move || sweep_cmd::progress_loop(control, done_flag, total, started));
-        }
-        let p = pool.install(|| {
+    let part = batch::with_progress(&control, show_progress, total, "samples", || {
+        pool.install(|| {
             run_range(&study, range.clone(), &control, |chunk| {
                 if let Some(c) = csv.as_mut() {
                     let mut out = String::new();
@@ -207,9 +149,7 @@ pub fn run(args: DispersionArgs) -> Result<(), Failure> {
                     c.write(&out);
                 }
             })
-        });
-        done_flag.store(true, std::sync::atomic::Ordering::Relaxed);
-        p
+        })
     });
     let elapsed = started.elapsed().as_secs_f64();
     if let Some(c) = csv {
@@ -331,74 +271,31 @@ fn print_report(r: &DispersionReport, elapsed: f64) {
     }
 }
 
-/// `airbag merge`: dispersion parts into the single run's report, sweep parts into the
-/// single sweep's JSON.
-pub fn run_merge(args: MergeArgs) -> Result<(), Failure> {
-    // Each file is parsed twice: for its `kind` (the rest skipped), then as what it is, straight
-    // into typed columns (a `serde_json::Value` of 10^7 samples would take gigabytes).
-    #[derive(serde::Deserialize)]
-    struct Kind {
-        kind: Option<String>,
-        elapsed_s: Option<f64>,
-    }
+/// `airbag merge` of dispersion parts: prints the single run's report.
+pub fn merge_parts(texts: Vec<batch::PartText<'_>>, elapsed: f64) -> Result<(), Failure> {
     #[derive(serde::Deserialize)]
     struct PartFile {
         part: DispersionPart,
     }
-    let mut texts = Vec::new();
-    for p in &args.parts {
-        let text = std::fs::read_to_string(p)
-            .map_err(|e| Failure::usage(format!("cannot read {}: {e}", p.display())))?;
-        let k: Kind = serde_json::from_str(&text)
+    let mut parts = Vec::new();
+    for (p, text) in texts {
+        let f: PartFile = serde_json::from_str(&text)
             .map_err(|e| Failure::usage(format!("{}: {e}", p.display())))?;
-        texts.push((p, k, text));
+        parts.push(f.part);
     }
-    let kind = texts[0].1.kind.clone().unwrap_or_default();
-    if texts
-        .iter()
-        .any(|(_, k, _)| k.kind.as_deref() != Some(kind.as_str()))
-    {
-        return Err(Failure::usage("merge: the parts are of different kinds"));
+    let merged = merge(parts).map_err(|e| Failure::usage(e.to_string()))?;
+    if merged.start != 0 || merged.start + merged.evaluated != merged.spec.samples {
+        eprintln!(
+            "airbag: merge: the parts cover samples {}..{} of {}",
+            merged.start,
+            merged.start + merged.evaluated,
+            merged.spec.samples
+        );
     }
-    let elapsed: f64 = texts
-        .iter()
-        .map(|(_, k, _)| k.elapsed_s.unwrap_or(0.0))
-        .sum();
-    match kind.as_str() {
-        PART_KIND => {
-            let mut parts = Vec::new();
-            for (p, _, text) in texts {
-                let f: PartFile = serde_json::from_str(&text)
-                    .map_err(|e| Failure::usage(format!("{}: {e}", p.display())))?;
-                parts.push(f.part);
-            }
-            let merged = merge(parts).map_err(|e| Failure::usage(e.to_string()))?;
-            if merged.start != 0 || merged.start + merged.evaluated != merged.spec.samples {
-                eprintln!(
-                    "airbag: merge: the parts cover samples {}..{} of {}",
-                    merged.start,
-                    merged.start + merged.evaluated,
-                    merged.spec.samples
-                );
-            }
-            let report = analyse(&merged).map_err(|e| Failure::usage(e.to_string()))?;
-            println!(
-                "{}",
-                serde_json::to_string_pretty(&report_json(&report, elapsed)).unwrap_or_default()
-            );
-            Ok(())
-        }
-        sweep_cmd::SWEEP_PART_KIND => {
-            let mut values = Vec::new();
-            for (p, _, text) in texts {
-                let v: serde_json::Value = serde_json::from_str(&text)
-                    .map_err(|e| Failure::usage(format!("{}: {e}", p.display())))?;
-                values.push((p, v));
-            }
-            sweep_cmd::merge_parts(values, elapsed)
-        }
-        other => Err(Failure::usage(format!(
-            "merge: `{other}` is not a part (run with --shard I/N --json)"
-        ))),
-    }
+    let report = analyse(&merged).map_err(|e| Failure::usage(e.to_string()))?;
+    println!(
+        "{}",
+        serde_json::to_string_pretty(&report_json(&report, elapsed)).unwrap_or_default()
+    );
+    Ok(())
 }

@@ -4,11 +4,13 @@
 //! arguments, unreadable or malformed file). Errors go to stderr, one line each.
 
 use airbag_core::document::io;
+use airbag_core::run::outputs;
 use airbag_core::{Design, Run, SimError, simulate};
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+mod batch;
 mod budget_cmd;
 mod compare_cmd;
 mod dakota_cmd;
@@ -69,7 +71,7 @@ enum Command {
     Dispersion(dispersion_cmd::DispersionArgs),
     /// Merge the `--json` outputs of `dispersion --shard` (or `sweep --shard`) runs into the
     /// result of a single run.
-    Merge(dispersion_cmd::MergeArgs),
+    Merge(batch::MergeArgs),
     /// Run a design for Dakota: read its parameters file (variable descriptors are parameter
     /// paths), write its results file (response descriptors are keys of `simulate --json`).
     Dakota(dakota_cmd::DakotaArgs),
@@ -190,7 +192,13 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Sweep(args) => sweep_cmd::run_sweep_cmd(args),
         Command::Optimize(args) => sweep_cmd::run_optimize_cmd(args),
         Command::Dispersion(args) => dispersion_cmd::run(args),
-        Command::Merge(args) => dispersion_cmd::run_merge(args),
+        Command::Merge(args) => batch::run_merge(
+            args,
+            &[
+                (dispersion_cmd::PART_KIND, dispersion_cmd::merge_parts),
+                (sweep_cmd::SWEEP_PART_KIND, sweep_cmd::merge_parts),
+            ],
+        ),
         Command::Dakota(args) => dakota_cmd::run_dakota(args),
         Command::Eval(args) => dakota_cmd::run_eval(args),
         Command::Budget(args) => budget_cmd::run(args),
@@ -237,31 +245,16 @@ fn sim_failure(e: SimError) -> Failure {
     }
 }
 
-/// The summary as one JSON object with the documented keys.
+/// The summary as one JSON object with the documented keys: the output table's top-level
+/// outputs (`null` where the run has none; a landing output only for rigid-body designs), the
+/// summary's other fields, the crew-tolerance keys and the landing's nested objects.
 fn summary_json(design: &Design, run: &Run) -> String {
     let s = &run.summary;
     let mut v = serde_json::json!({
         "name": design.name,
-        "peak_g": s.peak_g,
-        "peak_g_time_s": s.peak_g_time_s,
-        "min_g": s.min_g,
-        "peak_pressure_pa": s.peak_pressure_pa,
-        "peak_pressure_time_s": s.peak_pressure_time_s,
         "peak_pressure_bag": design.bags.get(s.peak_pressure_bag).map(|b| b.name.clone()),
-        "work_j": s.work_j,
-        "ideal_work_j": s.ideal_work_j,
-        "work_ratio": s.work_ratio,
-        "efficiency": s.efficiency,
-        "time_above_threshold_s": s.time_above_threshold_s,
-        "g_threshold": s.g_threshold,
-        "end_time_s": s.end_time_s,
-        "end_height_m": s.end_height_m,
-        "end_velocity_mps": s.end_velocity_mps,
         "end_reason": s.end_reason.as_str(),
         "end_definition": "the stroke ends when the payload stops (v >= 0), reaches the bottom-out height, or the time limit",
-        "stroke_m": s.stroke_m,
-        "rebound_speed_mps": s.rebound_speed_mps,
-        "lid_reopenings": s.lid_reopenings,
         "oscillating": s.oscillating,
         "passes": s.passes,
         "checks": s.checks,
@@ -277,6 +270,18 @@ fn summary_json(design: &Design, run: &Run) -> String {
             if let Ok(serde_json::Value::Object(m)) = serde_json::to_value(l) {
                 o.extend(m);
             }
+        }
+        for out in outputs::TABLE.iter().filter(|o| o.json) {
+            let value = out.read_run(s, Some(&run.trace));
+            if value.is_none() && out.landing_only() {
+                continue;
+            }
+            let value = match value {
+                Some(x) if out.count => serde_json::json!(x as u64),
+                Some(x) => serde_json::json!(x),
+                None => serde_json::Value::Null,
+            };
+            o.insert(out.key.to_owned(), value);
         }
     }
     serde_json::to_string_pretty(&v).unwrap_or_default()

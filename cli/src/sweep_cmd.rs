@@ -1,16 +1,18 @@
 //! `airbag sweep` and `airbag optimize`: the design-space search of the paper's section 1.12.
 
+use crate::batch;
 use crate::failure::Failure;
 use crate::input::read_base_design;
 use airbag_core::Design;
 use airbag_core::document::io::{self, Format};
+use airbag_core::run::outputs::{self, Output};
 use airbag_core::study::optimize::{OptimizeSettings, optimize};
 use airbag_core::study::sweep::{
     Objective, Outcome, SweepControl, SweepReport, SweepRow, SweepSpec, run_sweep,
 };
+use airbag_core::study::sweep_csv;
 use airbag_core::study::sweep_shard::{merge_sweep_reports, run_sweep_range};
-use std::fmt::Write as _;
-use std::io::{IsTerminal, Write as _};
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -110,18 +112,6 @@ fn load(file: &Path, objective: Option<ObjectiveArg>) -> Result<(SweepSpec, Desi
     Ok((spec, base))
 }
 
-pub(crate) fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool, Failure> {
-    let mut b = rayon::ThreadPoolBuilder::new();
-    if let Some(n) = threads {
-        if n == 0 {
-            return Err(Failure::usage("--threads must be at least 1"));
-        }
-        b = b.num_threads(n);
-    }
-    b.build()
-        .map_err(|e| Failure::usage(format!("cannot start threads: {e}")))
-}
-
 fn row_json(paths: &[String], r: &SweepRow) -> serde_json::Value {
     let params: serde_json::Map<String, serde_json::Value> = paths
         .iter()
@@ -146,141 +136,22 @@ fn row_json(paths: &[String], r: &SweepRow) -> serde_json::Value {
     o
 }
 
-fn csv_row(out: &mut String, r: &SweepRow) {
-    for v in &r.values {
-        let _ = write!(out, "{v},");
-    }
-    match &r.outcome {
-        Outcome::Ran(m) => {
-            let _ = writeln!(
-                out,
-                "ran,{},{},{},{},{},{},{},{},{},",
-                m.work_j,
-                m.work_ratio,
-                m.peak_g,
-                m.peak_pressure_pa,
-                m.end_height_m,
-                m.end_velocity_mps,
-                m.time_above_threshold_s,
-                m.oscillating,
-                m.valid
-            );
-        }
-        Outcome::Invalid(e) | Outcome::Failed(e) => {
-            let kind = if matches!(r.outcome, Outcome::Invalid(_)) {
-                "invalid"
-            } else {
-                "failed"
-            };
-            let _ = writeln!(out, "{kind},,,,,,,,,false,\"{}\"", e.replace('"', "'"));
-        }
-    }
-}
-
-/// A CSV written to a temporary file and renamed over the target when complete.
-pub(crate) struct CsvOut {
-    path: PathBuf,
-    tmp: PathBuf,
-    out: std::io::BufWriter<std::fs::File>,
-    error: Option<std::io::Error>,
-}
-
-impl CsvOut {
-    pub(crate) fn create(path: &Path) -> Result<Self, Failure> {
-        let name = path
-            .file_name()
-            .map_or("sweep.csv".into(), |n| n.to_string_lossy());
-        let tmp = path
-            .parent()
-            .unwrap_or(Path::new("."))
-            .join(format!(".{name}.tmp-{}", std::process::id()));
-        let file = std::fs::File::create(&tmp)
-            .map_err(|e| Failure::invalid(vec![format!("cannot write {}: {e}", path.display())]))?;
-        Ok(Self {
-            path: path.to_owned(),
-            tmp,
-            out: std::io::BufWriter::new(file),
-            error: None,
-        })
-    }
-
-    pub(crate) fn write(&mut self, text: &str) {
-        if self.error.is_none()
-            && let Err(e) = self.out.write_all(text.as_bytes())
-        {
-            self.error = Some(e);
-        }
-    }
-
-    pub(crate) fn finish(mut self) -> Result<(), Failure> {
-        let result = match self.error.take() {
-            Some(e) => Err(e),
-            None => self
-                .out
-                .flush()
-                .and_then(|()| self.out.get_ref().sync_all())
-                .and_then(|()| std::fs::rename(&self.tmp, &self.path)),
-        };
-        result.map_err(|e| {
-            let _ = std::fs::remove_file(&self.tmp);
-            Failure::invalid(vec![format!("cannot write {}: {e}", self.path.display())])
-        })
-    }
-}
-
-/// Prints `evaluated/total, rate, ETA` to stderr twice a second until `done` is set.
-pub(crate) fn progress_loop(
-    control: &SweepControl,
-    done: &std::sync::atomic::AtomicBool,
-    total: usize,
-    started: Instant,
-) {
-    use std::sync::atomic::Ordering;
-    let mut last = 0;
-    while !done.load(Ordering::Relaxed) {
-        std::thread::sleep(std::time::Duration::from_millis(500));
-        let n = control.done.load(Ordering::Relaxed);
-        if n == last {
-            continue;
-        }
-        last = n;
-        let t = started.elapsed().as_secs_f64();
-        let rate = n as f64 / t.max(1e-9);
-        let eta = (total.saturating_sub(n)) as f64 / rate.max(1e-9);
-        eprint!(
-            "\r  {n}/{total} ({:.1} %), {rate:.0} designs/s, ETA {eta:.0} s   ",
-            100.0 * n as f64 / total.max(1) as f64
-        );
-    }
-    if last > 0 {
-        eprintln!();
-    }
-}
-
 /// `airbag sweep`.
 pub fn run_sweep_cmd(args: SweepArgs) -> Result<(), Failure> {
     let (spec, base) = load(&args.file, args.objective)?;
-    let pool = pool(args.threads)?;
+    let pool = batch::pool(args.threads)?;
     let control = SweepControl::default();
-    // The CSV streams to a temporary file beside the target, renamed at the end: memory stays
-    // flat however large the grid, and a failed run leaves any previous file as it was.
-    let mut csv = match &args.csv {
-        Some(path) => Some(CsvOut::create(path)?),
-        None => None,
-    };
+    // The CSV streams to a temporary file beside the target, renamed at the end.
+    let mut csv = batch::csv_out(args.csv.as_deref())?;
     if let Some(c) = csv.as_mut() {
-        let mut h = String::new();
-        for p in &spec.parameters {
-            let _ = write!(h, "{},", p.path);
-        }
-        h.push_str("outcome,work [J],work ratio [-],peak g [g],peak pressure [Pa],end height [m],end velocity [m/s],time above threshold [s],oscillating,valid,error\n");
-        c.write(&h);
+        let paths: Vec<String> = spec.parameters.iter().map(|p| p.path.clone()).collect();
+        c.write(&sweep_csv::header(&paths));
     }
     let started = Instant::now();
     let grid_total = airbag_core::study::sweep::Grid::new(&base, &spec)
         .map(|g| g.len())
         .unwrap_or(0);
-    let shard = crate::dispersion_cmd::shard_of(args.shard.as_deref())?;
+    let shard = batch::shard_of(args.shard.as_deref())?;
     let range = match shard {
         Some((i, n)) => {
             let at = |k: u64| (k as u128 * grid_total as u128 / n as u128) as usize;
@@ -288,28 +159,20 @@ pub fn run_sweep_cmd(args: SweepArgs) -> Result<(), Failure> {
         }
         None => 0..grid_total,
     };
-    let total = range.len();
     let show_progress = args.progress || std::io::stderr().is_terminal();
-    let done_flag = std::sync::atomic::AtomicBool::new(false);
-    let report = std::thread::scope(|scope| {
-        if show_progress {
-            let (control, done_flag) = (&control, &done_flag);
-            scope.spawn(move || progress_loop(control, done_flag, total, started));
-        }
+    let report = batch::with_progress(&control, show_progress, range.len(), "designs", || {
         let mut write_rows = |rows: &[SweepRow]| {
             if let Some(c) = csv.as_mut() {
                 let mut chunk = String::new();
-                rows.iter().for_each(|r| csv_row(&mut chunk, r));
+                rows.iter().for_each(|r| sweep_csv::write_row(&mut chunk, r));
                 c.write(&chunk);
             }
         };
-        let r = pool.install(|| match shard {
+        pool.install(|| match shard {
             // Unsharded: the whole grid, exactly as before.
             None => run_sweep(&base, &spec, &control, &mut write_rows),
             Some(_) => run_sweep_range(&base, &spec, range.clone(), &control, &mut write_rows),
-        });
-        done_flag.store(true, std::sync::atomic::Ordering::Relaxed);
-        r
+        })
     })
     .map_err(|e| Failure::usage(format!("{}: {e}", args.file.display())))?;
     let elapsed = started.elapsed().as_secs_f64();
@@ -362,15 +225,13 @@ fn sweep_json(spec: &SweepSpec, report: &SweepReport, elapsed: f64) -> serde_jso
 }
 
 /// `airbag merge` of sweep parts: prints what the unsharded `sweep --json` prints.
-pub fn merge_parts(
-    values: Vec<(&PathBuf, serde_json::Value)>,
-    elapsed: f64,
-) -> Result<(), Failure> {
+pub fn merge_parts(parts: Vec<batch::PartText<'_>>, elapsed: f64) -> Result<(), Failure> {
     let mut spec: Option<SweepSpec> = None;
     let mut reports = Vec::new();
     let mut ranges = Vec::new();
-    for (p, v) in values {
+    for (p, text) in parts {
         let bad = |e: serde_json::Error| Failure::usage(format!("{}: {e}", p.display()));
+        let v: serde_json::Value = serde_json::from_str(&text).map_err(bad)?;
         let s: SweepSpec = serde_json::from_value(v["spec"].clone()).map_err(bad)?;
         let r: SweepReport = serde_json::from_value(v["report"].clone()).map_err(bad)?;
         let range: [usize; 2] = serde_json::from_value(v["range"].clone()).map_err(bad)?;
@@ -426,14 +287,15 @@ fn print_report(spec: &SweepSpec, r: &SweepReport, top: usize, elapsed: f64) {
             .zip(&row.values)
             .map(|(p, v)| format!("{}={v}", short(p)))
             .collect();
+        let v = |o: &Output| m.value(o).unwrap_or(f64::NAN);
         println!(
             "  #{:<5} W {:>8.0} J  n {:>6.2} g  p {:>6.0} Pa  s_end {:.3} m  v_end {:>6.2} m/s  {}",
             row.index,
-            m.work_j,
-            m.peak_g,
-            m.peak_pressure_pa,
-            m.end_height_m,
-            m.end_velocity_mps,
+            v(&outputs::WORK),
+            v(&outputs::PEAK_G),
+            v(&outputs::PEAK_PRESSURE),
+            v(&outputs::END_HEIGHT),
+            v(&outputs::END_VELOCITY),
             vals.join(" ")
         );
     }
@@ -448,7 +310,7 @@ fn short(path: &str) -> String {
 /// `airbag optimize`.
 pub fn run_optimize_cmd(args: OptimizeArgs) -> Result<(), Failure> {
     let (spec, base) = load(&args.file, args.objective)?;
-    let pool = pool(args.threads)?;
+    let pool = batch::pool(args.threads)?;
     let sweep = pool
         .install(|| run_sweep(&base, &spec, &SweepControl::default(), |_| {}))
         .map_err(|e| Failure::usage(format!("{}: {e}", args.file.display())))?;
@@ -506,9 +368,14 @@ pub fn run_optimize_cmd(args: OptimizeArgs) -> Result<(), Failure> {
             println!("  {p:<45} {a:>12.6} -> {b:>12.6}");
         }
         if let Some(m) = best_row.metrics() {
+            let v = |o: &Output| m.value(o).unwrap_or(f64::NAN);
             println!(
                 "  optimum: W {:.0} J, n_max {:.3} g, p_max {:.0} Pa, s_end {:.3} m, v_end {:.3} m/s",
-                m.work_j, m.peak_g, m.peak_pressure_pa, m.end_height_m, m.end_velocity_mps
+                v(&outputs::WORK),
+                v(&outputs::PEAK_G),
+                v(&outputs::PEAK_PRESSURE),
+                v(&outputs::END_HEIGHT),
+                v(&outputs::END_VELOCITY)
             );
         }
     }

@@ -328,7 +328,21 @@ fn sweep_csv_has_every_grid_point() {
     assert!(o.status.success(), "{}", stderr(&o));
     let text = std::fs::read_to_string(&out).unwrap();
     assert_eq!(text.lines().count(), 2593);
-    assert!(text.lines().next().unwrap().contains("work [J]"));
+    // The workbench's export writes the same format (one writer in core).
+    let paths: Vec<String> = text.lines().next().unwrap().split(',').skip(1).take(6).map(str::to_owned).collect();
+    assert_eq!(
+        text.lines().next().unwrap(),
+        airbag_core::study::sweep_csv::header(&paths).trim_end()
+    );
+    assert!(text.lines().next().unwrap().contains(",status,objective,work_j [J],"));
+    // Grid order, every row with the header's number of fields.
+    let fields = text.lines().next().unwrap().split(',').count();
+    for (i, l) in text.lines().skip(1).enumerate() {
+        assert!(l.starts_with(&format!("{i},")), "{l}");
+        if !l.contains('"') {
+            assert_eq!(l.split(',').count(), fields, "{l}");
+        }
+    }
     std::fs::remove_file(&out).unwrap();
 }
 

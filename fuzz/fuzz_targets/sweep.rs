@@ -63,17 +63,7 @@ fuzz_target!(|data: &[u8]| {
                 continue;
             }
             if let Outcome::Ran(m) = grid.evaluate(&values) {
-                for (k, v) in [
-                    ("work_j", m.work_j),
-                    ("work_ratio", m.work_ratio),
-                    ("peak_g", m.peak_g),
-                    ("peak_pressure_pa", m.peak_pressure_pa),
-                    ("end_height_m", m.end_height_m),
-                    ("end_velocity_mps", m.end_velocity_mps),
-                    ("time_above_threshold_s", m.time_above_threshold_s),
-                    ("objective", m.objective),
-                    ("score", m.score),
-                ] {
+                for (k, v) in m.named().into_iter().chain([("score", m.score)]) {
                     assert!(v.is_finite(), "{k} = {v} at grid point {i}");
                 }
             }

@@ -13,6 +13,7 @@ use airbag_core::Design;
 use airbag_core::document::io::{self, Format};
 use airbag_core::document::param::{ParamPath, Split};
 use airbag_core::study::dispersion::{DispersedParameter, DispersionSpec, Output, Status};
+use airbag_core::study::dispersion_defaults::default_parameters;
 use airbag_core::study::sampling::{Distribution, Sampling};
 use egui::{Color32, RichText, Ui};
 use egui_plot::{Bar, BarChart, Legend, Line, Plot, PlotPoint, PlotPoints, Points, VLine};
@@ -122,63 +123,6 @@ fn convert(d: &Distribution, kind: &str) -> Distribution {
     }
 }
 
-/// The default dispersed inputs for a design: those of impact speed, mass, the vents' c_D and
-/// the ISA elevation that it has, each an assumption stated in its description.
-pub fn defaults_for(design: &Design) -> Vec<DispersedParameter> {
-    let mut out = Vec::new();
-    let mut add = |path: &str, distribution: Distribution, description: &str| {
-        out.push(DispersedParameter {
-            path: path.into(),
-            distribution,
-            split: Split::Each,
-            description: description.into(),
-        });
-    };
-    let value = |path: &str| {
-        ParamPath::parse(path)
-            .ok()
-            .and_then(|p| p.values(design).first().copied())
-    };
-    let tn = |m: f64, s: f64, k: f64| Distribution::TruncatedNormal {
-        mean: m,
-        std_dev: s,
-        lower: m - k * s,
-        upper: m + k * s,
-    };
-    if let Some(v) = value("impact.speed_mps") {
-        add(
-            "impact.speed_mps",
-            tn(v, 0.05 * v, 3.0),
-            "Assumption: 5 % scatter of the impact speed, truncated at 3 sigma.",
-        );
-    }
-    if let Some(m) = value("payload.mass_kg") {
-        add(
-            "payload.mass_kg",
-            tn(m, 0.05 * m, 3.0),
-            "Assumption: 5 % scatter of the mass, truncated at 3 sigma.",
-        );
-    }
-    if let Some(c) = value("bags[*].vents[*].discharge") {
-        add(
-            "bags[*].vents[*].discharge",
-            tn(c, 0.025, 4.0),
-            "c_D known to +-0.05 (issue 13) as a 2-sigma band; one value for every vent.",
-        );
-    }
-    if let Some(a) = value("environment.ambient.altitude_m") {
-        add(
-            "environment.ambient.altitude_m",
-            Distribution::Uniform {
-                lower: a,
-                upper: a + 1500.0,
-            },
-            "Assumption: landing site 0 to 1500 m above the design's elevation, ISA.",
-        );
-    }
-    out
-}
-
 /// The dispersion window's state.
 pub struct DispersionView {
     /// The study being edited (its `design` is ignored: the window runs the current design).
@@ -210,19 +154,6 @@ impl Default for DispersionView {
     }
 }
 
-/// The design's limit for an output, for the histogram's limit line.
-fn limit_of(d: &Design, o: Output) -> Option<f64> {
-    let c = &d.criteria;
-    match o {
-        Output::PeakG => c.max_g,
-        Output::EndSpeed => c.max_end_speed_mps,
-        Output::EndHeight => c.max_end_height_m,
-        Output::TimeAboveThreshold => c.max_time_above_threshold_s,
-        Output::Dri => Some(c.max_dri.unwrap_or(airbag_core::sizing::crew::DRI_LIMIT)),
-        Output::PeakPressure | Output::Work => None,
-    }
-}
-
 /// The last two segments of a path, for compact labels.
 fn short(path: &str) -> String {
     let parts: Vec<&str> = path.split('.').collect();
@@ -247,7 +178,7 @@ impl DispersionView {
     /// Draws the window's contents.
     pub fn ui(&mut self, ui: &mut Ui, design: &Design) -> DispersionCommand {
         if !self.initialised {
-            self.spec.parameters = defaults_for(design);
+            self.spec.parameters = default_parameters(design);
             self.initialised = true;
         }
         if let Some(r) = self.job.as_mut().and_then(DispersionJob::poll) {
@@ -278,7 +209,7 @@ impl DispersionView {
     fn spec_ui(&mut self, ui: &mut Ui, design: &Design) {
         ui.horizontal_wrapped(|ui| {
             if ui.button("From current design").clicked() {
-                self.spec.parameters = defaults_for(design);
+                self.spec.parameters = default_parameters(design);
             }
             if ui.button("TL Stream study (preset)").clicked() {
                 match io::parse::<DispersionSpec>(
@@ -474,7 +405,7 @@ impl DispersionView {
             .enumerate()
             .map(|(k, n)| Bar::new(lo + (k as f64 + 0.5) * width, *n as f64).width(width))
             .collect();
-        let limit = limit_of(design, self.histogram);
+        let limit = self.histogram.limit(&design.criteria);
         Plot::new("dispersion_histogram")
             .height(200.0)
             .legend(Legend::default())
@@ -662,25 +593,9 @@ fn distribution_fields(ui: &mut Ui, path: &str, d: &mut Distribution) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use airbag_core::document::presets::preset;
 
     #[test]
-    fn defaults_cover_the_tl_stream_inputs_and_conversions_keep_the_mean() {
-        let d = preset("tl-stream.ron").unwrap().unwrap();
-        let p = defaults_for(&d);
-        let paths: Vec<&str> = p.iter().map(|p| p.path.as_str()).collect();
-        assert_eq!(
-            paths,
-            [
-                "impact.speed_mps",
-                "payload.mass_kg",
-                "bags[*].vents[*].discharge",
-                "environment.ambient.altitude_m"
-            ]
-        );
-        for p in &p {
-            p.distribution.check().unwrap();
-        }
+    fn conversions_keep_the_mean_and_spread() {
         let n = Distribution::Normal {
             mean: 10.0,
             std_dev: 1.0,

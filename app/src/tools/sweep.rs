@@ -9,13 +9,15 @@ use crate::state::sweep_worker::{MAX_ROWS, SweepJob};
 use crate::widgets::param::{ERROR_COLOR, entry_row};
 use crate::widgets::pick::clicked_point;
 use crate::widgets::progress::progress_row;
+use crate::widgets::units::Unit;
 use airbag_core::Design;
 use airbag_core::document::catalog::{self, Entry, Scope};
 use airbag_core::document::io::{self, Format};
 use airbag_core::document::param::{ParamPath, Split, get};
 use airbag_core::study::sweep::{
-    Grid, Metrics, Objective, Outcome, SweepParameter, SweepReport, SweepRow, SweepSpec, Values,
+    Grid, OUTPUTS, Objective, Outcome, SweepParameter, SweepReport, SweepRow, SweepSpec, Values,
 };
+use airbag_core::study::sweep_csv;
 use egui::{Color32, RichText, Ui};
 use egui_plot::{Plot, PlotPoint, PlotPoints, Points};
 use std::path::{Path, PathBuf};
@@ -41,32 +43,16 @@ pub enum Column {
     Param(usize),
     /// The objective's value.
     Objective,
-    /// Work W (J).
-    Work,
-    /// W / W_ideal.
-    WorkRatio,
-    /// Peak g.
-    PeakG,
-    /// Peak pressure (Pa).
-    PeakPressure,
-    /// End height (m).
-    EndHeight,
-    /// End velocity (m/s).
-    EndVelocity,
+    /// The k-th output the sweep keeps ([`OUTPUTS`]), in its display unit.
+    Output(usize),
     /// Valid, ran, invalid design or failed run.
     Status,
 }
 
-/// The metric columns, in table order.
-const METRICS: [Column; 7] = [
-    Column::Objective,
-    Column::Work,
-    Column::WorkRatio,
-    Column::PeakG,
-    Column::PeakPressure,
-    Column::EndHeight,
-    Column::EndVelocity,
-];
+/// The metric columns, in table order: the objective, then every output the sweep keeps.
+fn metric_columns() -> impl Iterator<Item = Column> {
+    std::iter::once(Column::Objective).chain((0..OUTPUTS.len()).map(Column::Output))
+}
 
 impl Column {
     fn title(self, paths: &[String]) -> String {
@@ -74,30 +60,39 @@ impl Column {
             Column::Index => "#".into(),
             Column::Param(k) => short_path(paths.get(k).map_or("", String::as_str)),
             Column::Objective => "objective".into(),
-            Column::Work => "W (kJ)".into(),
-            Column::WorkRatio => "W/ideal".into(),
-            Column::PeakG => "peak g".into(),
-            Column::PeakPressure => "peak p (kPa)".into(),
-            Column::EndHeight => "s_end (m)".into(),
-            Column::EndVelocity => "v_end (m/s)".into(),
+            Column::Output(k) => {
+                let o = OUTPUTS[k];
+                let name = if o.symbol.is_empty() { o.label } else { o.symbol };
+                match Unit::of(o.unit).symbol {
+                    "" => name.to_owned(),
+                    u => format!("{name} ({u})"),
+                }
+            }
             Column::Status => "status".into(),
+        }
+    }
+
+    /// What the column shows, for its tooltip.
+    fn tooltip(self, paths: &[String]) -> String {
+        match self {
+            Column::Param(k) => paths.get(k).cloned().unwrap_or_default(),
+            Column::Output(k) => format!(
+                "{}: {}\n\nSort by this column",
+                OUTPUTS[k].name(),
+                OUTPUTS[k].description
+            ),
+            _ => "Sort by this column".into(),
         }
     }
 
     /// The row's value in this column (NaN when the run did not finish).
     fn value(self, row: &SweepRow) -> f64 {
         let m = row.metrics();
-        let f = |g: fn(&Metrics) -> f64| m.map_or(f64::NAN, g);
         match self {
             Column::Index => row.index as f64,
             Column::Param(k) => row.values.get(k).copied().unwrap_or(f64::NAN),
-            Column::Objective => f(|m| m.objective),
-            Column::Work => f(|m| m.work_j / 1e3),
-            Column::WorkRatio => f(|m| m.work_ratio),
-            Column::PeakG => f(|m| m.peak_g),
-            Column::PeakPressure => f(|m| m.peak_pressure_pa / 1e3),
-            Column::EndHeight => f(|m| m.end_height_m),
-            Column::EndVelocity => f(|m| m.end_velocity_mps),
+            Column::Objective => m.map_or(f64::NAN, |m| m.objective),
+            Column::Output(k) => m.map_or(f64::NAN, |m| Unit::of(OUTPUTS[k].unit).show(m.values[k])),
             Column::Status => match &row.outcome {
                 Outcome::Ran(m) if m.valid => 0.0,
                 Outcome::Ran(_) => 1.0,
@@ -539,15 +534,8 @@ impl SweepView {
         Ok(())
     }
 
-    /// The rows as CSV, in grid order.
+    /// The rows as CSV, in grid order ([`sweep_csv`], as `airbag sweep --csv` writes it).
     pub fn csv(&self) -> String {
-        let paths = self.paths();
-        let mut out = String::from("index");
-        for p in &paths {
-            out.push(',');
-            out.push_str(p);
-        }
-        out.push_str(",status,objective,work_j,work_ratio,peak_g,peak_pressure_pa,end_height_m,end_velocity_mps,time_above_threshold_s,oscillating,passes,valid,reason\n");
         let rows: Vec<&SweepRow> = if self.best_only {
             let mut b: Vec<&SweepRow> = self.report.iter().flat_map(|r| &r.best).collect();
             b.sort_by_key(|r| r.index);
@@ -555,41 +543,7 @@ impl SweepView {
         } else {
             self.rows.iter().collect()
         };
-        for r in rows {
-            out.push_str(&r.index.to_string());
-            for v in &r.values {
-                out.push_str(&format!(",{v}"));
-            }
-            let (status, reason) = match &r.outcome {
-                Outcome::Ran(_) => ("ran", String::new()),
-                Outcome::Invalid(w) => ("invalid", w.clone()),
-                Outcome::Failed(w) => ("failed", w.clone()),
-            };
-            out.push_str(&format!(",{status}"));
-            match r.metrics() {
-                Some(m) => out.push_str(&format!(
-                    ",{},{},{},{},{},{},{},{},{},{},{},{}",
-                    m.objective,
-                    m.work_j,
-                    m.work_ratio,
-                    m.peak_g,
-                    m.peak_pressure_pa,
-                    m.end_height_m,
-                    m.end_velocity_mps,
-                    m.time_above_threshold_s,
-                    m.oscillating,
-                    m.passes,
-                    m.valid,
-                    ""
-                )),
-                None => out.push_str(&format!(
-                    ",,,,,,,,,,,false,\"{}\"",
-                    reason.replace('"', "\"\"")
-                )),
-            }
-            out.push('\n');
-        }
-        out
+        sweep_csv::to_csv(&self.paths(), rows)
     }
 
     /// True while a sweep runs.
@@ -1229,7 +1183,7 @@ impl SweepView {
         ));
         let mut columns = vec![Column::Index];
         columns.extend((0..paths.len()).map(Column::Param));
-        columns.extend(METRICS);
+        columns.extend(metric_columns());
         columns.push(Column::Status);
         let width = 100.0;
         let mut clicked_row = None;
@@ -1254,10 +1208,7 @@ impl SweepView {
                             };
                             let r = ui
                                 .add_sized([width, 18.0], egui::Button::new(title).small())
-                                .on_hover_text(match c {
-                                    Column::Param(k) => paths[*k].clone(),
-                                    _ => "Sort by this column".into(),
-                                });
+                                .on_hover_text(c.tooltip(&paths));
                             if r.clicked() {
                                 if self.sort == *c {
                                     self.ascending = !self.ascending;
@@ -1336,7 +1287,7 @@ impl SweepView {
             egui::ComboBox::from_id_salt("sweep_scatter_y")
                 .selected_text(self.scatter_y.title(paths))
                 .show_ui(ui, |ui| {
-                    for c in METRICS {
+                    for c in metric_columns() {
                         ui.selectable_value(&mut self.scatter_y, c, c.title(paths));
                     }
                 })

@@ -5,7 +5,8 @@ use crate::state::Command;
 use crate::state::baselines::Baseline;
 use crate::widgets::param::ERROR_COLOR;
 use crate::widgets::units::{Unit, format_sig};
-use airbag_core::run::results::{CanopySummary, EventKind};
+use airbag_core::run::outputs::{self, Instance, Output, Owner};
+use airbag_core::run::results::{EventKind, Summary, Trace};
 use airbag_core::validation::reference::{self, RowReport, fmt_num};
 use airbag_core::{Design, Run, SimError};
 use egui::{Color32, Grid, RichText, Ui};
@@ -28,6 +29,32 @@ fn row(ui: &mut Ui, name: &str, value: String, color: Option<Color32>, tooltip: 
     ui.ctx()
         .accesskit_node_builder(value_response.id, |node| node.set_value(value));
     ui.end_row();
+}
+
+/// A row of an output: the table's label as its name, its description as the tooltip.
+fn output_row(ui: &mut Ui, o: &Output, value: String, color: Option<Color32>) {
+    row(ui, o.label, value, color, o.description);
+}
+
+/// The value `v` of output `o` in its display unit with about `digits` significant digits; 0
+/// when it is below the output's resolution (rounding noise of a zero).
+fn shown(o: &Output, v: f64, digits: usize) -> String {
+    Unit::of(o.unit).format_digits(o.shown(v), digits)
+}
+
+/// `value at time`, or the value alone when it shows as 0 (a zero has no time) or has no
+/// time.
+fn shown_at(o: &Output, v: f64, t: Option<f64>, digits: usize) -> String {
+    match t {
+        Some(t) if !o.is_zero(v) => format!("{} at {}", shown(o, v, digits), Unit::MS.format(t)),
+        _ => shown(o, v, digits),
+    }
+}
+
+/// The value of an output of the whole run and of its time, as [`shown_at`] writes them.
+fn run_value(o: &'static Output, s: &Summary, digits: usize) -> String {
+    let v = o.read(s).unwrap_or(f64::NAN);
+    shown_at(o, v, o.at.and_then(|t| t.read(s)), digits)
 }
 
 /// A published value (or range, or closed form) for people.
@@ -88,163 +115,222 @@ fn published_ui(ui: &mut Ui, design: &Design, s: &airbag_core::Summary) {
 
 /// The landing summary of a rigid-body run: attitude extremes, strike, slide, tip-over, seat
 /// loads and the canopy's pull, each coloured against its criterion when the design sets one.
-fn landing_ui(
-    ui: &mut Ui,
-    design: &Design,
-    l: &airbag_core::run::results::LandingSummary,
-    trace: &airbag_core::run::results::Trace,
-) {
+fn landing_ui(ui: &mut Ui, design: &Design, s: &Summary, trace: &Trace) {
+    let Some(l) = &s.landing else {
+        return;
+    };
     let k = &design.criteria;
     // The seats' DRI from the traced seat accelerations (empty without a trace).
     let dri = airbag_core::run::landing_watch::seat_dri(trace);
     let verdict = |ok: bool| Some(if ok { PASS } else { ERROR_COLOR });
-    let ms = |t: f64| format!("{} ms", format_sig(t * 1e3, 4));
+    let value = |o: &Output| o.read(s).unwrap_or(f64::NAN);
     ui.add_space(6.0);
     ui.strong("Landing (rigid body)");
     Grid::new("landing_grid").num_columns(2).striped(true).show(ui, |ui| {
-        row(
-            ui,
-            "Max pitch",
-            format!("{}° at {}", format_sig(l.max_pitch_deg, 3), ms(l.max_pitch_time_s)),
-            k.max_pitch_deg.and_then(|m| verdict(l.max_pitch_deg <= m)),
-            "The largest pitch from level, nose up or down, over the stroke and the settling time.",
+        output_row(ui, &outputs::MAX_PITCH, run_value(&outputs::MAX_PITCH, s, 3),
+            k.max_pitch_deg.and_then(|m| verdict(value(&outputs::MAX_PITCH) <= m)),
         );
-        row(
-            ui,
-            "Max roll",
-            format!("{}° at {}", format_sig(l.max_roll_deg, 3), ms(l.max_roll_time_s)),
-            k.max_roll_deg.and_then(|m| verdict(l.max_roll_deg <= m)),
-            "The largest roll (bank) from level, either wing down.",
+        output_row(ui, &outputs::MAX_ROLL, run_value(&outputs::MAX_ROLL, s, 3),
+            k.max_roll_deg.and_then(|m| verdict(value(&outputs::MAX_ROLL) <= m)),
         );
         let strike = match &l.strike {
-            Some(st) => format!("{} at {}", st.point, ms(st.time_s)),
+            Some(st) => format!("{} at {}", st.point, Unit::MS.format(st.time_s)),
             None => "none".into(),
         };
-        row(
-            ui,
-            "Airframe strike",
-            strike,
+        output_row(ui, &outputs::STRIKE_TIME, strike,
             if k.allow_strike { None } else { verdict(l.strike.is_none()) },
-            "The first airframe point (propeller tip, tail, wing tip …) to touch the ground, and when.",
         );
+        let margin = shown(&outputs::TIP_MARGIN, value(&outputs::TIP_MARGIN), 4);
         let tip = if l.tipped_over {
-            format!("TIPPED OVER (margin {})", Unit::M.format(l.tip_margin_m))
+            format!("TIPPED OVER (margin {margin})")
         } else {
-            format!("no (margin {})", Unit::M.format(l.tip_margin_m))
+            format!("no (margin {margin})")
         };
         row(
             ui,
             "Tip-over",
             tip,
             if k.allow_tip_over { None } else { verdict(!l.tipped_over) },
-            "Tipped over: the CG passed outside the support polygon of the bags and airframe points and the body kept going. The margin is the smallest distance of the CG's ground projection inside that polygon (negative: it went outside).",
+            &format!(
+                "Tipped over: the CG passed outside the support polygon of the bags and airframe points and the body kept going. {}",
+                outputs::TIP_MARGIN.description
+            ),
         );
-        row(
-            ui,
-            "Slide",
-            format!(
+        output_row(ui, &outputs::SLIDE, format!(
                 "{} (end speed {})",
-                Unit::M.format(l.slide_m),
-                Unit::MPS.format(l.end_ground_speed_mps)
+                shown(&outputs::SLIDE, value(&outputs::SLIDE), 4),
+                shown(&outputs::END_GROUND_SPEED, value(&outputs::END_GROUND_SPEED), 4)
             ),
             None,
-            "How far the CG travelled over the ground from touch-down to the end of the landing, and its speed then.",
         );
-        row(
-            ui,
-            "Seat peak",
-            format!("{} g", format_sig(l.seat_peak_g, 4)),
-            k.max_seat_g.and_then(|m| verdict(l.seat_peak_g <= m)),
-            "The largest peak acceleration over the crew seats, along the seat's spine axis (the CG's peak when there is no seat).",
+        output_row(ui, &outputs::SEAT_PEAK_G, run_value(&outputs::SEAT_PEAK_G, s, 4),
+            k.max_seat_g.and_then(|m| verdict(value(&outputs::SEAT_PEAK_G) <= m)),
         );
-        for (i, seat) in l.seats.iter().enumerate() {
+        for seat in outputs::instances(&outputs::SEAT_PEAK, s) {
+            let Owner::Seat(i) = seat.owner else { continue };
+            let peak = seat.value(s, None).unwrap_or(f64::NAN);
             let dri_text = dri
                 .get(i)
                 .filter(|d| d.is_finite())
                 .map_or(String::new(), |d| format!(", DRI {}", format_sig(*d, 3)));
             row(
                 ui,
-                &format!("Seat {}", seat.name),
+                &format!("Seat {}", seat.owner_name(s)),
                 format!(
-                    "{} g at {}{dri_text}",
-                    format_sig(seat.peak_g, 4),
-                    ms(seat.peak_time_s)
+                    "{}{dri_text}",
+                    shown_at(&outputs::SEAT_PEAK, peak, seat.at(s, None), 4)
                 ),
-                k.max_seat_g.and_then(|m| verdict(seat.peak_g <= m)),
-                "This seat's peak acceleration along its spine axis, and its Dynamic Response Index (the spinal model of the crew-tolerance view, on the traced seat acceleration).",
+                k.max_seat_g.and_then(|m| verdict(peak <= m)),
+                &format!(
+                    "{} The Dynamic Response Index is the spinal model of the crew-tolerance view, on the traced seat acceleration.",
+                    outputs::SEAT_PEAK.description
+                ),
             );
         }
-        if let Some(c) = &l.canopy {
-            canopy_rows(ui, design, c);
+        if l.canopy.is_some() {
+            canopy_rows(ui, design, s);
         }
-        row(
-            ui,
-            "Landing end",
-            ms(l.landing_end_time_s),
+        output_row(ui, &outputs::LANDING_END_TIME, run_value(&outputs::LANDING_END_TIME, s, 4),
             None,
-            "End of the landing: the stroke's end plus the settling time, or the tip-over.",
         );
     });
 }
 
 /// The canopy's rows of a rigid-body run with a canopy pull: its peak pull (and as a share of
 /// the weight), the work it did on the body and when it was released.
-fn canopy_rows(ui: &mut Ui, design: &Design, c: &CanopySummary) {
-    let ms = |t: f64| format!("{} ms", format_sig(t * 1e3, 4));
+fn canopy_rows(ui: &mut Ui, design: &Design, s: &Summary) {
+    let peak = outputs::CANOPY_PEAK_FORCE.read(s).unwrap_or(f64::NAN);
     let weight = design.payload.mass_kg * design.environment.gravity_mps2;
-    let share = c.peak_force_n / weight;
-    let share = if share.is_finite() {
+    let share = peak / weight;
+    let share = if share.is_finite() && !outputs::CANOPY_PEAK_FORCE.is_zero(peak) {
         format!(" ({} × the weight)", format_sig(share, 3))
     } else {
         String::new()
     };
-    row(
-        ui,
-        "Canopy peak pull",
-        format!(
-            "{}{share} at {}",
-            Unit::N.format(c.peak_force_n),
-            ms(c.peak_force_time_s)
+    let at = outputs::CANOPY_PEAK_FORCE_TIME
+        .read(s)
+        .filter(|_| !outputs::CANOPY_PEAK_FORCE.is_zero(peak))
+        .map_or(String::new(), |t| format!(" at {}", Unit::MS.format(t)));
+    output_row(ui, &outputs::CANOPY_PEAK_FORCE, format!(
+            "{}{share}{at}",
+            shown(&outputs::CANOPY_PEAK_FORCE, peak, 4)
         ),
         None,
-        "The largest horizontal pull of the rescue canopy at the risers after touch-down, and when (the Canopy pull plot shows it over time).",
     );
-    row(
-        ui,
-        "Canopy work",
-        format!("{} J", format_sig(c.work_j, 4)),
+    output_row(ui, &outputs::CANOPY_WORK, run_value(&outputs::CANOPY_WORK, s, 4),
         None,
-        "Work the canopy's pull did on the body over the landing: positive when it dragged the body along, negative when it held back a body sliding faster than the wind.",
     );
-    row(
-        ui,
-        "Canopy release",
-        c.released_time_s
-            .map_or_else(|| "not released".to_owned(), |t| format!("at {}", ms(t))),
+    output_row(ui, &outputs::CANOPY_RELEASED_TIME, outputs::CANOPY_RELEASED_TIME
+            .read(s)
+            .map_or_else(|| "not released".to_owned(), |t| format!("at {}", Unit::MS.format(t))),
         None,
-        "When the riser release cut the canopy away; not released: none set, or set after the end of the landing.",
     );
 }
 
 /// A hinged lid's widest angle and when, for people: `23.4° at 12.30 ms`; `None` for the
 /// other vents.
-fn lid_angle_text(v: &airbag_core::run::results::VentSummary) -> Option<String> {
-    let angle = v.max_lid_angle_deg?;
-    Some(match v.max_lid_angle_time_s {
-        Some(t) => format!("{}° at {} ms", format_sig(angle, 3), format_sig(t * 1e3, 4)),
-        None => format!("{}°", format_sig(angle, 3)),
-    })
+fn lid_angle_text(s: &Summary, vent: &Instance) -> Option<String> {
+    let angle = vent.value(s, None)?;
+    Some(shown_at(
+        &outputs::VENT_MAX_LID_ANGLE,
+        angle,
+        vent.at(s, None),
+        3,
+    ))
 }
 
-/// `(bag/vent, widest angle)` of every hinged lid in the bags' summaries, in bag and vent order.
-fn lid_angles(bags: &[airbag_core::run::results::BagSummary]) -> Vec<(String, String)> {
-    bags.iter()
-        .flat_map(|b| {
-            b.vents.iter().filter_map(move |v| {
-                lid_angle_text(v).map(|text| (format!("{}/{}", b.name, v.name), text))
-            })
-        })
+/// `(bag/vent, widest angle)` of every hinged lid in the run's summary, in bag and vent order.
+fn lid_angles(s: &Summary) -> Vec<(String, String)> {
+    outputs::instances(&outputs::VENT_MAX_LID_ANGLE, s)
+        .iter()
+        .filter_map(|v| lid_angle_text(s, v).map(|text| (v.owner_name(s), text)))
         .collect()
+}
+
+/// The per-bag and per-vent rows: each bag's peak and vented gas, each vent's opening, lid
+/// closings and widest angle.
+fn bags_grid(ui: &mut Ui, s: &Summary) {
+    let bag_of = |i: &Instance| match i.owner {
+        Owner::Bag(b) | Owner::Vent(b, _) => b,
+        _ => usize::MAX,
+    };
+    let vents = outputs::instances(&outputs::VENT_BURST_TIME, s);
+    for peak in outputs::instances(&outputs::BAG_PEAK_PRESSURE, s) {
+        let name = peak.owner_name(s);
+        let o = peak.output;
+        let p = peak.value(s, None).unwrap_or(f64::NAN);
+        row(
+            ui,
+            &format!("{name} peak"),
+            shown_at(o, p, peak.at(s, None), 4),
+            None,
+            o.description,
+        );
+        let vented = Instance {
+            output: &outputs::BAG_VENTED,
+            owner: peak.owner,
+        };
+        let initial = Instance {
+            output: &outputs::BAG_INITIAL_GAS,
+            owner: peak.owner,
+        };
+        let v = |i: &Instance| i.value(s, None).unwrap_or(f64::NAN);
+        row(
+            ui,
+            &format!("{name} vented"),
+            format!(
+                "{} of {}",
+                format_sig(outputs::BAG_VENTED.shown(v(&vented)), 3),
+                shown(&outputs::BAG_INITIAL_GAS, v(&initial), 3)
+            ),
+            None,
+            &format!(
+                "{} Of: {}",
+                outputs::BAG_VENTED.description,
+                outputs::BAG_INITIAL_GAS.description
+            ),
+        );
+        for burst in vents.iter().filter(|v| bag_of(v) == bag_of(&peak)) {
+            let of = |o: &'static Output| {
+                Instance {
+                    output: o,
+                    owner: burst.owner,
+                }
+                .value(s, None)
+            };
+            let opened = burst.value(s, None).map_or("never opened".to_owned(), |t| {
+                format!("opened {}", Unit::MS.format(t))
+            });
+            let closings = of(&outputs::VENT_LID_CLOSINGS).unwrap_or(0.0);
+            let mut lid = if closings > 0.0 {
+                format!(
+                    ", shut {closings}×, reopened {}×",
+                    of(&outputs::VENT_LID_REOPENINGS).unwrap_or(0.0)
+                )
+            } else {
+                String::new()
+            };
+            let angle = Instance {
+                output: &outputs::VENT_MAX_LID_ANGLE,
+                owner: burst.owner,
+            };
+            if let Some(text) = lid_angle_text(s, &angle) {
+                lid.push_str(&format!(", max angle {text}"));
+            }
+            row(
+                ui,
+                &format!("  {}", burst.owner_name(s)),
+                format!("{opened}{lid}"),
+                None,
+                &format!(
+                    "{} {} {}",
+                    outputs::VENT_BURST_TIME.description,
+                    outputs::VENT_LID_CLOSINGS.description,
+                    outputs::VENT_MAX_LID_ANGLE.description
+                ),
+            );
+        }
+    }
 }
 
 /// What the results panel shows.
@@ -296,30 +382,31 @@ pub fn ui(ui: &mut Ui, input: &ResultsInput<'_>, baselines: &mut [Baseline]) -> 
     });
     ui.add_space(4.0);
     Grid::new("summary_grid").num_columns(2).striped(true).show(ui, |ui| {
-        row(ui, "Peak deceleration", format!("{} g at {} ms", format_sig(s.peak_g, 4), format_sig(s.peak_g_time_s * 1e3, 4)), None, "n_max: the largest upward acceleration of the payload, in g. What the occupants feel.");
+        output_row(ui, &outputs::PEAK_G, run_value(&outputs::PEAK_G, s, 4), None);
         let bag = s.bags.get(s.peak_pressure_bag).map_or("", |b| b.name.as_str());
-        row(ui, "Peak pressure", format!("{} ({bag})", Unit::KPA.format(s.peak_pressure_pa)), None, "The largest gauge pressure in any bag, and which bag.");
-        row(ui, "Work W", Unit::KJ.format(s.work_j), None, "W: the work the airbags did on the payload over the stroke.");
-        row(ui, "W / ideal absorber", format!("{} (ideal {})", format_sig(s.work_ratio, 3), Unit::KJ.format(s.ideal_work_j)), None, "W relative to an ideal absorber holding exactly the g limit over the same stroke: W_ideal = m·g·n_limit·(h0 − h_end) (section 2.4, W_TMAX).");
-        row(ui, "Efficiency", format_sig(s.efficiency, 3), None, "W / (m·g·n_max·stroke): how square the deceleration pulse is against its own peak.");
-        row(ui, "End height s_end", Unit::M.format(s.end_height_m), None, "Payload height when the stroke ended.");
-        row(ui, "End velocity v_end", Unit::MPS.format(s.end_velocity_mps), None, "Payload velocity when the stroke ended (negative is still falling).");
-        row(ui, "End reason", s.end_reason.describe().to_owned(), None, "The workbench's definition of the end of the stroke (the paper gives none, NOTES.md note 7): the payload stops (v = 0), reaches the bottom-out height, or the time limit is reached.");
-        row(ui, "End time", format!("{} ms", format_sig(s.end_time_s * 1e3, 4)), None, "When the stroke ended.");
-        row(ui, &format!("Time above {} g", format_sig(s.g_threshold, 3)), format!("{} ms", format_sig(s.time_above_threshold_s * 1e3, 4)), None, "Time the deceleration spent above the g threshold during the stroke.");
-        if let Some(r) = s.rebound_speed_mps {
-            row(ui, "Rebound speed", Unit::MPS.format(r), None, "The largest upward speed after the stop.");
+        let p = outputs::PEAK_PRESSURE.read(s).unwrap_or(f64::NAN);
+        output_row(ui, &outputs::PEAK_PRESSURE, format!("{} ({bag})", shown(&outputs::PEAK_PRESSURE, p, 4)), None);
+        output_row(ui, &outputs::WORK, run_value(&outputs::WORK, s, 4), None);
+        output_row(ui, &outputs::WORK_RATIO, format!("{} (ideal {})", run_value(&outputs::WORK_RATIO, s, 3), run_value(&outputs::IDEAL_WORK, s, 4)), None);
+        output_row(ui, &outputs::EFFICIENCY, run_value(&outputs::EFFICIENCY, s, 3), None);
+        output_row(ui, &outputs::END_HEIGHT, run_value(&outputs::END_HEIGHT, s, 4), None);
+        output_row(ui, &outputs::END_VELOCITY, run_value(&outputs::END_VELOCITY, s, 4), None);
+        row(ui, "End reason", s.end_reason.describe().to_owned(), None, "The workbench's definition of the end of the stroke (the paper gives none): the payload stops (v = 0), reaches the bottom-out height, or the time limit is reached.");
+        output_row(ui, &outputs::END_TIME, run_value(&outputs::END_TIME, s, 4), None);
+        let threshold = outputs::G_THRESHOLD.read(s).unwrap_or(f64::NAN);
+        row(ui, &format!("Time above {}", shown(&outputs::G_THRESHOLD, threshold, 3)), run_value(&outputs::TIME_ABOVE_THRESHOLD, s, 4), None, outputs::TIME_ABOVE_THRESHOLD.description);
+        if outputs::REBOUND_SPEED.read(s).is_some() {
+            output_row(ui, &outputs::REBOUND_SPEED, run_value(&outputs::REBOUND_SPEED, s, 4), None);
         }
         if s.lid_reopenings > 0 {
-            row(ui, "Lid reopenings", format!("{} (oscillation)", s.lid_reopenings), Some(ERROR_COLOR), "A lid shut and reopened while the bag still stroked (section 1.12).");
+            output_row(ui, &outputs::LID_REOPENINGS, format!("{} (oscillation)", s.lid_reopenings), Some(ERROR_COLOR));
         }
-        for (name, text) in lid_angles(&s.bags) {
-            row(ui, &format!("Max lid angle {name}"), text, None, "A hinged lid's widest opening angle over the run, and when (its limit θ_max is a stop).");
+        for (name, text) in lid_angles(s) {
+            let o = &outputs::VENT_MAX_LID_ANGLE;
+            row(ui, &format!("{} {name}", o.label), text, None, o.description);
         }
     });
-    if let Some(l) = &s.landing {
-        landing_ui(ui, design, l, &run.trace);
-    }
+    landing_ui(ui, design, s, &run.trace);
     published_ui(ui, design, s);
     ui.add_space(6.0);
     ui.strong("Criteria");
@@ -349,64 +436,24 @@ pub fn ui(ui: &mut Ui, input: &ResultsInput<'_>, baselines: &mut [Baseline]) -> 
             Grid::new("bags_grid")
                 .num_columns(2)
                 .striped(true)
-                .show(ui, |ui| {
-                    for b in &s.bags {
-                        row(
-                            ui,
-                            &format!("{} peak", b.name),
-                            format!(
-                                "{} at {} ms",
-                                Unit::KPA.format(b.peak_pressure_pa),
-                                format_sig(b.peak_pressure_time_s * 1e3, 4)
-                            ),
-                            None,
-                            "The bag's peak gauge pressure.",
-                        );
-                        row(
-                            ui,
-                            &format!("{} vented", b.name),
-                            format!(
-                                "{} of {} kg",
-                                format_sig(b.vented_mass_kg, 3),
-                                format_sig(b.initial_gas_mass_kg, 3)
-                            ),
-                            None,
-                            "Gas mass vented by the end of the run, of the mass at touch-down.",
-                        );
-                        for v in &b.vents {
-                            let burst = v.burst_time_s.map_or("never opened".to_owned(), |t| {
-                                format!("opened {} ms", format_sig(t * 1e3, 4))
-                            });
-                            let mut lid = if v.lid_closings > 0 {
-                                format!(
-                                    ", shut {}×, reopened {}×",
-                                    v.lid_closings, v.lid_reopenings
-                                )
-                            } else {
-                                String::new()
-                            };
-                            if let Some(text) = lid_angle_text(v) {
-                                lid.push_str(&format!(", max angle {text}"));
-                            }
-                            row(
-                                ui,
-                                &format!("  {}/{}", b.name, v.name),
-                                format!("{burst}{lid}"),
-                                None,
-                                "When the vent burst open, how often a lid shut and reopened, and a hinged lid's widest angle.",
-                            );
-                        }
-                    }
-                });
-            let e = &s.energy;
+                .show(ui, |ui| bags_grid(ui, s));
+            let e = |o: &Output| o.read(s).unwrap_or(f64::NAN);
             ui.label(
                 RichText::new(format!(
                     "Energy: W {:.0} J · payload ΔKE+ΔPE {:.0} J · gas-side work {:.0} J",
-                    e.work_j, e.payload_energy_lost_j, e.gas_work_j
+                    e(&outputs::ENERGY_WORK),
+                    e(&outputs::ENERGY_PAYLOAD),
+                    e(&outputs::ENERGY_GAS)
                 ))
                 .small()
                 .weak(),
-            );
+            )
+            .on_hover_text(format!(
+                "{}\n\n{}\n\n{}",
+                outputs::ENERGY_WORK.description,
+                outputs::ENERGY_PAYLOAD.description,
+                outputs::ENERGY_GAS.description
+            ));
         });
     egui::CollapsingHeader::new(format!("Events ({})", run.events.len()))
         .default_open(false)
@@ -511,14 +558,31 @@ mod tests {
             name: "burst".into(),
             ..VentSummary::default()
         };
-        let bags = [BagSummary {
+        let mut s = airbag_core::simulate(&airbag_core::Design::default())
+            .unwrap()
+            .summary;
+        s.bags = vec![BagSummary {
             name: "main".into(),
             vents: vec![fixed, flap],
             ..BagSummary::default()
         }];
         assert_eq!(
-            lid_angles(&bags),
+            lid_angles(&s),
             [("main/flap".to_owned(), "23.4° at 12.30 ms".to_owned())]
         );
+    }
+
+    #[test]
+    fn rounding_noise_shows_as_zero_without_a_time() {
+        // Seen in the window: "Max roll 7.64e-18° at 1635 ms".
+        assert_eq!(
+            shown_at(&outputs::MAX_ROLL, 7.64e-18, Some(1.635), 3),
+            "0°"
+        );
+        assert_eq!(
+            shown_at(&outputs::MAX_ROLL, 2.5, Some(1.635), 3),
+            "2.50° at 1635 ms"
+        );
+        assert_eq!(shown(&outputs::STROKE, 2.220e-16, 4), "0 m");
     }
 }

@@ -16,6 +16,9 @@ pub const SPINE_OMEGA_RAD_S: f64 = 52.9;
 /// Damping ratio of the spine model `ζ` (–) (Stech & Payne 1969).
 pub const SPINE_ZETA: f64 = 0.224;
 
+/// The usual DRI limit (–): MIL-S-9479 ejection seats, ≈ 5 % spinal-injury risk.
+pub const DRI_LIMIT: f64 = 18.0;
+
 /// Standard gravity for the DRI's `g` (m/s²).
 const G0: f64 = crate::physics::atmosphere::STANDARD_GRAVITY;
 

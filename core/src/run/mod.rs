@@ -8,6 +8,7 @@ pub mod landing;
 pub mod landing_jacobian;
 pub mod landing_watch;
 pub mod model;
+pub mod outputs;
 pub mod results;
 pub mod simulation;
 pub mod symmetry;

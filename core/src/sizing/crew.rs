@@ -34,15 +34,13 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 pub use crate::physics::spine::{
-    DriResponse, SPINE_OMEGA_RAD_S, SPINE_ZETA, SpineModel, dri_response,
+    DRI_LIMIT, DriResponse, SPINE_OMEGA_RAD_S, SPINE_ZETA, SpineModel, dri_response,
 };
 
 /// Standard gravity (m/s²), for the tests' closed forms.
 #[cfg(test)]
 const G0: f64 = crate::physics::atmosphere::STANDARD_GRAVITY;
 
-/// The usual DRI limit (–): MIL-S-9479 ejection seats, ≈ 5 % spinal-injury risk.
-pub const DRI_LIMIT: f64 = 18.0;
 /// The paper's longest time above 15 g (s) (section 1.10, Pesman & Eiband 1956), used when the
 /// design sets no `criteria.max_time_above_threshold_s`.
 pub const PAPER_MAX_TIME_ABOVE_S: f64 = 0.04;

@@ -29,13 +29,14 @@
 //! by `|ρ|` per output; the worst samples by a chosen output, each reproducible as a design
 //! with [`Study::design`].
 //!
-//! The DRI is computed here from each run's trace with [`crate::physics::spine`] (the model of
-//! `sizing::crew`, bag force per unit mass, held one damped period after the trace ends), so
-//! that this layer does not need `sizing`.
+//! The outputs are read through the output table ([`crate::run::outputs`]); its DRI is
+//! computed from each run's trace with [`crate::physics::spine`] (the model of `sizing::crew`,
+//! bag force per unit mass, held one damped period after the trace ends), so that this layer
+//! does not need `sizing`.
 
 use crate::document::design::{Criteria, Design};
 use crate::document::param::{ParamPath, PathError, Split, set};
-use crate::physics::spine::{SpineModel, dri_response};
+use crate::run::outputs;
 use crate::run::simulation::{RunOptions, SimError, checks, simulate_with};
 use crate::study::sampling::{Distribution, Sampler, Sampling};
 use crate::study::stats::{
@@ -96,30 +97,27 @@ impl Output {
         Output::EndHeight,
     ];
 
-    /// JSON/CSV key.
-    pub fn key(self) -> &'static str {
+    /// Its row of the output table.
+    pub fn output(self) -> &'static outputs::Output {
         match self {
-            Output::PeakG => "peak_g",
-            Output::PeakPressure => "peak_pressure_pa",
-            Output::EndSpeed => "end_speed_mps",
-            Output::Dri => "dri",
-            Output::TimeAboveThreshold => "time_above_threshold_s",
-            Output::Work => "work_j",
-            Output::EndHeight => "end_height_m",
+            Output::PeakG => &outputs::PEAK_G,
+            Output::PeakPressure => &outputs::PEAK_PRESSURE,
+            Output::EndSpeed => &outputs::END_SPEED,
+            Output::Dri => &outputs::DRI,
+            Output::TimeAboveThreshold => &outputs::TIME_ABOVE_THRESHOLD,
+            Output::Work => &outputs::WORK,
+            Output::EndHeight => &outputs::END_HEIGHT,
         }
     }
 
-    /// Unit.
+    /// JSON/CSV key (the output table's).
+    pub fn key(self) -> &'static str {
+        self.output().key
+    }
+
+    /// Unit (the output table's).
     pub fn unit(self) -> &'static str {
-        match self {
-            Output::PeakG => "g",
-            Output::PeakPressure => "Pa",
-            Output::EndSpeed => "m/s",
-            Output::Dri => "–",
-            Output::TimeAboveThreshold => "s",
-            Output::Work => "J",
-            Output::EndHeight => "m",
-        }
+        self.output().unit
     }
 
     /// Position in a sample's outputs.
@@ -130,6 +128,21 @@ impl Output {
     /// The output with this key.
     pub fn from_key(key: &str) -> Option<Output> {
         Output::ALL.into_iter().find(|o| o.key() == key)
+    }
+
+    /// The limit the criteria `c` set on it, for a histogram's limit line: the peak g, end
+    /// speed, end height and time-above limits when set; the DRI's, else the usual 18
+    /// ([`crate::physics::spine::DRI_LIMIT`], which the DRI is reported against); none for
+    /// the peak pressure and the work.
+    pub fn limit(self, c: &Criteria) -> Option<f64> {
+        match self {
+            Output::PeakG => c.max_g,
+            Output::EndSpeed => c.max_end_speed_mps,
+            Output::EndHeight => c.max_end_height_m,
+            Output::TimeAboveThreshold => c.max_time_above_threshold_s,
+            Output::Dri => Some(c.max_dri.unwrap_or(crate::physics::spine::DRI_LIMIT)),
+            Output::PeakPressure | Output::Work => None,
+        }
     }
 }
 
@@ -305,14 +318,6 @@ pub fn check_spec(spec: &DispersionSpec) -> Result<(), DispersionError> {
     Ok(())
 }
 
-/// The DRI of a run's trace: the default spine model driven by the bag force per unit mass
-/// `(n + 1)·g`, held for one damped period after the trace (as `sizing::crew::dri`).
-fn trace_dri(time_s: &[f64], accel_g: &[f64]) -> f64 {
-    let spine = SpineModel::default();
-    let a: Vec<f64> = accel_g.iter().map(|n| n + 1.0).collect();
-    dri_response(time_s, &a, spine, spine.damped_period_s()).dri
-}
-
 impl Study {
     /// Checks the spec against the base design and runs the base design once to learn its
     /// criteria.
@@ -418,7 +423,9 @@ impl Study {
         match simulate_with(&d, RunOptions { trace: true }) {
             Ok(run) => {
                 let s = &run.summary;
-                let dri = trace_dri(&run.trace.time_s, &run.trace.accel_g);
+                let values =
+                    Output::ALL.map(|o| o.output().read_run(s, Some(&run.trace)).unwrap_or(f64::NAN));
+                let dri = values[Output::Dri.index()];
                 let mut failed = 0u64;
                 for (k, key) in self.criteria.iter().enumerate() {
                     let passed = if key == "max_dri" {
@@ -435,15 +442,7 @@ impl Study {
                 Sample {
                     index,
                     status: Status::Ran,
-                    outputs: [
-                        s.peak_g,
-                        s.peak_pressure_pa,
-                        s.end_velocity_mps.abs(),
-                        dri,
-                        s.time_above_threshold_s,
-                        s.work_j,
-                        s.end_height_m,
-                    ],
+                    outputs: values,
                     failed,
                     error: None,
                 }
@@ -1155,8 +1154,8 @@ mod tests {
     fn dri_matches_the_crew_module() {
         let d = base();
         let run = crate::simulate(&d).unwrap();
-        let ours = trace_dri(&run.trace.time_s, &run.trace.accel_g);
-        assert_eq!(ours, crate::sizing::crew::dri(&run));
+        let ours = Output::Dri.output().read_run(&run.summary, Some(&run.trace));
+        assert_eq!(ours, Some(crate::sizing::crew::dri(&run)));
     }
 
     #[test]

@@ -7,9 +7,11 @@
 //! spine model of the DRI).
 
 pub mod dispersion;
+pub mod dispersion_defaults;
 pub mod landing_envelope;
 pub mod optimize;
 pub mod sampling;
 pub mod stats;
 pub mod sweep;
+pub mod sweep_csv;
 pub mod sweep_shard;

@@ -11,6 +11,7 @@
 use crate::document::design::{Criteria, Design};
 use crate::document::param::{ParamPath, PathError, Split, set};
 use crate::document::validate::fmt_value;
+use crate::run::outputs::{self, Output};
 use crate::run::results::Summary;
 use crate::run::simulation::{RunOptions, SimError, Simulator};
 use rayon::prelude::*;
@@ -106,15 +107,22 @@ pub enum Objective {
 }
 
 impl Objective {
+    /// The output it ranks by, and the sign that makes larger better.
+    pub fn output(self) -> (&'static Output, f64) {
+        match self {
+            Objective::MaxWork => (&outputs::WORK, 1.0),
+            Objective::MaxWorkRatio => (&outputs::WORK_RATIO, 1.0),
+            Objective::MinPeakG => (&outputs::PEAK_G, -1.0),
+            Objective::MinPeakPressure => (&outputs::PEAK_PRESSURE, -1.0),
+            Objective::MinTimeAboveThreshold => (&outputs::TIME_ABOVE_THRESHOLD, -1.0),
+        }
+    }
+
     /// A score where larger is better.
     pub fn score(self, s: &Summary) -> f64 {
-        match self {
-            Objective::MaxWork => s.work_j,
-            Objective::MaxWorkRatio => s.work_ratio,
-            Objective::MinPeakG => -s.peak_g,
-            Objective::MinPeakPressure => -s.peak_pressure_pa,
-            Objective::MinTimeAboveThreshold => -s.time_above_threshold_s,
-        }
+        let (output, sign) = self.output();
+        let v = output.read(s).unwrap_or(f64::NAN);
+        if sign < 0.0 { -v } else { v }
     }
 
     /// The objective's value as people read it (W, ratio, g, Pa or s).
@@ -216,23 +224,23 @@ pub enum Outcome {
     Ran(Metrics),
 }
 
-/// The numbers of a finished run that a sweep keeps.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+/// The outputs a sweep keeps of every finished run, in the order of its reports' columns.
+pub const OUTPUTS: [&Output; 7] = [
+    &outputs::WORK,
+    &outputs::WORK_RATIO,
+    &outputs::PEAK_G,
+    &outputs::PEAK_PRESSURE,
+    &outputs::END_HEIGHT,
+    &outputs::END_VELOCITY,
+    &outputs::TIME_ABOVE_THRESHOLD,
+];
+
+/// The numbers of a finished run that a sweep keeps. Saved (JSON, RON) with the outputs by
+/// their keys in the output table, then the flags and the objective.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Metrics {
-    /// `W` (J).
-    pub work_j: f64,
-    /// `W / W_ideal` (–).
-    pub work_ratio: f64,
-    /// Peak deceleration (g).
-    pub peak_g: f64,
-    /// Peak gauge pressure (Pa).
-    pub peak_pressure_pa: f64,
-    /// End height (m).
-    pub end_height_m: f64,
-    /// End velocity (m/s).
-    pub end_velocity_mps: f64,
-    /// Time above the g threshold (s).
-    pub time_above_threshold_s: f64,
+    /// The values of [`OUTPUTS`], in order.
+    pub values: [f64; OUTPUTS.len()],
     /// Lid reopened during the stroke.
     pub oscillating: bool,
     /// Every criterion passed.
@@ -246,18 +254,99 @@ pub struct Metrics {
 }
 
 impl Metrics {
-    /// The numeric metrics by their JSON/CSV names, for reports.
-    pub fn named(&self) -> [(&'static str, f64); 8] {
-        [
-            ("work_j", self.work_j),
-            ("work_ratio", self.work_ratio),
-            ("peak_g", self.peak_g),
-            ("peak_pressure_pa", self.peak_pressure_pa),
-            ("end_height_m", self.end_height_m),
-            ("end_velocity_mps", self.end_velocity_mps),
-            ("time_above_threshold_s", self.time_above_threshold_s),
-            ("objective", self.objective),
-        ]
+    /// The value of a kept output (`None` for an output the sweep does not keep).
+    pub fn value(&self, output: &Output) -> Option<f64> {
+        OUTPUTS
+            .iter()
+            .position(|o| o.key == output.key && o.scope() == output.scope())
+            .map(|k| self.values[k])
+    }
+
+    /// The kept outputs and the objective by their JSON/CSV keys, for reports.
+    pub fn named(&self) -> [(&'static str, f64); OUTPUTS.len() + 1] {
+        let mut out = [("objective", self.objective); OUTPUTS.len() + 1];
+        for (slot, (o, v)) in out.iter_mut().zip(OUTPUTS.iter().zip(self.values)) {
+            *slot = (o.key, v);
+        }
+        out
+    }
+}
+
+/// The field names of a saved [`Metrics`]: the outputs' keys, then the flags.
+const METRIC_FIELDS: [&str; OUTPUTS.len() + 5] = [
+    OUTPUTS[0].key,
+    OUTPUTS[1].key,
+    OUTPUTS[2].key,
+    OUTPUTS[3].key,
+    OUTPUTS[4].key,
+    OUTPUTS[5].key,
+    OUTPUTS[6].key,
+    "oscillating",
+    "passes",
+    "valid",
+    "objective",
+    "score",
+];
+
+impl Serialize for Metrics {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut st = s.serialize_struct("Metrics", METRIC_FIELDS.len())?;
+        for (o, v) in OUTPUTS.iter().zip(self.values) {
+            st.serialize_field(o.key, &v)?;
+        }
+        st.serialize_field("oscillating", &self.oscillating)?;
+        st.serialize_field("passes", &self.passes)?;
+        st.serialize_field("valid", &self.valid)?;
+        st.serialize_field("objective", &self.objective)?;
+        st.serialize_field("score", &self.score)?;
+        st.end()
+    }
+}
+
+impl<'de> Deserialize<'de> for Metrics {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Fields;
+        impl<'de> serde::de::Visitor<'de> for Fields {
+            type Value = Metrics;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a sweep row's metrics")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<Metrics, A::Error> {
+                use serde::de::Error;
+                let mut values = [None; OUTPUTS.len()];
+                let (mut oscillating, mut passes, mut valid) = (None, None, None);
+                let (mut objective, mut score) = (None, None);
+                while let Some(key) = map.next_key::<String>()? {
+                    match key.as_str() {
+                        "oscillating" => oscillating = Some(map.next_value()?),
+                        "passes" => passes = Some(map.next_value()?),
+                        "valid" => valid = Some(map.next_value()?),
+                        "objective" => objective = Some(map.next_value()?),
+                        "score" => score = Some(map.next_value()?),
+                        k => match OUTPUTS.iter().position(|o| o.key == k) {
+                            Some(i) => values[i] = Some(map.next_value()?),
+                            None => {
+                                map.next_value::<serde::de::IgnoredAny>()?;
+                            }
+                        },
+                    }
+                }
+                let mut out = [0.0; OUTPUTS.len()];
+                for ((slot, v), o) in out.iter_mut().zip(values).zip(OUTPUTS) {
+                    *slot = v.ok_or_else(|| A::Error::missing_field(o.key))?;
+                }
+                Ok(Metrics {
+                    values: out,
+                    oscillating: oscillating.ok_or_else(|| A::Error::missing_field("oscillating"))?,
+                    passes: passes.ok_or_else(|| A::Error::missing_field("passes"))?,
+                    valid: valid.ok_or_else(|| A::Error::missing_field("valid"))?,
+                    objective: objective.ok_or_else(|| A::Error::missing_field("objective"))?,
+                    score: score.ok_or_else(|| A::Error::missing_field("score"))?,
+                })
+            }
+        }
+        d.deserialize_struct("Metrics", &METRIC_FIELDS, Fields)
     }
 }
 
@@ -466,13 +555,7 @@ impl Grid {
     pub fn metrics(&self, s: &Summary) -> Metrics {
         let valid = s.passes && !(self.spec.oscillation_filter && s.oscillating);
         Metrics {
-            work_j: s.work_j,
-            work_ratio: s.work_ratio,
-            peak_g: s.peak_g,
-            peak_pressure_pa: s.peak_pressure_pa,
-            end_height_m: s.end_height_m,
-            end_velocity_mps: s.end_velocity_mps,
-            time_above_threshold_s: s.time_above_threshold_s,
+            values: OUTPUTS.map(|o| o.read(s).unwrap_or(f64::NAN)),
             oscillating: s.oscillating,
             passes: s.passes,
             valid,
@@ -637,6 +720,34 @@ mod tests {
         if let Some(r) = a.best.first() {
             assert_eq!(g.evaluate(&r.values), r.outcome);
         }
+    }
+
+    #[test]
+    fn metrics_are_saved_by_their_output_keys_in_json_and_ron() {
+        let m = Metrics {
+            values: [49312.5, 0.5, 14.25, 12000.0, 0.05, -1.5, 0.0],
+            oscillating: false,
+            passes: true,
+            valid: true,
+            objective: 49312.5,
+            score: 49312.5,
+        };
+        let json = serde_json::to_string(&m).unwrap();
+        assert_eq!(
+            json,
+            "{\"work_j\":49312.5,\"work_ratio\":0.5,\"peak_g\":14.25,\"peak_pressure_pa\":12000.0,\
+             \"end_height_m\":0.05,\"end_velocity_mps\":-1.5,\"time_above_threshold_s\":0.0,\
+             \"oscillating\":false,\"passes\":true,\"valid\":true,\"objective\":49312.5,\
+             \"score\":49312.5}"
+        );
+        assert_eq!(serde_json::from_str::<Metrics>(&json).unwrap(), m);
+        let ron = ron::to_string(&m).unwrap();
+        assert!(ron.starts_with("(work_j:49312.5,"), "{ron}");
+        assert_eq!(ron::from_str::<Metrics>(&ron).unwrap(), m);
+        // A missing output is an error that names it.
+        let e = serde_json::from_str::<Metrics>(&json.replace("\"peak_g\":14.25,", ""))
+            .unwrap_err();
+        assert!(e.to_string().contains("peak_g"), "{e}");
     }
 
     #[test]

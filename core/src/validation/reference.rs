@@ -25,6 +25,7 @@ use crate::document::design::Design;
 use crate::document::io::{Format, ParseError, parse};
 use crate::document::presets::preset;
 use crate::physics::shape::Shape;
+use crate::run::outputs;
 use crate::run::results::{EndReason, Summary};
 use crate::run::simulation::simulate;
 use crate::validation::problems::sealed_box_stroke;
@@ -74,20 +75,6 @@ pub const BUILTIN: &[(&str, &str)] = &[
         "tl-stream-2509-dynamic-lid.ron",
         include_str!("../../../reference/tl-stream-2509-dynamic-lid.ron"),
     ),
-];
-
-/// The quantities a case can expect: `(key, label, unit)`. Each is a field of the run's
-/// [`Summary`] (stroke values; "end" as defined by [`EndReason`]).
-pub const KEYS: &[(&str, &str, &str)] = &[
-    ("peak_pressure_pa", "peak gauge pressure p_max", "Pa"),
-    ("peak_pressure_time_s", "time of p_max", "s"),
-    ("peak_g", "peak deceleration n_max", "g"),
-    ("peak_g_time_s", "time of n_max", "s"),
-    ("work_j", "work W", "J"),
-    ("end_height_m", "end-of-stroke height s_end", "m"),
-    ("end_velocity_mps", "end-of-stroke velocity v_end", "m/s"),
-    ("end_time_s", "end-of-stroke time", "s"),
-    ("stroke_m", "stroke h0 - h_end", "m"),
 ];
 
 /// Where a case's design comes from.
@@ -141,7 +128,8 @@ impl Tolerance {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Expected {
-    /// The quantity, one of [`KEYS`].
+    /// The quantity: a key of the output table ([`crate::run::outputs`]) that the run's
+    /// summary holds (`peak_g`, `end_height_m`, `bags[0].peak_pressure_pa`, ...).
     pub key: String,
     /// The published value.
     pub published: Published,
@@ -191,13 +179,15 @@ pub enum ReferenceError {
     /// The file is not a valid case.
     #[error(transparent)]
     Parse(#[from] ParseError),
-    /// A key is not one of [`KEYS`].
-    #[error("{case}: unknown key `{key}` (known: {})", KEYS.iter().map(|k| k.0).collect::<Vec<_>>().join(", "))]
+    /// A key is not an output of the summary (`airbag outputs` lists them).
+    #[error("{case}: unknown key `{key}`: {reason}")]
     UnknownKey {
         /// The case file.
         case: String,
         /// The key.
         key: String,
+        /// Why.
+        reason: String,
     },
     /// A number in the case is not finite, a tolerance is negative, or a range is inverted.
     #[error("{case}: `{key}`: {reason}")]
@@ -229,10 +219,11 @@ impl ReferenceCase {
                 key: e.key.clone(),
                 reason: reason.to_owned(),
             };
-            if key_info(&e.key).is_none() {
+            if let Err(reason) = summary_output(&e.key) {
                 return Err(ReferenceError::UnknownKey {
                     case: file.to_owned(),
                     key: e.key.clone(),
+                    reason,
                 });
             }
             match e.published {
@@ -273,25 +264,14 @@ impl ReferenceCase {
     }
 }
 
-/// `(label, unit)` of a key.
-pub fn key_info(key: &str) -> Option<(&'static str, &'static str)> {
-    KEYS.iter().find(|k| k.0 == key).map(|k| (k.1, k.2))
-}
-
-/// The value of a key in a run's summary.
-pub fn summary_value(s: &Summary, key: &str) -> Option<f64> {
-    Some(match key {
-        "peak_pressure_pa" => s.peak_pressure_pa,
-        "peak_pressure_time_s" => s.peak_pressure_time_s,
-        "peak_g" => s.peak_g,
-        "peak_g_time_s" => s.peak_g_time_s,
-        "work_j" => s.work_j,
-        "end_height_m" => s.end_height_m,
-        "end_velocity_mps" => s.end_velocity_mps,
-        "end_time_s" => s.end_time_s,
-        "stroke_m" => s.stroke_m,
-        _ => return None,
-    })
+/// The output a case's key names, when the run's summary holds it (not one computed from the
+/// trace); `Err` says why not.
+fn summary_output(key: &str) -> Result<outputs::Query, String> {
+    let q = outputs::parse(key).map_err(|e| e.reason)?;
+    if q.output.needs_trace() {
+        return Err("it is computed from the trace; a case compares the summary".into());
+    }
+    Ok(q)
 }
 
 /// The closed-form value of `key` for a sealed box (one `Box` bag, no vents), whose stroke is
@@ -506,8 +486,11 @@ pub fn run_case(file: &str, case: &ReferenceCase) -> CaseReport {
 pub fn compare_summary(case: &ReferenceCase, design: &Design, s: &Summary) -> Vec<RowReport> {
     let mut rows = Vec::new();
     for e in &case.expected {
-        let (label, unit) = key_info(&e.key).unwrap_or(("?", ""));
-        let computed = summary_value(s, &e.key);
+        let query = summary_output(&e.key).ok();
+        let (label, unit) = query
+            .as_ref()
+            .map_or(("?".to_owned(), ""), |q| (q.output.name(), q.output.unit));
+        let computed = query.as_ref().and_then(|q| q.value(s, None));
         let (closed, mut error) = match e.published {
             Published::ClosedForm => match closed_form(design, &e.key) {
                 Ok(v) => (Some(v), None),
@@ -540,7 +523,7 @@ pub fn compare_summary(case: &ReferenceCase, design: &Design, s: &Summary) -> Ve
         };
         rows.push(RowReport {
             key: e.key.clone(),
-            label: label.to_owned(),
+            label,
             unit: unit.to_owned(),
             computed,
             published,
@@ -800,6 +783,14 @@ mod tests {
         )
         .unwrap_err();
         assert!(matches!(e, ReferenceError::UnknownKey { .. }), "{e}");
+        // An output of the trace is not one a case can expect of the summary.
+        let e = ReferenceCase::parse(
+            r#"(name: "x", source: "y", design: Preset("lee-1991-box.ron"),
+                expected: [(key: "dri", published: Value(1.0), tolerance: Relative(0.1))])"#,
+            "x.ron",
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("trace"), "{e}");
         let e = ReferenceCase::parse(
             r#"(name: "x", source: "y", design: Preset("lee-1991-box.ron"),
                 expected: [(key: "peak_g", published: Range(2.0, 1.0), tolerance: Relative(0.1))])"#,
@@ -855,7 +846,12 @@ mod tests {
                 panic!("{}: Table 2 prints single values", e.key)
             };
             assert_eq!(r.published, Some(v), "{}", e.key);
-            assert_eq!(r.computed, summary_value(&s, &e.key), "{}", e.key);
+            assert_eq!(
+                r.computed,
+                outputs::parse(&e.key).unwrap().value(&s, None),
+                "{}",
+                e.key
+            );
         }
         // And the default passes its criteria in this model, unlike the paper's set 2509.
         assert!(s.passes, "{s:?}");
