@@ -10,9 +10,9 @@
 use crate::failure::Failure;
 use crate::input::read_design;
 use airbag_core::document::io;
+use airbag_core::document::param::{ParamPath, Split, set};
 use airbag_core::run::outputs;
 use airbag_core::{Design, Run};
-use airbag_core::document::param::{ParamPath, Split, set};
 use rayon::prelude::*;
 use std::path::PathBuf;
 

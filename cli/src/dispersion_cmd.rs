@@ -3,13 +3,14 @@
 
 use crate::batch;
 use crate::failure::Failure;
-use crate::input::read_base_design;
+use crate::input::{read_base_design, read_design};
 use airbag_core::Design;
 use airbag_core::document::io::{self, Format};
 use airbag_core::study::dispersion::{
     DispersionPart, DispersionReport, DispersionSpec, Output, Status, Study, analyse, merge,
     run_range, shard_range,
 };
+use airbag_core::study::dispersion_defaults::default_spec;
 use airbag_core::study::sweep::SweepControl;
 use std::fmt::Write as _;
 use std::io::IsTerminal;
@@ -23,8 +24,13 @@ pub const PART_KIND: &str = "airbag-dispersion-part";
 #[derive(clap::Args)]
 pub struct DispersionArgs {
     /// Dispersion spec (RON or JSON) naming its base design, e.g.
-    /// presets/tl-stream-dispersion.ron.
+    /// presets/tl-stream-dispersion.ron; with `--defaults`, a design.
     pub file: PathBuf,
+    /// FILE is a design: disperse its default inputs (impact speed and mass ±5 %, the vents'
+    /// c_D ±0.05 at 2σ, the landing site 0–1500 m above its elevation; the workbench's
+    /// dispersion window starts from the same), 1000 Monte-Carlo samples unless --samples.
+    #[arg(long)]
+    pub defaults: bool,
     /// Number of samples (replaces the spec's).
     #[arg(long, value_name = "N")]
     pub samples: Option<u64>,
@@ -85,7 +91,19 @@ pub fn report_json(r: &DispersionReport, elapsed_s: f64) -> serde_json::Value {
 
 /// `airbag dispersion`.
 pub fn run(args: DispersionArgs) -> Result<(), Failure> {
-    let (mut spec, base) = load(&args.file)?;
+    let (mut spec, base) = if args.defaults {
+        let base = read_design(&args.file.display().to_string())?;
+        base.validate().map_err(|p| {
+            Failure::invalid(
+                p.0.iter()
+                    .map(|p| format!("{}: {p}", args.file.display()))
+                    .collect(),
+            )
+        })?;
+        (default_spec(&base), base)
+    } else {
+        load(&args.file)?
+    };
     if let Some(n) = args.samples {
         spec.samples = n;
     }

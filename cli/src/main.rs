@@ -20,6 +20,7 @@ mod envelope_cmd;
 mod failure;
 mod input;
 mod landing_envelope_cmd;
+mod outputs_cmd;
 mod params_cmd;
 mod report_cmd;
 mod sweep_cmd;
@@ -73,7 +74,8 @@ enum Command {
     /// result of a single run.
     Merge(batch::MergeArgs),
     /// Run a design for Dakota: read its parameters file (variable descriptors are parameter
-    /// paths), write its results file (response descriptors are keys of `simulate --json`).
+    /// paths), write its results file (response descriptors are keys of the output table,
+    /// `airbag outputs`).
     Dakota(dakota_cmd::DakotaArgs),
     /// Run a design once per row of a whitespace matrix (SALib, OpenMDAO ExternalCodeComp).
     Eval(dakota_cmd::EvalArgs),
@@ -97,6 +99,13 @@ enum Command {
     /// slider range.
     Params {
         /// Print it as Markdown, with tooltips and sources (what `docs/parameters.md` holds).
+        #[arg(long)]
+        markdown: bool,
+    },
+    /// Print the output table: every number a run reports (the keys of `simulate --json`,
+    /// the sweep and dispersion outputs, Dakota's and `eval`'s responses), with label and unit.
+    Outputs {
+        /// Print it as Markdown, with meanings and sources (what `docs/outputs.md` holds).
         #[arg(long)]
         markdown: bool,
     },
@@ -207,6 +216,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Compare(args) => compare_cmd::run(*args),
         Command::ValidateReport(args) => report_cmd::run(args),
         Command::Params { markdown } => params_cmd::run(markdown),
+        Command::Outputs { markdown } => outputs_cmd::run(markdown),
         Command::Share { file, base, decode } => {
             use airbag_core::document::share;
             if decode {

@@ -164,7 +164,8 @@ pub fn run_sweep_cmd(args: SweepArgs) -> Result<(), Failure> {
         let mut write_rows = |rows: &[SweepRow]| {
             if let Some(c) = csv.as_mut() {
                 let mut chunk = String::new();
-                rows.iter().for_each(|r| sweep_csv::write_row(&mut chunk, r));
+                rows.iter()
+                    .for_each(|r| sweep_csv::write_row(&mut chunk, r));
                 c.write(&chunk);
             }
         };

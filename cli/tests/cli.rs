@@ -329,12 +329,25 @@ fn sweep_csv_has_every_grid_point() {
     let text = std::fs::read_to_string(&out).unwrap();
     assert_eq!(text.lines().count(), 2593);
     // The workbench's export writes the same format (one writer in core).
-    let paths: Vec<String> = text.lines().next().unwrap().split(',').skip(1).take(6).map(str::to_owned).collect();
+    let paths: Vec<String> = text
+        .lines()
+        .next()
+        .unwrap()
+        .split(',')
+        .skip(1)
+        .take(6)
+        .map(str::to_owned)
+        .collect();
     assert_eq!(
         text.lines().next().unwrap(),
         airbag_core::study::sweep_csv::header(&paths).trim_end()
     );
-    assert!(text.lines().next().unwrap().contains(",status,objective,work_j [J],"));
+    assert!(
+        text.lines()
+            .next()
+            .unwrap()
+            .contains(",status,objective,work_j [J],")
+    );
     // Grid order, every row with the header's number of fields.
     let fields = text.lines().next().unwrap().split(',').count();
     for (i, l) in text.lines().skip(1).enumerate() {
@@ -775,4 +788,55 @@ fn simulate_prints_and_reports_a_hinged_lids_largest_angle() {
     let plain = airbag(&["simulate", "presets/drop-rig-variable-vent.ron"]);
     assert!(!stdout(&plain).contains("max lid angle"));
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn docs_outputs_md_is_what_the_table_generates() {
+    let o = airbag(&["outputs", "--markdown"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let committed =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/outputs.md"))
+            .unwrap_or_default();
+    assert!(
+        stdout(&o) == committed,
+        "docs/outputs.md is out of date: run `cargo run --bin airbag -- outputs --markdown > docs/outputs.md`"
+    );
+}
+
+#[test]
+fn outputs_lists_every_key_and_each_reads_back_from_simulate_json() {
+    let o = airbag(&["outputs"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert_eq!(text.lines().count(), airbag_core::run::outputs::TABLE.len());
+    for k in [
+        "peak_g",
+        "bags[B].vents[V].burst_time_s",
+        "seats[S].peak_g",
+        "dri",
+    ] {
+        assert!(text.lines().any(|l| l.starts_with(&format!("{k} "))), "{k}");
+    }
+    // Every top-level output of the table is a key of simulate --json with the same value
+    // (a rigid-body design, so that the landing's are there too).
+    let v = simulate_json(&["simulate", "presets/tl-stream-crosswind.ron", "--json"]);
+    let d = airbag_core_design("presets/tl-stream-crosswind.ron");
+    let mut run = airbag_core::simulate(&d).unwrap();
+    airbag_core::sizing::crew::append_dri_check(&d, &mut run);
+    for out in airbag_core::run::outputs::TABLE.iter().filter(|o| o.json) {
+        let want = out.read_run(&run.summary, Some(&run.trace));
+        assert_eq!(v[out.key].as_f64(), want, "{}", out.key);
+    }
+    // And the nested ones under the same names (bags, vents, seats, checks).
+    // A key as a JSON pointer: `bags[0].vents[1].burst_time_s` is /bags/0/vents/1/burst_time_s.
+    let mut seen = 0;
+    for (k, x) in airbag_core::run::outputs::values(&run.summary, Some(&run.trace)) {
+        if k.starts_with("checks[") || !k.contains(['.', '[']) {
+            continue;
+        }
+        let pointer = format!("/{}", k.replace("].", "/").replace(['[', '.'], "/"));
+        assert_eq!(v.pointer(&pointer).and_then(|j| j.as_f64()), Some(x), "{k}");
+        seen += 1;
+    }
+    assert!(seen > 20, "{seen}");
 }

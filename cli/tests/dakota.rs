@@ -150,3 +150,75 @@ fn eval_maps_a_matrix_row_by_row_with_nan_for_failures() {
     );
     std::fs::remove_file(out).unwrap();
 }
+
+#[test]
+fn responses_are_any_output_of_the_table_by_index_or_name() {
+    let out = tmp("y-table.txt");
+    let o = airbag(&[
+        "eval",
+        DESIGN,
+        "--input",
+        &format!("{DIR}/salib-x.txt"),
+        "--output",
+        &out,
+        "--parameters",
+        "payload.mass_kg,impact.speed_mps",
+        "--responses",
+        "bags[0].peak_pressure_pa,bags[main].vents[lid].burst_time_s,checks[max_g].value,energy.work_j,rebound_speed_mps",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&out).unwrap();
+    std::fs::remove_file(out).unwrap();
+    let row: Vec<f64> = text
+        .lines()
+        .next()
+        .unwrap()
+        .split_whitespace()
+        .map(|x| x.parse().unwrap())
+        .collect();
+    let want = expected(550.0, 11.5);
+    let lid = want["bags"][0]["vents"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|v| v["name"] == "lid")
+        .unwrap();
+    let max_g = want["checks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["key"] == "max_g")
+        .unwrap();
+    assert_eq!(
+        row[0],
+        want["bags"][0]["peak_pressure_pa"].as_f64().unwrap()
+    );
+    assert_eq!(row[1], lid["burst_time_s"].as_f64().unwrap());
+    assert_eq!(row[2], max_g["value"].as_f64().unwrap());
+    assert_eq!(row[3], want["energy"]["work_j"].as_f64().unwrap());
+    // The run stops at the stop: it has no rebound speed, and the column says so.
+    assert!(want["rebound_speed_mps"].is_null());
+    assert!(row[4].is_nan());
+}
+
+#[test]
+fn a_landing_response_of_a_vertical_design_is_a_usage_error_before_any_run() {
+    let o = airbag(&[
+        "eval",
+        DESIGN,
+        "--input",
+        &format!("{DIR}/salib-x.txt"),
+        "--output",
+        &tmp("never.txt"),
+        "--parameters",
+        "payload.mass_kg,impact.speed_mps",
+        "--responses",
+        "peak_g,max_pitch_deg",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("max_pitch_deg") && err.contains("landing"),
+        "{err}"
+    );
+}

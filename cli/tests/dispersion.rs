@@ -245,3 +245,30 @@ fn the_slurm_scripts_run_an_array_and_merge_it() {
     std::fs::remove_dir_all(out).unwrap();
     std::fs::remove_file(result).unwrap();
 }
+
+#[test]
+fn defaults_disperse_a_design_s_default_inputs() {
+    let o = airbag(&[
+        "dispersion",
+        "presets/tl-stream.ron",
+        "--defaults",
+        "--samples",
+        "12",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v = json(&o);
+    assert_eq!(v["samples"], 12);
+    // The window's and the CLI's defaults are core's: four inputs for the TL Stream.
+    let inputs: Vec<&str> = v["sensitivity"][0]["inputs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["path"].as_str().unwrap())
+        .collect();
+    assert_eq!(inputs.len(), 4, "{inputs:?}");
+    assert!(inputs.contains(&"bags[*].vents[*].discharge"), "{inputs:?}");
+    // Without --defaults a design is not a spec.
+    let o = airbag(&["dispersion", "presets/tl-stream.ron", "--samples", "2"]);
+    assert_eq!(o.status.code(), Some(2));
+}

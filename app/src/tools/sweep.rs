@@ -62,7 +62,11 @@ impl Column {
             Column::Objective => "objective".into(),
             Column::Output(k) => {
                 let o = OUTPUTS[k];
-                let name = if o.symbol.is_empty() { o.label } else { o.symbol };
+                let name = if o.symbol.is_empty() {
+                    o.label
+                } else {
+                    o.symbol
+                };
                 match Unit::of(o.unit).symbol {
                     "" => name.to_owned(),
                     u => format!("{name} ({u})"),
@@ -92,7 +96,9 @@ impl Column {
             Column::Index => row.index as f64,
             Column::Param(k) => row.values.get(k).copied().unwrap_or(f64::NAN),
             Column::Objective => m.map_or(f64::NAN, |m| m.objective),
-            Column::Output(k) => m.map_or(f64::NAN, |m| Unit::of(OUTPUTS[k].unit).show(m.values[k])),
+            Column::Output(k) => {
+                m.map_or(f64::NAN, |m| Unit::of(OUTPUTS[k].unit).show(m.values[k]))
+            }
             Column::Status => match &row.outcome {
                 Outcome::Ran(m) if m.valid => 0.0,
                 Outcome::Ran(_) => 1.0,

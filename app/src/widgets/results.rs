@@ -211,18 +211,25 @@ fn canopy_rows(ui: &mut Ui, design: &Design, s: &Summary) {
         .read(s)
         .filter(|_| !outputs::CANOPY_PEAK_FORCE.is_zero(peak))
         .map_or(String::new(), |t| format!(" at {}", Unit::MS.format(t)));
-    output_row(ui, &outputs::CANOPY_PEAK_FORCE, format!(
-            "{}{share}{at}",
-            shown(&outputs::CANOPY_PEAK_FORCE, peak, 4)
+    output_row(
+        ui,
+        &outputs::CANOPY_PEAK_FORCE,
+        format!("{}{share}{at}", shown(&outputs::CANOPY_PEAK_FORCE, peak, 4)),
+        None,
+    );
+    output_row(
+        ui,
+        &outputs::CANOPY_WORK,
+        run_value(&outputs::CANOPY_WORK, s, 4),
+        None,
+    );
+    output_row(
+        ui,
+        &outputs::CANOPY_RELEASED_TIME,
+        outputs::CANOPY_RELEASED_TIME.read(s).map_or_else(
+            || "not released".to_owned(),
+            |t| format!("at {}", Unit::MS.format(t)),
         ),
-        None,
-    );
-    output_row(ui, &outputs::CANOPY_WORK, run_value(&outputs::CANOPY_WORK, s, 4),
-        None,
-    );
-    output_row(ui, &outputs::CANOPY_RELEASED_TIME, outputs::CANOPY_RELEASED_TIME
-            .read(s)
-            .map_or_else(|| "not released".to_owned(), |t| format!("at {}", Unit::MS.format(t))),
         None,
     );
 }
@@ -575,10 +582,7 @@ mod tests {
     #[test]
     fn rounding_noise_shows_as_zero_without_a_time() {
         // Seen in the window: "Max roll 7.64e-18° at 1635 ms".
-        assert_eq!(
-            shown_at(&outputs::MAX_ROLL, 7.64e-18, Some(1.635), 3),
-            "0°"
-        );
+        assert_eq!(shown_at(&outputs::MAX_ROLL, 7.64e-18, Some(1.635), 3), "0°");
         assert_eq!(
             shown_at(&outputs::MAX_ROLL, 2.5, Some(1.635), 3),
             "2.50° at 1635 ms"

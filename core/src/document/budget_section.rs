@@ -2,8 +2,8 @@
 //! fabric, container, electric ducted fans and their assignment to bags, power — with their
 //! defaults and validation. `sizing::budget` computes the budget from them.
 
-use crate::document::design::Design;
-use crate::document::validate::{Checker, Problem, fmt_value};
+use crate::document::problem::{Checker, Problem, fmt_value};
+use crate::physics::bag::Bag;
 use serde::{Deserialize, Serialize};
 
 /// Every budget input, saved in the design file as `budget: (...)`. Omitted fields take the
@@ -256,9 +256,8 @@ impl Default for Power {
 
 /// Checks the design's `budget` section and appends every problem with its field path
 /// (`budget.…`). [`Design::validate`] calls it.
-pub fn validate_budget(d: &Design, out: &mut Vec<Problem>) {
+pub fn validate_budget(b: &Budget, bags: &[Bag], out: &mut Vec<Problem>) {
     let mut ck = Checker(std::mem::take(out));
-    let b = &d.budget;
     if let Some(m) = b.mtow_kg {
         ck.positive("budget.mtow_kg", m);
     }
@@ -356,8 +355,8 @@ pub fn validate_budget(d: &Design, out: &mut Vec<Problem>) {
     }
     for (i, a) in inf.bags.iter().enumerate() {
         let p = format!("budget.inflation.bags[{i}]");
-        if !d.bags.iter().any(|bag| bag.name == a.bag) {
-            let names: Vec<&str> = d.bags.iter().map(|bag| bag.name.as_str()).collect();
+        if !bags.iter().any(|bag| bag.name == a.bag) {
+            let names: Vec<&str> = bags.iter().map(|bag| bag.name.as_str()).collect();
             ck.push(
                 format!("{p}.bag"),
                 format!("no bag named \"{}\" (bags: {})", a.bag, names.join(", ")),
@@ -378,7 +377,7 @@ pub fn validate_budget(d: &Design, out: &mut Vec<Problem>) {
         }
     }
     if inf.default_fans_per_bag == 0
-        && d.bags
+        && bags
             .iter()
             .any(|bag| !inf.bags.iter().any(|a| a.bag == bag.name))
     {

@@ -1,5 +1,9 @@
 //! The design document: everything a simulation needs, saved and shared as RON (or JSON).
 
+use crate::document::budget_section::{Budget, validate_budget};
+use crate::document::landing_section::Landing;
+use crate::document::problem::Problem;
+use crate::document::rescue_section::{Rescue, validate_rescue};
 use crate::physics::atmosphere::{Ambient, STANDARD_GRAVITY};
 use crate::physics::bag::Bag;
 use crate::physics::impact::{Impact, Payload};
@@ -32,13 +36,13 @@ pub struct Design {
     /// Pass/fail limits.
     pub criteria: Criteria,
     /// Weight-budget inputs (sections 1.13–1.14). Default: the paper's components.
-    pub budget: crate::document::budget_section::Budget,
+    pub budget: Budget,
     /// Rescue-parachute data for the activation-height envelope. Default: the TL Stream's.
-    pub rescue: crate::document::rescue_section::Rescue,
+    pub rescue: Rescue,
     /// The rigid-body landing model (attitude, drift, bag positions, friction, seats, airframe
     /// points). Default `None`: the vertical model, a payload falling straight down.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub landing: Option<crate::document::landing_section::Landing>,
+    pub landing: Option<Landing>,
 }
 
 impl Default for Design {
@@ -53,10 +57,45 @@ impl Default for Design {
             bags: vec![Bag::default()],
             solver: SolverSettings::default(),
             criteria: Criteria::default(),
-            budget: crate::document::budget_section::Budget::default(),
-            rescue: crate::document::rescue_section::Rescue::default(),
+            budget: Budget::default(),
+            rescue: Rescue::default(),
             landing: None,
         }
+    }
+}
+
+impl Design {
+    /// Checks the `budget` section against this design's bags (`budget.…`), appending every
+    /// problem to `out` ([`validate_budget`]).
+    pub fn validate_budget(&self, out: &mut Vec<Problem>) {
+        validate_budget(&self.budget, &self.bags, out);
+    }
+
+    /// Checks the `rescue` section with this design's payload, air and gravity (`rescue.…`),
+    /// appending every problem to `out` ([`validate_rescue`]).
+    pub fn validate_rescue(&self, out: &mut Vec<Problem>) {
+        validate_rescue(
+            &self.rescue,
+            self.payload.mass_kg,
+            &self.environment.ambient,
+            self.environment.gravity_mps2,
+            out,
+        );
+    }
+
+    /// The mass under the rescue canopy `m` (kg) and the air density `ρ` (kg/m³): the rescue
+    /// section's own values where set, else the payload mass and the ambient air.
+    pub fn rescue_mass_and_density(&self) -> (f64, f64) {
+        self.rescue
+            .mass_and_density(self.payload.mass_kg, &self.environment.ambient)
+    }
+}
+
+impl Landing {
+    /// A landing section for `d`'s payload and bags ([`Landing::for_bags`]): a start for
+    /// editing, not data.
+    pub fn for_design(d: &Design) -> Self {
+        Self::for_bags(d.payload.mass_kg, &d.bags)
     }
 }
 

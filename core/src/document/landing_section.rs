@@ -8,8 +8,8 @@
 //! has `z` along the ground's normal and `x` along the aircraft's heading at touch-down. Pitch is
 //! positive nose-up, roll positive right wing down, yaw positive nose-left.
 
-use crate::document::design::Design;
-use crate::document::validate::{Checker, Problem, fmt_value};
+use crate::document::problem::{Checker, Problem, fmt_value};
+use crate::physics::bag::Bag;
 use serde::{Deserialize, Serialize};
 
 /// Largest number of strips a bag may be cut into.
@@ -317,16 +317,16 @@ impl Default for Ground {
 }
 
 impl Landing {
-    /// A landing section for `d` with every bag mounted side by side across the fuselage
-    /// 0.3 m below the CG, axes along it, and inertia from the mass as a uniform 6 × 9 × 1.5 m
-    /// box (`I = m·(b² + c²)/12`): a start for editing, not data.
-    pub fn for_design(d: &Design) -> Self {
-        let m = d.payload.mass_kg;
-        let widths: Vec<f64> = d.bags.iter().map(|b| bag_width(&b.shape)).collect();
+    /// A landing section for a payload of `mass_kg` on `bags` with every bag mounted side by
+    /// side across the fuselage 0.3 m below the CG, axes along it, and inertia from the mass
+    /// as a uniform 6 × 9 × 1.5 m box (`I = m·(b² + c²)/12`): a start for editing, not data.
+    /// [`crate::document::design::Design`] has it for its own bags as `Landing::for_design`.
+    pub fn for_bags(mass_kg: f64, bags: &[Bag]) -> Self {
+        let m = mass_kg;
+        let widths: Vec<f64> = bags.iter().map(|b| bag_width(&b.shape)).collect();
         let total: f64 = widths.iter().sum();
         let mut y = total / 2.0;
-        let mounts = d
-            .bags
+        let mounts = bags
             .iter()
             .zip(&widths)
             .map(|(b, w)| {
@@ -397,11 +397,9 @@ pub fn bag_width(s: &crate::physics::shape::Shape) -> f64 {
 /// Upper bound on any body dimension (m).
 const MAX_SIZE_M: f64 = 1.0e3;
 
-/// Checks the landing section of `d` (`landing.…`); [`Design::validate`] calls it.
-pub fn validate_landing(d: &Design, out: &mut Vec<Problem>) {
-    let Some(l) = &d.landing else {
-        return;
-    };
+/// Checks a design's landing section `l` against its `bags` (`landing.…`);
+/// [`crate::document::design::Design::validate`] calls it, and checks the landing's criteria.
+pub fn validate_landing(l: &Landing, bags: &[Bag], out: &mut Vec<Problem>) {
     let mut c = Checker(Vec::new());
     let b = &l.body;
     let ok = c.positive_max("landing.body.ixx_kg_m2", b.ixx_kg_m2, 1e9, "kg·m²")
@@ -433,7 +431,7 @@ pub fn validate_landing(d: &Design, out: &mut Vec<Problem>) {
     }
     for (i, m) in l.mounts.iter().enumerate() {
         let p = format!("landing.mounts[{i}]");
-        if !d.bags.iter().any(|bag| bag.name == m.bag) {
+        if !bags.iter().any(|bag| bag.name == m.bag) {
             c.push(
                 format!("{p}.bag"),
                 format!("names no bag of the design: \"{}\"", m.bag),
@@ -449,7 +447,7 @@ pub fn validate_landing(d: &Design, out: &mut Vec<Problem>) {
         c.range((p.as_str(), "z_m"), m.z_m, -MAX_SIZE_M, MAX_SIZE_M, "m");
         c.range((p.as_str(), "axis_deg"), m.axis_deg, -360.0, 360.0, "°");
     }
-    for (i, bag) in d.bags.iter().enumerate() {
+    for (i, bag) in bags.iter().enumerate() {
         if l.mount(&bag.name).is_none() {
             c.push(
                 "landing.mounts",
@@ -566,22 +564,13 @@ pub fn validate_landing(d: &Design, out: &mut Vec<Problem>) {
             c.non_negative_max("landing.canopy.release_time_s", t, 1e4, "s");
         }
     }
-    let k = &d.criteria;
-    for (name, v) in [
-        ("max_pitch_deg", k.max_pitch_deg),
-        ("max_roll_deg", k.max_roll_deg),
-        ("max_seat_g", k.max_seat_g),
-    ] {
-        if let Some(v) = v {
-            c.positive_max(("criteria", name), v, 1e6, "");
-        }
-    }
     out.extend(c.0);
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::document::design::Design;
 
     #[test]
     fn default_section_for_the_default_design_validates() {

@@ -11,6 +11,7 @@ pub mod io;
 pub mod landing_section;
 pub mod param;
 pub mod presets;
+pub mod problem;
 pub mod rescue_section;
 pub mod share;
 pub mod validate;

@@ -3,8 +3,8 @@
 //! with their defaults (the TL Stream's; sources in `sizing::envelope`) and
 //! validation. `sizing::envelope` computes the envelope from them.
 
-use crate::document::design::Design;
-use crate::document::validate::{Checker, Problem, fmt_value};
+use crate::document::problem::{Checker, Problem, fmt_value};
+use crate::physics::atmosphere::Ambient;
 use crate::physics::parachute::{Canopy, descent_speed};
 use serde::{Deserialize, Serialize};
 
@@ -110,22 +110,30 @@ pub enum AirbagReady {
     Ignored,
 }
 
-/// The mass under the canopy `m` (kg) and the air density `ρ` (kg/m³) of a design's rescue:
-/// the section's own values where set, else the payload mass and the design's ambient air.
-pub fn mass_and_density(d: &Design) -> (f64, f64) {
-    let r = &d.rescue;
-    (
-        r.mass_kg.unwrap_or(d.payload.mass_kg),
-        r.air_density_kg_m3
-            .unwrap_or_else(|| d.environment.ambient.density_kg_m3()),
-    )
+impl Rescue {
+    /// The mass under the canopy `m` (kg) and the air density `ρ` (kg/m³): the section's own
+    /// values where set, else the payload mass `payload_mass_kg` and the design's `ambient`
+    /// air.
+    pub fn mass_and_density(&self, payload_mass_kg: f64, ambient: &Ambient) -> (f64, f64) {
+        (
+            self.mass_kg.unwrap_or(payload_mass_kg),
+            self.air_density_kg_m3
+                .unwrap_or_else(|| ambient.density_kg_m3()),
+        )
+    }
 }
 
-/// Checks the design's `rescue` section and appends every problem with its field path
-/// (`rescue.…`). [`Design::validate`] calls it.
-pub fn validate_rescue(d: &Design, out: &mut Vec<Problem>) {
+/// Checks a design's `rescue` section `r` and appends every problem with its field path
+/// (`rescue.…`); the design's payload mass, ambient air and gravity set the fall it checks.
+/// [`crate::document::design::Design::validate`] calls it.
+pub fn validate_rescue(
+    r: &Rescue,
+    payload_mass_kg: f64,
+    ambient: &Ambient,
+    gravity_mps2: f64,
+    out: &mut Vec<Problem>,
+) {
     let mut ck = Checker(std::mem::take(out));
-    let r = &d.rescue;
     if let Some(m) = r.mass_kg {
         ck.positive_max("rescue.mass_kg", m, 1e6, "kg");
     }
@@ -219,10 +227,10 @@ pub fn validate_rescue(d: &Design, out: &mut Vec<Problem>) {
     }
     ck.range("rescue.time_step_s", r.time_step_s, 1e-5, 0.1, "s");
     // The fall takes about max_height/v_d after the opening: keep it under the step cap.
-    let (m, rho) = mass_and_density(d);
+    let (m, rho) = r.mass_and_density(payload_mass_kg, ambient);
     let v_d = descent_speed(
         m,
-        d.environment.gravity_mps2,
+        gravity_mps2,
         rho,
         r.canopy.drag_area_m2(),
         r.aircraft_drag_area_m2,

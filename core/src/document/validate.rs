@@ -1,223 +1,15 @@
 //! Physical validation of a design: every problem, each with its field path.
 
 use crate::document::design::{Design, FORMAT_VERSION};
+use crate::document::landing_section::validate_landing;
+use crate::document::problem::{Checker, PathLike};
 use crate::physics::atmosphere::Ambient;
 use crate::physics::discharge::DischargeModel;
 use crate::physics::impact::Impact;
 use crate::physics::shape::Shape;
 use crate::physics::vent::Vent;
-use std::fmt;
 
-/// One thing wrong with a design.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Problem {
-    /// Field path, e.g. `bags[0].vents[1].min_pressure_pa`.
-    pub path: String,
-    /// What is wrong, with the offending value.
-    pub message: String,
-}
-
-impl fmt::Display for Problem {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: {}", self.path, self.message)
-    }
-}
-
-/// Every problem found in a design (never empty when returned as an error).
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Problems(pub Vec<Problem>);
-
-impl fmt::Display for Problems {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} problem(s) in the design:", self.0.len())?;
-        for p in &self.0 {
-            write!(f, "\n  {p}")?;
-        }
-        Ok(())
-    }
-}
-
-impl std::error::Error for Problems {}
-
-impl Problems {
-    /// The problem at exactly this path, if any.
-    pub fn at(&self, path: &str) -> Option<&Problem> {
-        self.0.iter().find(|p| p.path == path)
-    }
-}
-
-/// A number in a message for people, compact whatever its size: up to six significant digits,
-/// plain for ordinary magnitudes (`600`, `0.0125`, `-5`), scientific at or above 1e6 and
-/// below 1e-3 (`1e308`, `2.5e-7`; Rust's `{}` prints 1e308 as 309 digits), and `NaN`,
-/// `infinity`, `-infinity` in words. Every problem and error message that quotes a value
-/// uses it.
-pub fn fmt_value(x: f64) -> String {
-    if x.is_nan() {
-        return "NaN".into();
-    }
-    if x.is_infinite() {
-        return if x > 0.0 { "infinity" } else { "-infinity" }.into();
-    }
-    if x == 0.0 {
-        return "0".into();
-    }
-    // Rounded to six significant digits first, so that the rounded value's exponent decides
-    // (999999.7 is 1e6, not 1000000).
-    let sci = format!("{x:.5e}");
-    let (mantissa, exponent) = sci.split_once('e').unwrap_or((&sci, "0"));
-    let exponent: i32 = exponent.parse().unwrap_or(0);
-    if !(-3..6).contains(&exponent) {
-        return format!("{}e{exponent}", trim_zeros(mantissa));
-    }
-    let decimals = (5 - exponent).max(0) as usize;
-    trim_zeros(&format!("{x:.decimals$}")).to_owned()
-}
-
-/// `1.50000` → `1.5`, `2.000` → `2`; a number without a decimal point is left alone.
-fn trim_zeros(s: &str) -> &str {
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.')
-    } else {
-        s
-    }
-}
-
-/// A field path, rendered only when a problem is reported (validation runs once per
-/// simulation, and a sweep runs thousands).
-pub(crate) trait PathLike: Copy {
-    /// The rendered path.
-    fn render(self) -> String;
-}
-
-impl PathLike for &str {
-    fn render(self) -> String {
-        self.to_owned()
-    }
-}
-
-impl PathLike for &String {
-    fn render(self) -> String {
-        self.clone()
-    }
-}
-
-/// `(prefix, leaf)` renders as `prefix.leaf`.
-impl PathLike for (&str, &str) {
-    fn render(self) -> String {
-        format!("{}.{}", self.0, self.1)
-    }
-}
-
-/// Collects problems; each check records one with its path and returns whether it passed.
-pub(crate) struct Checker(pub(crate) Vec<Problem>);
-
-impl Checker {
-    pub(crate) fn push(&mut self, path: impl Into<String>, message: impl Into<String>) {
-        self.0.push(Problem {
-            path: path.into(),
-            message: message.into(),
-        });
-    }
-
-    /// Finite and strictly positive.
-    pub(crate) fn positive(&mut self, path: impl PathLike, v: f64) -> bool {
-        if !v.is_finite() {
-            self.push(
-                path.render(),
-                format!("must be a finite number, got {}", fmt_value(v)),
-            );
-            false
-        } else if v <= 0.0 {
-            self.push(
-                path.render(),
-                format!("must be positive, got {}", fmt_value(v)),
-            );
-            false
-        } else {
-            true
-        }
-    }
-
-    /// Finite, positive and at most `hi`.
-    pub(crate) fn positive_max(
-        &mut self,
-        path: impl PathLike,
-        v: f64,
-        hi: f64,
-        unit: &str,
-    ) -> bool {
-        self.positive(path, v) && self.range(path, v, 0.0, hi, unit)
-    }
-
-    /// Finite, not negative and at most `hi`.
-    pub(crate) fn non_negative_max(
-        &mut self,
-        path: impl PathLike,
-        v: f64,
-        hi: f64,
-        unit: &str,
-    ) -> bool {
-        self.non_negative(path, v) && self.range(path, v, 0.0, hi, unit)
-    }
-
-    /// Finite and not negative.
-    pub(crate) fn non_negative(&mut self, path: impl PathLike, v: f64) -> bool {
-        if !v.is_finite() {
-            self.push(
-                path.render(),
-                format!("must be a finite number, got {}", fmt_value(v)),
-            );
-            false
-        } else if v < 0.0 {
-            self.push(
-                path.render(),
-                format!("must not be negative, got {}", fmt_value(v)),
-            );
-            false
-        } else {
-            true
-        }
-    }
-
-    pub(crate) fn finite(&mut self, path: impl PathLike, v: f64) -> bool {
-        if v.is_finite() {
-            true
-        } else {
-            self.push(
-                path.render(),
-                format!("must be a finite number, got {}", fmt_value(v)),
-            );
-            false
-        }
-    }
-
-    /// Finite and within `[lo, hi]`.
-    pub(crate) fn range(
-        &mut self,
-        path: impl PathLike,
-        v: f64,
-        lo: f64,
-        hi: f64,
-        unit: &str,
-    ) -> bool {
-        if !self.finite(path, v) {
-            return false;
-        }
-        if v < lo || v > hi {
-            self.push(
-                path.render(),
-                format!(
-                    "must be between {} and {} {unit}, got {}",
-                    fmt_value(lo),
-                    fmt_value(hi),
-                    fmt_value(v)
-                ),
-            );
-            return false;
-        }
-        true
-    }
-}
+pub use crate::document::problem::{Problem, Problems, fmt_value};
 
 /// Upper bound on any length (m): beyond it, inputs are typos, not airbags.
 const MAX_LENGTH_M: f64 = 1.0e3;
@@ -414,9 +206,21 @@ impl Design {
                 "needs solver.run_past_stop = true to measure the rebound",
             );
         }
-        crate::document::budget_section::validate_budget(self, &mut c.0);
-        crate::document::rescue_section::validate_rescue(self, &mut c.0);
-        crate::document::landing_section::validate_landing(self, &mut c.0);
+        self.validate_budget(&mut c.0);
+        self.validate_rescue(&mut c.0);
+        if let Some(l) = &self.landing {
+            validate_landing(l, &self.bags, &mut c.0);
+            // The landing model's criteria judge rigid-body designs only.
+            for (name, v) in [
+                ("max_pitch_deg", k.max_pitch_deg),
+                ("max_roll_deg", k.max_roll_deg),
+                ("max_seat_g", k.max_seat_g),
+            ] {
+                if let Some(v) = v {
+                    c.positive_max(("criteria", name), v, 1e6, "");
+                }
+            }
+        }
         if let Some(v) = k.max_dri
             && !(v.is_finite() && v >= 0.0)
         {

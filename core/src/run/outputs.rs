@@ -300,7 +300,7 @@ pub const WORK_RATIO: Output = Output {
     ..row!(
         "work_ratio",
         "W / ideal absorber",
-        "W/W_ideal",
+        "",
         "–",
         res::ONE,
         Read::Summary(|s| Some(s.work_ratio)),
@@ -1288,7 +1288,8 @@ pub enum Selector {
 
 impl Selector {
     fn parse(s: &str) -> Self {
-        s.parse().map_or_else(|_| Selector::Name(s.to_owned()), Selector::Index)
+        s.parse()
+            .map_or_else(|_| Selector::Name(s.to_owned()), Selector::Index)
     }
 
     fn find<'a, T: 'a>(
@@ -1371,7 +1372,9 @@ impl Query {
                 let bi = b.find(&s.bags, |x| x.name.as_str())?;
                 Owner::Vent(bi, v.find(&s.bags[bi].vents, |x| x.name.as_str())?)
             }
-            (Scope::Seat, [i]) => Owner::Seat(i.find(&s.landing.as_ref()?.seats, |x| x.name.as_str())?),
+            (Scope::Seat, [i]) => {
+                Owner::Seat(i.find(&s.landing.as_ref()?.seats, |x| x.name.as_str())?)
+            }
             (Scope::Check, [i]) => Owner::Check(i.find(&s.checks, |c| c.key.as_str())?),
             _ => return None,
         };
@@ -1456,7 +1459,12 @@ mod tests {
             assert!(!o.source.is_empty() && !o.unit.is_empty(), "{}", o.key);
             assert!(o.resolution >= 0.0 && o.resolution < 1e-3, "{}", o.key);
             if o.resolution > 0.0 {
-                assert_eq!(o.resolution, resolution::of(o.unit), "{}: its unit's rule", o.key);
+                assert_eq!(
+                    o.resolution,
+                    resolution::of(o.unit),
+                    "{}: its unit's rule",
+                    o.key
+                );
             }
             if let Some(at) = o.at {
                 assert_eq!(at.unit, "s", "{}: its time", o.key);
@@ -1472,7 +1480,11 @@ mod tests {
 
     #[test]
     fn every_instance_reads_back_through_its_key_by_index_and_by_name() {
-        for name in ["tl-stream.ron", "tl-stream-canopy-drag.ron", "drop-rig-dynamic-lid.ron"] {
+        for name in [
+            "tl-stream.ron",
+            "tl-stream-canopy-drag.ron",
+            "drop-rig-dynamic-lid.ron",
+        ] {
             let d = preset(name).unwrap().unwrap();
             let mut run = simulate(&d).unwrap();
             crate::sizing::crew::append_dri_check(&d, &mut run);
@@ -1504,7 +1516,13 @@ mod tests {
 
     #[test]
     fn bad_keys_say_why() {
-        for k in ["colour", "bags[0]", "bags[].peak_pressure_pa", "bags[0].colour", "energy"] {
+        for k in [
+            "colour",
+            "bags[0]",
+            "bags[].peak_pressure_pa",
+            "bags[0].colour",
+            "energy",
+        ] {
             assert!(parse(k).is_err(), "{k}");
         }
         let d = preset("tl-stream.ron").unwrap().unwrap();

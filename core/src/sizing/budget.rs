@@ -15,7 +15,7 @@
 //! folds; 2.7 kg of fabric on 37.55 m² is ≈ 72 g/m².
 
 pub use crate::document::budget_section::{
-    BagFans, Budget, Container, Fabric, Fan, Inflation, Power, validate_budget,
+    BagFans, Budget, Container, Fabric, Fan, Inflation, Power,
 };
 use crate::document::design::Design;
 use crate::document::validate::{Problem, Problems};
@@ -215,13 +215,13 @@ pub fn ambient_density(d: &Design) -> f64 {
 }
 
 /// Computes the weight budget of a design. The design is validated first (its own checks and
-/// [`validate_budget`]); every problem is returned rather than a wrong number.
+/// [`Design::validate_budget`]); every problem is returned rather than a wrong number.
 pub fn weight_budget(d: &Design) -> Result<BudgetReport, Problems> {
     let mut problems = match d.validate() {
         Ok(()) => Vec::new(),
         Err(p) => p.0,
     };
-    validate_budget(d, &mut problems);
+    d.validate_budget(&mut problems);
     dedup_problems(&mut problems);
     if !problems.is_empty() {
         return Err(Problems(problems));
@@ -1035,8 +1035,8 @@ mod tests {
         let mut d = tl_stream();
         d.budget.covers_mass_kg = -1.0;
         let mut p = Vec::new();
-        validate_budget(&d, &mut p);
-        validate_budget(&d, &mut p);
+        d.validate_budget(&mut p);
+        d.validate_budget(&mut p);
         assert_eq!(p.len(), 2);
         dedup_problems(&mut p);
         assert_eq!(p.len(), 1);

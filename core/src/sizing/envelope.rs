@@ -58,9 +58,7 @@
 //! [`Rescue`] for every field.
 
 use crate::document::design::Design;
-pub use crate::document::rescue_section::{
-    Activation, AirbagReady, MAX_STEPS, Rescue, mass_and_density, validate_rescue,
-};
+pub use crate::document::rescue_section::{Activation, AirbagReady, MAX_STEPS, Rescue};
 use crate::document::validate::Problems;
 pub use crate::physics::parachute::{Canopy, MIN_LINE_STRETCH_SPEED_MPS, descent_speed};
 use crate::sizing::budget;
@@ -182,7 +180,7 @@ impl Phase {
 }
 
 /// Integrates the fall of a design's rescue from activation until the height lost reaches
-/// `depth_m` (m). Does not validate: call [`validate_rescue`] first, or use
+/// `depth_m` (m). Does not validate: call [`Design::validate_rescue`] first, or use
 /// [`rescue_envelope`].
 pub fn trajectory(d: &Design, depth_m: f64) -> Trajectory {
     let r = &d.rescue;
@@ -312,7 +310,7 @@ pub fn trajectory(d: &Design, depth_m: f64) -> Trajectory {
 
 fn fall_of(d: &Design) -> Fall {
     let r = &d.rescue;
-    let (m, rho) = mass_and_density(d);
+    let (m, rho) = d.rescue_mass_and_density();
     Fall {
         m,
         g: d.environment.gravity_mps2,
@@ -609,16 +607,16 @@ pub fn assumptions() -> Vec<String> {
 }
 
 /// Computes the rescue envelope of a design. The design is validated first (its own checks,
-/// [`validate_rescue`], and [`budget::validate_budget`] when the airbag's fill time comes from
+/// [`Design::validate_rescue`], and [`Design::validate_budget`] when the airbag's fill time comes from
 /// the budget); every problem is returned rather than a wrong number.
 pub fn rescue_envelope(d: &Design) -> Result<EnvelopeReport, Problems> {
     let mut problems = match d.validate() {
         Ok(()) => Vec::new(),
         Err(p) => p.0,
     };
-    validate_rescue(d, &mut problems);
+    d.validate_rescue(&mut problems);
     if d.rescue.airbag_ready == AirbagReady::Budget {
-        budget::validate_budget(d, &mut problems);
+        d.validate_budget(&mut problems);
     }
     budget::dedup_problems(&mut problems);
     if !problems.is_empty() {

@@ -423,8 +423,8 @@ impl Study {
         match simulate_with(&d, RunOptions { trace: true }) {
             Ok(run) => {
                 let s = &run.summary;
-                let values =
-                    Output::ALL.map(|o| o.output().read_run(s, Some(&run.trace)).unwrap_or(f64::NAN));
+                let values = Output::ALL
+                    .map(|o| o.output().read_run(s, Some(&run.trace)).unwrap_or(f64::NAN));
                 let dri = values[Output::Dri.index()];
                 let mut failed = 0u64;
                 for (k, key) in self.criteria.iter().enumerate() {
@@ -1154,7 +1154,9 @@ mod tests {
     fn dri_matches_the_crew_module() {
         let d = base();
         let run = crate::simulate(&d).unwrap();
-        let ours = Output::Dri.output().read_run(&run.summary, Some(&run.trace));
+        let ours = Output::Dri
+            .output()
+            .read_run(&run.summary, Some(&run.trace));
         assert_eq!(ours, Some(crate::sizing::crew::dri(&run)));
     }
 

@@ -312,7 +312,10 @@ impl<'de> Deserialize<'de> for Metrics {
             fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
                 f.write_str("a sweep row's metrics")
             }
-            fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<Metrics, A::Error> {
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                mut map: A,
+            ) -> Result<Metrics, A::Error> {
                 use serde::de::Error;
                 let mut values = [None; OUTPUTS.len()];
                 let (mut oscillating, mut passes, mut valid) = (None, None, None);
@@ -338,7 +341,8 @@ impl<'de> Deserialize<'de> for Metrics {
                 }
                 Ok(Metrics {
                     values: out,
-                    oscillating: oscillating.ok_or_else(|| A::Error::missing_field("oscillating"))?,
+                    oscillating: oscillating
+                        .ok_or_else(|| A::Error::missing_field("oscillating"))?,
                     passes: passes.ok_or_else(|| A::Error::missing_field("passes"))?,
                     valid: valid.ok_or_else(|| A::Error::missing_field("valid"))?,
                     objective: objective.ok_or_else(|| A::Error::missing_field("objective"))?,
@@ -745,8 +749,8 @@ mod tests {
         assert!(ron.starts_with("(work_j:49312.5,"), "{ron}");
         assert_eq!(ron::from_str::<Metrics>(&ron).unwrap(), m);
         // A missing output is an error that names it.
-        let e = serde_json::from_str::<Metrics>(&json.replace("\"peak_g\":14.25,", ""))
-            .unwrap_err();
+        let e =
+            serde_json::from_str::<Metrics>(&json.replace("\"peak_g\":14.25,", "")).unwrap_err();
         assert!(e.to_string().contains("peak_g"), "{e}");
     }
 

@@ -123,6 +123,10 @@ mod tests {
         // The quoted header field holds a comma: every line has the same number of fields.
         let fields = |l: &str| l.split(',').count();
         assert_eq!(fields(lines[1]), fields(lines[0]) - 1);
-        assert_eq!(fields(lines[2]), fields(lines[1]) + 1, "its error holds a comma");
+        assert_eq!(
+            fields(lines[2]),
+            fields(lines[1]) + 1,
+            "its error holds a comma"
+        );
     }
 }
