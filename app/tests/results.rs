@@ -19,7 +19,10 @@ fn a_straight_drift_has_no_roll_and_the_rows_are_the_table_s() {
     settle(&mut h);
     let run = h.state().current().map(|(_, r)| r.clone()).unwrap();
     let roll = outputs::MAX_ROLL.read(&run.summary).unwrap();
-    assert!(roll.abs() < 1e-12 && roll != 0.0, "still noise in the data: {roll}");
+    assert!(
+        roll.abs() < 1e-12 && roll != 0.0,
+        "still noise in the data: {roll}"
+    );
     assert_eq!(result(&h, outputs::MAX_ROLL.label).as_deref(), Some("0°"));
     // A real value keeps its time.
     let pitch = result(&h, outputs::MAX_PITCH.label).unwrap();
@@ -28,6 +31,9 @@ fn a_straight_drift_has_no_roll_and_the_rows_are_the_table_s() {
     let peak = result(&h, outputs::PEAK_G.label).unwrap();
     let (value, rest) = peak.split_once(' ').unwrap();
     let g = outputs::PEAK_G.read(&run.summary).unwrap();
-    assert!((value.parse::<f64>().unwrap() / g - 1.0).abs() < 1e-3, "{peak} vs {g}");
+    assert!(
+        (value.parse::<f64>().unwrap() / g - 1.0).abs() < 1e-3,
+        "{peak} vs {g}"
+    );
     assert!(rest.starts_with("g at ") && rest.ends_with(" ms"), "{peak}");
 }

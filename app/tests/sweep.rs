@@ -131,7 +131,8 @@ fn a_small_sweep_fills_the_table_and_the_valid_only_filter_hides_rows() {
     // Sorting by a column keeps every row.
     h.get_by_label("Valid only").click();
     h.run();
-    h.get_by_label("peak g").click();
+    // The column of the output table's peak deceleration, by its symbol and display unit.
+    h.get_by_label("n_max (g)").click();
     h.run();
     assert_eq!(labels(&h, "Rows: "), vec!["Rows: 6 shown of 6".to_owned()]);
 }

@@ -220,7 +220,9 @@ fn canopy_rows(ui: &mut Ui, design: &Design, s: &Summary) {
     output_row(
         ui,
         &outputs::CANOPY_WORK,
-        run_value(&outputs::CANOPY_WORK, s, 4),
+        // In joules: the canopy's work is a small share of the landing's, either sign.
+        Unit::si("J")
+            .format(outputs::CANOPY_WORK.shown(outputs::CANOPY_WORK.read(s).unwrap_or(f64::NAN))),
         None,
     );
     output_row(

@@ -24,6 +24,20 @@
 //! assert_eq!(q.value(&run.summary, Some(&run.trace)), Some(run.summary.bags[0].peak_pressure_pa));
 //! ```
 //!
+//! # For scripts and bindings
+//!
+//! The public API, for a caller that lists outputs and reads them from runs (the Python
+//! bindings among them):
+//!
+//! - [`TABLE`]: every [`Output`] with its [`Output::generic_key`], [`Output::name`], unit,
+//!   description, source, [`Output::scope`] and whether it needs a landing section
+//!   ([`Output::landing_only`]) or the trace ([`Output::needs_trace`]);
+//! - [`value`]: one value of a run by key; [`parse`] checks a key once and
+//!   [`Query::value_of`] reads it from each run;
+//! - [`values`]: every value a run has, with its key; [`expand`] and [`instances`] the
+//!   instances without their values;
+//! - [`Output::shown`]: a value as displays show it (the resolution rule below).
+//!
 //! # Resolution
 //!
 //! Each output has a resolution (in its unit): the finest value worth showing. A value whose
@@ -228,7 +242,7 @@ pub const MIN_G: Output = Output {
         "g",
         res::G,
         Read::Summary(|s| Some(s.min_g)),
-        "The lowest payload acceleration during the stroke (g); −1 is free fall, which a pressure-only model never goes below.",
+        "The lowest payload acceleration during the stroke (g); −1 is free fall.",
         "paper section 1.12 (criterion n_min)"
     )
 };
@@ -1395,6 +1409,13 @@ impl Query {
     }
 }
 
+/// The value of the output `key` in `run`: `Err` when the key names no output, `Ok(None)`
+/// when the run has no such owner (a bag it does not have) or no value (a vent that never
+/// opened has no burst time).
+pub fn value(run: &Run, key: &str) -> Result<Option<f64>, KeyError> {
+    Ok(parse(key)?.value_of(run))
+}
+
 /// The table as Markdown: what `docs/outputs.md` holds (`airbag outputs --markdown`).
 pub fn markdown() -> String {
     let cell = |s: &str| s.replace('|', "\\|").replace('\n', " ");
@@ -1413,7 +1434,9 @@ pub fn markdown() -> String {
          `simulate`, `dakota`, `eval` and the dispersion has one; the sweep's runs do not). \
          Units are SI; displays show a value below the *resolution* as 0 (rounding noise of a \
          zero), data carry it exactly. *JSON* marks the top-level keys of \
-         `airbag simulate --json`.\n\n\
+         `airbag simulate --json`; the others are in its nested objects under the same names \
+         (`bags`, `vents`, `seats`, `checks`, `energy`, `strike`, `canopy`, \
+         `landing_energy`), except `end_speed_mps`, which is `|end_velocity_mps|`.\n\n\
          | key | label | symbol | unit | resolution | needs | JSON | meaning | source |\n\
          |---|---|---|---|---|---|---|---|---|\n",
     );
@@ -1527,6 +1550,8 @@ mod tests {
         }
         let d = preset("tl-stream.ron").unwrap().unwrap();
         let run = simulate(&d).unwrap();
+        assert_eq!(value(&run, "peak_g"), Ok(Some(run.summary.peak_g)));
+        assert!(value(&run, "peak_psi").is_err());
         // A bag the run does not have selects nothing.
         let q = parse("bags[7].peak_pressure_pa").unwrap();
         assert_eq!(q.value(&run.summary, None), None);

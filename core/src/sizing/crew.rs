@@ -27,6 +27,7 @@
 //! (the bags still hold the payload) is caught.
 
 use crate::document::design::Design;
+use crate::run::outputs;
 use crate::run::results::{Check, Run};
 use crate::sizing::worksheet::{Item, Limit, Worksheet};
 use serde::{Deserialize, Serialize};
@@ -149,7 +150,7 @@ pub fn crew_tolerance(d: &Design, run: &Run) -> CrewReport {
     let net = dri_response_of_run(run, spine, DriInput::NetAcceleration);
     let mut items = vec![
         Item::new(
-            "peak_g",
+            outputs::PEAK_G.key,
             "Load",
             "peak deceleration n_max",
             "max n(t)",
@@ -181,7 +182,7 @@ pub fn crew_tolerance(d: &Design, run: &Run) -> CrewReport {
             },
         ))),
         Item::new(
-            "dri",
+            outputs::DRI.key,
             "Spine",
             "Dynamic Response Index",
             "DRI = ω²·δ_max/g, δ'' + 2ζωδ' + ω²δ = a(t)",
@@ -205,7 +206,7 @@ pub fn crew_tolerance(d: &Design, run: &Run) -> CrewReport {
             net.dri
         )),
         Item::new(
-            "max_spine_compression_m",
+            outputs::SPINE_COMPRESSION.key,
             "Spine",
             "largest spinal compression",
             "δ_max",
@@ -216,7 +217,7 @@ pub fn crew_tolerance(d: &Design, run: &Run) -> CrewReport {
         .input("t", "time of the peak", resp.peak_time_s, "s"),
     ];
     if run.trace.is_empty() {
-        items.retain(|i| i.key != "dri" && i.key != "max_spine_compression_m");
+        items.retain(|i| i.key != outputs::DRI.key && i.key != outputs::SPINE_COMPRESSION.key);
     }
     CrewReport {
         sheet: Worksheet {
@@ -252,12 +253,12 @@ pub fn simulate_json_fields(d: &Design, run: &Run) -> serde_json::Map<String, se
     let mut put = |k: &str, v: serde_json::Value| {
         m.insert(k.into(), v);
     };
-    put("dri", serde_json::json!(finite_or_null(c.dri)));
+    put(outputs::DRI.key, serde_json::json!(finite_or_null(c.dri)));
     put("dri_limit", serde_json::json!(c.dri_limit));
     put("dri_passed", serde_json::json!(c.dri_passed));
     put("dri_input", serde_json::json!(c.dri_input.describe()));
     put(
-        "max_spine_compression_m",
+        outputs::SPINE_COMPRESSION.key,
         serde_json::json!(finite_or_null(c.max_spine_compression_m)),
     );
     put(
