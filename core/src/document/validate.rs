@@ -182,18 +182,25 @@ impl Design {
             );
         }
         let k = &self.criteria;
-        for (path, v) in [
-            ("criteria.max_g", k.max_g),
-            ("criteria.max_end_speed_mps", k.max_end_speed_mps),
-            ("criteria.max_end_height_m", k.max_end_height_m),
-            ("criteria.max_rebound_speed_mps", k.max_rebound_speed_mps),
+        // At most 10^6 in its unit: a larger limit is a typo, and W_ideal = m·g·n_limit·stroke
+        // of a 1e308 g limit overflows to infinity.
+        for (path, v, unit) in [
+            ("criteria.max_g", k.max_g, "g"),
+            ("criteria.max_end_speed_mps", k.max_end_speed_mps, "m/s"),
+            ("criteria.max_end_height_m", k.max_end_height_m, "m"),
+            (
+                "criteria.max_rebound_speed_mps",
+                k.max_rebound_speed_mps,
+                "m/s",
+            ),
             (
                 "criteria.max_time_above_threshold_s",
                 k.max_time_above_threshold_s,
+                "s",
             ),
         ] {
             if let Some(v) = v {
-                c.non_negative(path, v);
+                c.non_negative_max(path, v, 1e6, unit);
             }
         }
         if let Some(v) = k.min_g {
@@ -521,6 +528,20 @@ mod tests {
         ] {
             assert_eq!(fmt_value(x), want, "{x:e}");
         }
+    }
+
+    #[test]
+    fn a_criterion_limit_beyond_a_million_is_refused() {
+        // Seen by the input fuzz test: max_g 1e308 made W_ideal infinite.
+        let mut d = crate::document::presets::default_design();
+        d.criteria.max_g = Some(1e308);
+        let p = d.validate().unwrap_err();
+        assert_eq!(
+            p.at("criteria.max_g").map(|p| p.message.as_str()),
+            Some("must be between 0 and 1e6 g, got 1e308")
+        );
+        d.criteria.max_g = Some(1e6);
+        assert!(d.validate().is_ok());
     }
 
     #[test]
