@@ -1,9 +1,13 @@
 //! Physical and numerical invariants over random valid designs (proptest).
 //!
 //! Random designs span mass 1–5000 kg, impact 0.5–30 m/s, every shape kind, 0–4 vents of both
-//! kinds, one to four bags (sometimes scaled copies of the first, which the engine merges) and
-//! every `c_D` model. For each run that finishes:
+//! kinds (half of them opening at exactly 0, "open from the start"), one to four bags
+//! (sometimes scaled copies of the first, which the engine merges), bags filled above, at and
+//! below ambient (slack at touch-down) and every `c_D` model; half of them run past the stop
+//! through the rebound, where bags re-expand and go slack. For each run that finishes:
 //! - every summary number is finite, and the end reason is the one the events report;
+//! - a vent whose opening pressure its bag already holds at touch-down opens at t = 0;
+//! - no bag is ever below ambient pressure and no vent ever lets air in (slack fabric);
 //! - the work equals `ΔKE + ΔPE` within [`ENERGY_RTOL`] and `∫p dV` within [`GAS_ENERGY_RTOL`]
 //!   at `solver.rtol = 1e-9`, each relative to its side's energy scale (the strict 1e-6 of `W`
 //!   fails for some designs: the constants say where and by how much);
@@ -12,9 +16,12 @@
 //!
 //! The same invariants hold for random rigid-body designs (issue 11, validation f): a random
 //! design above under a random body (inertia, mounts, touch-down attitude, rates, drift,
-//! friction, slope, strips); there the payload's books are the landing's (kinetic, rotational
-//! and potential energy, gas, contact and friction work against the touch-down energy) and the
-//! gas mass is checked at the end of the stroke (the run goes on past it).
+//! friction, slope, strips; one in four touching down exactly level, where a bag's volume
+//! summed over its strips rounds a hair off its own), followed 0.5 s past the stroke as it
+//! rebounds and rocks; there the payload's books are the landing's (kinetic, rotational
+//! and potential energy, gas, contact and friction work against the touch-down energy), the
+//! gas mass is checked at the end of the stroke (the run goes on past it), and the largest
+//! pitch, roll and seat accelerations are at least the trace's.
 //!
 //! And monotonicity: with a vent open from the start, a larger vent never raises the peak
 //! pressure of a box bag.
@@ -222,9 +229,14 @@ fn vent() -> impl Strategy<Value = Vent> {
 
 fn gas() -> impl Strategy<Value = Gas> {
     prop_oneof![
-        3 => Just(Gas::default()),
-        1 => (1.1f64..1.67, 0.0f64..5_000.0).prop_map(|(gamma, p0)| Gas {
+        6 => Just(Gas::default()),
+        2 => (1.1f64..1.67, 0.0f64..5_000.0).prop_map(|(gamma, p0)| Gas {
             gamma,
+            initial_gauge_pressure_pa: p0,
+            ..Gas::default()
+        }),
+        // Under-filled: slack at touch-down.
+        1 => (-60_000.0f64..0.0).prop_map(|p0| Gas {
             initial_gauge_pressure_pa: p0,
             ..Gas::default()
         }),
@@ -390,6 +402,62 @@ fn check_run(d: &Design, r: &Run) -> Result<(), String> {
             return Err(format!("landing summary: {l:?}"));
         }
     }
+    // A vent whose opening pressure its bag holds at touch-down (a slack bag holds ambient) is
+    // open from the start, whatever the rounding of that pressure. (A compliant bag's gas
+    // stretches the fabric and holds less than its filling pressure.)
+    for (i, (bag, bs)) in d.bags.iter().zip(&s.bags).enumerate() {
+        if bag.fabric.is_some() {
+            continue;
+        }
+        let held = bag.gas.initial_gauge_pressure_pa.max(0.0);
+        for (j, (v, vs)) in bag.vents.iter().zip(&bs.vents).enumerate() {
+            if v.open_pressure() <= held && vs.burst_time_s != Some(0.0) {
+                return Err(format!(
+                    "bag {i} vent {j} opens at {} Pa, the bag holds {held} Pa at touch-down, but it burst at {:?}",
+                    v.open_pressure(),
+                    vs.burst_time_s
+                ));
+            }
+        }
+    }
+    // No bag below ambient, no vent letting air in.
+    for (i, b) in r.trace.bags.iter().enumerate() {
+        if let Some(k) = b.gauge_pressure_pa.iter().position(|&g| g < 0.0) {
+            return Err(format!(
+                "bag {i} at {} Pa at {} s",
+                b.gauge_pressure_pa[k], r.trace.time_s[k]
+            ));
+        }
+        for v in &b.vents {
+            if let Some(k) = v.mass_flow_kgps.iter().position(|&f| f < 0.0) {
+                return Err(format!("air flows into bag {i} at {} s", r.trace.time_s[k]));
+            }
+        }
+    }
+    // The landing's extremes are located between the trace's points (at the step ends).
+    if let (Some(l), Some(tr)) = (&s.landing, &r.trace.landing) {
+        let top = |v: &[f64]| v.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+        let (pitch, roll) = (top(&tr.pitch_deg), top(&tr.roll_deg));
+        if l.max_pitch_deg < pitch * (1.0 - 1e-12) || l.max_roll_deg < roll * (1.0 - 1e-12) {
+            return Err(format!(
+                "largest pitch {} and roll {} below the trace's {pitch} and {roll}",
+                l.max_pitch_deg, l.max_roll_deg
+            ));
+        }
+        for (seat, series) in l.seats.iter().zip(&tr.seat_g) {
+            let most = series
+                .values
+                .iter()
+                .copied()
+                .fold(f64::NEG_INFINITY, f64::max);
+            if seat.peak_g < most - 1e-12 * most.abs() {
+                return Err(format!(
+                    "seat {} peak {} below {most}",
+                    seat.name, seat.peak_g
+                ));
+            }
+        }
+    }
     if e.payload > ENERGY_RTOL || e.gas > GAS_ENERGY_RTOL {
         return Err(format!(
             "energy books: W {} vs payload {} ({:.2e}) vs gas {} ({:.2e}); relative to W: {:.2e}, {:.2e}",
@@ -548,6 +616,9 @@ fn rigid_design() -> impl Strategy<Value = Design> {
             -15.0f64..15.0,
         ),
         (-40.0f64..40.0, -40.0f64..40.0, -40.0f64..40.0),
+        // One in four touches down exactly level, without rates (the strips' volume sums
+        // then round off the bag's own, the case of a vent opening at 0 left shut).
+        prop::bool::weighted(0.25),
         (
             0.0f64..1.0,
             prop_oneof![3 => Just(0.0), 1 => 0.0f64..10.0],
@@ -568,7 +639,7 @@ fn rigid_design() -> impl Strategy<Value = Design> {
         ],
     )
         .prop_map(
-            |(mut d, (kx, ky, kz), mounts, drift, rates, ground, canopy)| {
+            |(mut d, (kx, ky, kz), mounts, drift, rates, level, ground, canopy)| {
                 let mut l = airbag_core::document::landing_section::Landing::for_design(&d);
                 // Inertia as a box of the payload's mass: m·(a² + b²)/12 for random extents.
                 let m = d.payload.mass_kg;
@@ -589,6 +660,10 @@ fn rigid_design() -> impl Strategy<Value = Design> {
                     t.roll_deg,
                 ) = drift;
                 (t.pitch_rate_dps, t.roll_rate_dps, t.yaw_rate_dps) = rates;
+                if level {
+                    (t.pitch_deg, t.roll_deg) = (0.0, 0.0);
+                    (t.pitch_rate_dps, t.roll_rate_dps, t.yaw_rate_dps) = (0.0, 0.0, 0.0);
+                }
                 (l.ground.friction, l.ground.slope_deg, l.strips) = ground;
                 l.settle_time_s = 0.5;
                 l.canopy = canopy.map(|(area, wind, z, tau, release)| {

@@ -2,6 +2,8 @@
 //! analytic answer.
 
 use airbag_core::document::design::Design;
+use airbag_core::document::io::{Format, parse_design};
+use airbag_core::document::landing_section::{REST_RATE, REST_SPEED, REST_TIME};
 use airbag_core::document::presets::preset;
 use airbag_core::run::results::{EndReason, Run};
 use airbag_core::run::simulation::{simulate, simulate_unreduced};
@@ -88,9 +90,17 @@ fn a_level_landing_is_the_vertical_model() {
     assert!(rel(s.work_j, r.work_j) < 1e-6);
     assert!(rel(s.end_velocity_mps, r.end_velocity_mps) < 1e-4);
     assert_eq!(s.end_reason, r.end_reason);
-    // A single box too, with one strip or many.
-    for strips in [1, 7, 32] {
+    // A single box too, with one strip or many, filled at ambient or under-filled (slack at
+    // touch-down).
+    for (strips, gauge) in [
+        (1, 0.0),
+        (7, 0.0),
+        (32, 0.0),
+        (16, -20_000.0),
+        (7, -20_000.0),
+    ] {
         let mut d = airbag_core::validation::problems::sealed_box(2.88, 1.2, 630.0, 6.4);
+        d.bags[0].gas.initial_gauge_pressure_pa = gauge;
         let mut l = airbag_core::document::landing_section::Landing::for_design(&d);
         l.strips = strips;
         let v = simulate(&d).unwrap();
@@ -267,16 +277,14 @@ fn seats_and_airframe_points_are_parameter_paths() {
     assert_eq!(raised.landing.as_ref().unwrap().points[1].z_m, 2.0);
     let n = d.landing.as_ref().unwrap().points.len();
     assert_eq!(set(&mut raised, &all, 3.0, Split::Each), n);
-    // High above the ground, nothing strikes.
-    assert!(
-        simulate(&raised)
-            .unwrap()
-            .summary
-            .landing
-            .unwrap()
-            .strike
-            .is_none()
-    );
+    // Raised 3 m, the propeller tip no longer strikes as the stroke ends (0.13 s): nothing
+    // touches until the slack bags have let the nose pitch down past 60°, a second later.
+    let raised = simulate(&raised).unwrap().summary;
+    let base_strike = base.landing.as_ref().unwrap().strike.clone().unwrap();
+    assert!(base_strike.time_s < 0.14, "{base_strike:?}");
+    let l = raised.landing.unwrap();
+    assert!(l.strike.as_ref().is_none_or(|s| s.time_s > 0.9), "{l:?}");
+    assert!(l.max_pitch_deg > 60.0, "{l:?}");
     let mut vertical = load("tl-stream.ron");
     assert_eq!(set(&mut vertical, &all, 3.0, Split::Each), 0);
     assert!(ParamPath::parse("landing.seats[0].w_m").is_err());
@@ -493,5 +501,278 @@ fn the_end_of_a_settled_landing_does_not_depend_on_the_steps() {
             (coarse - fine).abs() < 1e-4,
             "{name}: {coarse} at 1e-7 against {fine} at 1e-9"
         );
+    }
+}
+
+/// The design of the report that found vents with an opening pressure of 0 shut through a
+/// whole rigid-body landing: a box under a level body, its vent "open from the start".
+const ZERO_BURST: &str = r#"{"name": "zero burst pressure, level touch-down", "payload": {"mass_kg": 300.0},
+ "impact": {"Velocity": {"speed_mps": 5.0}},
+ "environment": {"ambient": {"Isa": {"altitude_m": 0.0}}, "gravity_mps2": 9.80665},
+ "bags": [{"name": "g0", "shape": {"Box": {"length_m": 1.2, "width_m": 1.0, "height_m": 0.6}},
+   "vents": [{"Fixed": {"name": "v0", "area_m2": 0.01, "open_pressure_pa": 0.0, "discharge": {"Constant": 0.6}}}],
+   "gas": {"gamma": 1.4, "gas_constant": 287.05, "initial_gauge_pressure_pa": 0.0, "initial_temperature_k": null}}],
+ "landing": {"description": "", "body": {"ixx_kg_m2": 160.0, "iyy_kg_m2": 200.0, "izz_kg_m2": 300.0, "ixz_kg_m2": 0.0},
+   "mounts": [{"bag": "g0", "x_m": 0.0, "y_m": 0.0, "z_m": -0.3, "axis_deg": 0.0}],
+   "touchdown": {"drift_speed_mps": 0.0, "drift_direction_deg": 0.0, "pitch_deg": 0.0, "roll_deg": 0.0,
+                 "pitch_rate_dps": 0.0, "roll_rate_dps": 0.0, "yaw_rate_dps": 0.0},
+   "ground": {"friction": 0.0, "friction_speed_mps": 0.05, "slope_deg": 0.0, "downhill_deg": 0.0,
+              "contact_stiffness_n_per_m": 1000000.0, "contact_damping_ratio": 0.3},
+   "seats": [{"name": "s", "x_m": 0.0, "y_m": 0.0, "z_m": 0.0}], "points": [], "strips": 16, "settle_time_s": 0.1}}"#;
+
+/// A vent whose opening pressure is 0 is open from the start, in the rigid-body model as in
+/// the vertical one, however its bag's pressure at touch-down rounds (its volume summed over
+/// the strips rounds a hair above `L·W·H`, so its gauge pressure started at −3e-11 Pa and the
+/// vent stayed shut through the whole landing: 20.12 g against the vertical model's 16.19 g).
+/// Every bag height from 0.40 to 0.80 m at 16 and 32 strips (before: 13 and 17 of the 41 shut),
+/// and a second, shorter bag that the body reaches later (before: opened at the first bag's
+/// burst, or never).
+#[test]
+fn a_vent_that_opens_at_zero_is_open_from_the_start() {
+    let d = parse_design(ZERO_BURST, Format::Json, None).unwrap();
+    let mut vertical = d.clone();
+    vertical.landing = None;
+    let (r, v) = (simulate(&d).unwrap(), simulate(&vertical).unwrap());
+    for s in [&r.summary, &v.summary] {
+        assert_eq!(s.bags[0].vents[0].burst_time_s, Some(0.0), "{s:?}");
+        assert!((s.peak_g - 16.19).abs() < 0.01, "{}", s.peak_g);
+    }
+    assert_same_stroke(&v, &r, 1e-9, "zero burst pressure, level");
+    for strips in [16, 32] {
+        for k in 0..=40 {
+            let h = 0.4 + 0.01 * f64::from(k);
+            let mut d = d.clone();
+            d.bags[0].shape = airbag_core::Shape::Box {
+                length_m: 1.2,
+                width_m: 1.0,
+                height_m: h,
+            };
+            d.landing.as_mut().unwrap().strips = strips;
+            let mut vertical = d.clone();
+            vertical.landing = None;
+            let (r, v) = (simulate(&d).unwrap(), simulate(&vertical).unwrap());
+            let what = format!("{h} m, {strips} strips");
+            assert_eq!(r.summary.bags[0].vents[0].burst_time_s, Some(0.0), "{what}");
+            assert_eq!(v.summary.bags[0].vents[0].burst_time_s, Some(0.0), "{what}");
+            assert_same_stroke(&v, &r, 1e-9, &what);
+        }
+    }
+    // A second bag 0.1 m shorter, under the body's other end: the body reaches it later, and
+    // its vent too is open from the start.
+    let mut two = d.clone();
+    let mut b = two.bags[0].clone();
+    b.name = "g1".into();
+    b.shape = airbag_core::Shape::Box {
+        length_m: 1.2,
+        width_m: 1.0,
+        height_m: 0.5,
+    };
+    two.bags.push(b);
+    let l = two.landing.as_mut().unwrap();
+    l.mounts[0].x_m = 0.8;
+    let mut m = l.mounts[0].clone();
+    m.bag = "g1".into();
+    m.x_m = -0.8;
+    l.mounts.push(m);
+    let s = simulate(&two).unwrap().summary;
+    for b in &s.bags {
+        assert_eq!(b.vents[0].burst_time_s, Some(0.0), "{}: {s:?}", b.name);
+    }
+}
+
+/// A bag below ambient pressure pulls nothing: fabric holds no vacuum, so it goes slack, its
+/// gas at ambient pressure in the volume that gas fills, and nothing draws outside air in
+/// through its open vents. On `tl-stream-drift.ron` the bags used to reach −4.95 kPa after the
+/// stroke and pull the airframe down with kilonewtons; now no bag is ever below ambient, no
+/// vent ever lets air in, and a slack bag's volume is its gas's at ambient pressure (here,
+/// filled at ambient, `V0·m/m0` at the filling temperature).
+#[test]
+fn a_slack_bag_pulls_nothing_and_lets_no_air_in() {
+    let mut d = load("tl-stream-drift.ron");
+    d.solver.output_interval_s = Some(1e-4);
+    let r = simulate(&d).unwrap();
+    let tr = &r.trace;
+    let (_, t_atm) = d.environment.ambient.conditions();
+    let mut slack = 0;
+    for (b, (bag, bs)) in tr.bags.iter().zip(d.bags.iter().zip(&r.summary.bags)) {
+        let (v0, m0) = (bag.shape.initial_volume(), bs.initial_gas_mass_kg);
+        for k in 0..tr.len() {
+            let what = format!("{} at {} s", b.name, tr.time_s[k]);
+            assert!(
+                b.gauge_pressure_pa[k] >= 0.0,
+                "{what}: {}",
+                b.gauge_pressure_pa[k]
+            );
+            assert!(b.mass_flow_kgps[k] >= 0.0, "{what}: air flows in");
+            for v in &b.vents {
+                assert!(v.mass_flow_kgps[k] >= 0.0, "{what}: air flows in");
+            }
+            if b.gauge_pressure_pa[k] == 0.0 && tr.time_s[k] > 0.0 {
+                slack += 1;
+                let m = b.gas_mass_kg[k];
+                assert!(rel(b.volume_m3[k], v0 * m / m0) < 1e-12, "{what}");
+                assert!((b.temperature_k[k] - t_atm).abs() < 1e-9, "{what}");
+                assert_eq!(b.mass_flow_kgps[k], 0.0, "{what}");
+            }
+        }
+    }
+    for b in &r.summary.bags {
+        assert!(b.vented_mass_kg > 0.0 && b.vents.iter().all(|v| v.vented_mass_kg >= 0.0));
+    }
+    // The bags are slack through much of the rocking after the stroke (a sixth of the
+    // points, each bag between its squeezes).
+    assert!(slack > tr.len() / 2, "{slack} of {}", 3 * tr.len());
+    let s = &r.summary;
+    let e = s.landing.as_ref().unwrap().landing_energy;
+    assert!(e.residual.abs() < 1e-6, "{e:?}");
+}
+
+/// A payload rebounding off a vented bag leaves it where the gas left in it fills the bag at
+/// ambient pressure and flies on freely (−1 g): the bag, slack from there, no longer pulls it
+/// back (the rigid envelope of before held it below ambient and pulled). It then rises as a
+/// ballistic body from that height and speed, `v² = v_s² − 2·g·(h − h_s)`, to the bag's
+/// height, where the rebound ends.
+#[test]
+fn a_rebounding_payload_is_not_pulled_back_by_its_bag() {
+    let mut d = airbag_core::validation::problems::sealed_box(2.88, 1.2, 630.0, 6.4);
+    d.bags[0]
+        .vents
+        .push(airbag_core::Vent::fixed("v", 0.02, 0.0));
+    d.solver.run_past_stop = true;
+    d.solver.rtol = 1e-10;
+    d.criteria.max_rebound_speed_mps = None;
+    d.solver.output_interval_s = Some(1e-4);
+    let r = simulate(&d).unwrap();
+    let tr = &r.trace;
+    let b = &tr.bags[0];
+    let g = d.environment.gravity_mps2;
+    // Where the rising payload first finds the bag slack.
+    let t_stop = r.summary.end_time_s;
+    let k_s = (0..tr.len())
+        .find(|&k| tr.time_s[k] > t_stop && b.gauge_pressure_pa[k] == 0.0)
+        .expect("the bag goes slack on the way up");
+    let (h_s, v_s) = (tr.height_m[k_s], tr.velocity_mps[k_s]);
+    assert!(h_s < 1.2 && v_s > 1.0, "{h_s} m, {v_s} m/s");
+    for k in 0..tr.len() {
+        let what = format!("at {} s", tr.time_s[k]);
+        assert!(b.gauge_pressure_pa[k] >= 0.0, "{what}");
+        assert!(tr.accel_g[k] >= -1.0 - 1e-12, "pulled down {what}");
+        if k >= k_s {
+            assert!((tr.accel_g[k] + 1.0).abs() < 1e-12, "{what}");
+            let v2 = v_s * v_s - 2.0 * g * (tr.height_m[k] - h_s);
+            assert!(
+                (tr.velocity_mps[k].powi(2) - v2).abs() < 1e-8 * v_s * v_s,
+                "{what}"
+            );
+        }
+    }
+    let last = tr.len() - 1;
+    assert!(
+        (tr.height_m[last] - 1.2).abs() < 1e-9,
+        "{}",
+        tr.height_m[last]
+    );
+}
+
+/// The landing's extremes are the dense output's, not the step ends': on a slowly rocking
+/// body (a two-box body given a pitch rate and a roll rate, 85 steps in 1.5 s) the largest
+/// pitch and roll and the seat's peak are at least every point of a 0.01 ms trace and within
+/// 1e-7 of its largest (before: the step ends' largest, up to 1.2e-3 below), their times
+/// within a trace interval; on the drift preset, at least every point of a 0.1 ms trace.
+#[test]
+fn landing_extremes_are_located_between_steps() {
+    let mut rocking = resting_two_box_body(600.0, 1.0, 0.6, 0.3, 670.0, 0.0);
+    rocking.solver.max_time_s = 1.5;
+    let l = rocking.landing.as_mut().unwrap();
+    l.touchdown.pitch_rate_dps = 3.0;
+    l.touchdown.roll_rate_dps = -2.0;
+    l.seats
+        .push(airbag_core::document::landing_section::BodyPoint {
+            name: "pilot".into(),
+            x_m: 1.2,
+            y_m: 0.3,
+            z_m: 0.4,
+        });
+    for (what, mut d, dt, tol) in [
+        ("rocking", rocking, 1e-5, 1e-7),
+        ("drift", load("tl-stream-drift.ron"), 1e-4, f64::INFINITY),
+    ] {
+        let s = simulate(&d).unwrap().summary;
+        let l = s.landing.as_ref().unwrap();
+        d.solver.output_interval_s = Some(dt);
+        let r = simulate(&d).unwrap();
+        let tr = r.trace.landing.as_ref().unwrap();
+        let t = &r.trace.time_s;
+        let check = |name: &str, located: f64, when: f64, series: &[f64]| {
+            let (k, top) = series
+                .iter()
+                .enumerate()
+                .fold(
+                    (0, f64::NEG_INFINITY),
+                    |a, (k, &v)| if v > a.1 { (k, v) } else { a },
+                );
+            assert!(
+                located >= top - 1e-12 * top.abs() && located - top <= tol * top.abs(),
+                "{what} {name}: {located} against the trace's {top}"
+            );
+            if tol.is_finite() {
+                assert!(
+                    (when - t[k]).abs() <= dt,
+                    "{what} {name}: at {when}, not {}",
+                    t[k]
+                );
+            }
+        };
+        let abs = |v: &[f64]| v.iter().map(|x| x.abs()).collect::<Vec<_>>();
+        check(
+            "pitch",
+            l.max_pitch_deg,
+            l.max_pitch_time_s,
+            &abs(&tr.pitch_deg),
+        );
+        check(
+            "roll",
+            l.max_roll_deg,
+            l.max_roll_time_s,
+            &abs(&tr.roll_deg),
+        );
+        for (seat, series) in l.seats.iter().zip(&tr.seat_g) {
+            check(&seat.name, seat.peak_g, seat.peak_time_s, &series.values);
+        }
+    }
+}
+
+/// Rest is one number, [`REST_SPEED`] and [`REST_RATE`] held for [`REST_TIME`]: a body on
+/// sealed bags on frictionless ground, turning about its vertical axis (nothing slows that)
+/// at 0.95 of the rest rate, or sliding at 0.95 of the rest speed, has been at rest since
+/// touch-down and its landing ends with the stroke; at 1.05 it is still moving when the
+/// settling time runs out, and the summary says so.
+#[test]
+fn rest_is_one_threshold() {
+    for (spin, slide, rests) in [
+        (0.95, 0.0, true),
+        (1.05, 0.0, false),
+        (0.0, 0.95, true),
+        (0.0, 1.05, false),
+    ] {
+        let mut d = resting_two_box_body(600.0, 1.0, 0.6, 0.3, 670.0, 0.0);
+        let l = d.landing.as_mut().unwrap();
+        l.touchdown.yaw_rate_dps = (spin * REST_RATE).to_degrees();
+        l.touchdown.drift_speed_mps = slide * REST_SPEED;
+        l.settle_time_s = 0.5;
+        let s = simulate(&d).unwrap().summary;
+        let end = s.landing.as_ref().unwrap().landing_end_time_s;
+        let moving = s.warnings.iter().any(|w| w.contains("still moving"));
+        let what = format!(
+            "spin {spin}, slide {slide}: ends at {end} s, {:?}",
+            s.warnings
+        );
+        assert_eq!(moving, !rests, "{what}");
+        if rests {
+            // At rest from the start: the landing ends with the stroke.
+            assert!(end <= s.end_time_s + REST_TIME, "{what}");
+        } else {
+            assert!((end - (s.end_time_s + 0.5)).abs() < 1e-9, "{what}");
+        }
     }
 }

@@ -15,6 +15,20 @@ use serde::{Deserialize, Serialize};
 /// Largest number of strips a bag may be cut into.
 pub const MAX_STRIPS: usize = 256;
 
+/// A landing is at rest while its CG moves slower than this (m/s), 1 cm/s, and it turns
+/// slower than [`REST_RATE`], for [`REST_TIME`]: the run then ends, settled
+/// ([`Landing::settle_time_s`]). The one definition of rest; a landing cut off by its settling
+/// time while still moving faster is flagged in its summary.
+pub const REST_SPEED: f64 = 0.01;
+
+/// A landing is at rest while it turns slower than this (rad/s): 0.01 rad/s, 0.573°/s
+/// ([`REST_SPEED`]).
+pub const REST_RATE: f64 = 0.01;
+
+/// How long a landing must stay at rest ([`REST_SPEED`], [`REST_RATE`]) for the run to end,
+/// settled (s): 50 ms.
+pub const REST_TIME: f64 = 0.05;
+
 /// The rigid-body landing model's inputs, saved as `landing: Some((...))`. Omitted fields take
 /// the defaults below.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -41,8 +55,9 @@ pub struct Landing {
     pub strips: usize,
     /// How long the landing is followed after the stroke ends, at most (s): pitch, roll,
     /// slide, strikes and tip-over are judged over the stroke and this time. The landing ends
-    /// earlier once the body has come to rest (CG under 1 cm/s and rotation under 0.6°/s for
-    /// 50 ms) or tipped past 90°. Default 1.5.
+    /// earlier once the body has come to rest (the CG under [`REST_SPEED`], 1 cm/s, and the
+    /// rotation under [`REST_RATE`], 0.01 rad/s = 0.573°/s, for [`REST_TIME`], 50 ms) or
+    /// tipped past 90°. Default 1.5.
     pub settle_time_s: f64,
     /// The rescue canopy still pulling after touch-down. Default `None`: the canopy is
     /// assumed gone at the first touch (collapsed or released), as the vertical model has it.

@@ -12,12 +12,32 @@
 //!
 //! The bag's volume is then `V = V_geom(h) + C·max(p − p_atm, 0)` with the compliance
 //! `C = V₀/K` (m³/Pa) taken at the inflated volume `V₀` (the stretch is small: a few per cent),
-//! and the fabric does not take compression (a slack bag below ambient is the geometric one).
+//! and the fabric does not take compression: below ambient the bag goes slack
+//! ([`slack_state`]), compliant or not.
 //! The force on the payload stays `(p − p_atm)·dV_geom/dh` (the stretch is the membrane's own
 //! equilibrium, not the payload's), and the fabric stores `½·C·(p − p_atm)²` of strain
 //! energy, which the energy books count. With `E·t → ∞` the bag is today's bag exactly.
 
 use serde::{Deserialize, Serialize};
+
+/// The state of gas of mass `m` (kg) in a bag whose envelope it would fill below ambient
+/// pressure, with `rho_ambient` the density of the bag's gas on its isentrope at the ambient
+/// pressure `p_atm` (kg/m³, `(p_atm/K)^(1/γ)`, module [`crate::physics::gas`]): `(p, V, ρ)` =
+/// `(p_atm, m/ρ_a, ρ_a)` (Pa, m³, kg/m³).
+///
+/// Fabric carries tension, not compression, and holds no vacuum: where the envelope `V(h)`
+/// of the volume law is larger than the gas fills at ambient pressure, the outside air
+/// presses the fabric in (it folds and wrinkles; the envelope's top and bottom stay where
+/// the body and the ground put them) until the gas is at ambient pressure. The bag is then
+/// slack: its gauge pressure is 0, so it pushes nothing (`(p − p_atm)·∂V/∂q = 0`) and its
+/// vents carry nothing (no pressure difference across them: nothing draws the outside air
+/// in), and its gas keeps its isentrope. It takes up load again once the envelope has been
+/// pressed down to `m/ρ_a`. The paper's model has no slack state: its bags are rigid
+/// envelopes, at whatever pressure.
+#[inline]
+pub fn slack_state(m: f64, rho_ambient: f64, p_atm: f64) -> (f64, f64, f64) {
+    (p_atm, m / rho_ambient, rho_ambient)
+}
 
 /// A compliant fabric (module doc).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -95,6 +115,22 @@ pub fn compliant_pressure(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A slack bag holds its gas at ambient pressure on the gas's isentrope.
+    #[test]
+    fn a_slack_bag_holds_its_gas_at_ambient_pressure() {
+        let (p_atm, gamma) = (101_325.0, 1.4);
+        // Gas filled to 120 kPa, 300 K, then vented to 0.9 kg.
+        let k = 120e3 / (120e3f64 / (287.05 * 300.0)).powf(gamma);
+        let rho_a = (p_atm / k).powf(1.0 / gamma);
+        let (p, v, rho) = slack_state(0.9, rho_a, p_atm);
+        assert_eq!(p, p_atm);
+        assert!((k * rho.powf(gamma) - p_atm).abs() < 1e-9 * p_atm);
+        assert!((v * rho - 0.9).abs() < 1e-15);
+        // Colder than at the fill: T = T0·(p_atm/p0)^((γ−1)/γ).
+        let t = p / (rho * 287.05);
+        assert!((t - 300.0 * (p_atm / 120e3).powf(0.4 / 1.4)).abs() < 1e-9);
+    }
 
     #[test]
     fn bulk_stiffness_is_the_thin_cylinders() {

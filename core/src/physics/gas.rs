@@ -1,9 +1,16 @@
 //! The gas in a bag: an ideal gas whose remaining mass follows the isentrope `p/ρ^γ = const`.
 //!
 //! Source: the paper, section 1.3 (ideal gas, isentropic process), with the standard forms of
-//! NOTES.md. Outflow through a vent carries the enthalpy of the bag gas, so the gas left behind
-//! expands or compresses isentropically; this is exactly the adiabatic energy balance
-//! `dU = −p·dV − c_p·T·ṁ·dt` (checked in the tests of `simulation`).
+//! NOTES.md. Outflow through a vent carries the enthalpy of the bag gas, so the gas
+//! left behind expands or compresses isentropically; this is exactly the adiabatic energy
+//! balance `dU = −p·dV − c_p·T·ṁ·dt` (checked in the tests of `simulation`).
+//!
+//! The isentrope needs the gas only to leave. Gas flowing in would break it: outside air
+//! entering at its own stagnation enthalpy `c_p·T_atm` mixes with gas of another entropy
+//! (irreversibly), and the mixture's `p/ρ^γ` is no longer the bag's `K`; a bag that took air in
+//! would need its internal energy as a state of its own. None does: a fabric bag cannot be
+//! below ambient pressure (it goes slack instead, [`crate::physics::fabric::slack_state`]), so
+//! nothing ever pushes air in through its vents, and `K` stays each bag's constant.
 
 use crate::physics::atmosphere::AIR_GAS_CONSTANT;
 use serde::{Deserialize, Serialize};
@@ -17,7 +24,10 @@ pub struct Gas {
     /// Specific gas constant `R` (J/(kg·K)). Default 287.05 (dry air, ISO 2533).
     pub gas_constant: f64,
     /// Gauge pressure at impact `p0 − p_atm` (Pa). Default 0: the paper's rig equalises to
-    /// ambient before the drop (section 1.7).
+    /// ambient before the drop (section 1.7). The bag holds the gas that fills its inflated
+    /// volume at `p0`; below ambient (a negative value) that gas cannot hold the fabric out,
+    /// and the bag starts slack, at ambient pressure in a smaller volume
+    /// ([`crate::physics::fabric::slack_state`]).
     pub initial_gauge_pressure_pa: f64,
     /// Gas temperature at impact (K). Default `None`: the ambient temperature.
     pub initial_temperature_k: Option<f64>,
@@ -67,6 +77,12 @@ impl Isentrope {
         }
     }
 
+    /// Density (kg/m³) at pressure `p` (Pa): `ρ = (p/K)^(1/γ)`; at the ambient pressure, the
+    /// density of a slack bag's gas ([`crate::physics::fabric::slack_state`]).
+    pub fn density_at(&self, p: f64) -> f64 {
+        (p / self.k).powf(1.0 / self.gamma)
+    }
+
     /// Temperature (K) at pressure `p` (Pa) and density `ρ`: `T = p/(ρ·R)`.
     #[inline]
     pub fn temperature(&self, p: f64, rho: f64) -> f64 {
@@ -101,5 +117,7 @@ mod tests {
         // Halving the volume: p rises by 2^γ.
         assert!((s.pressure(2.0 * rho0) / 101_325.0 - 2f64.powf(1.4)).abs() < 1e-12);
         assert!((s.cp() - 1004.675).abs() < 1e-3);
+        assert!((s.density_at(101_325.0) - rho0).abs() < 1e-15);
+        assert!((s.density_at(2f64.powf(1.4) * 101_325.0) - 2.0 * rho0).abs() < 1e-14);
     }
 }

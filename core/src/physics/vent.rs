@@ -2,6 +2,12 @@
 //! hinged lid with inertia (module [`crate::physics::hinged_lid`]).
 //!
 //! Pressures here are **gauge** pressures `p − p_atm` (Pa), as in the paper's Table 2.
+//!
+//! An open vent is an orifice between the bag and the atmosphere, and the orifice law runs
+//! either way with the upstream side's state ([`crate::physics::orifice::Orifice::flow`]): a
+//! burst fixed vent is a hole. A lid held shut by its spring or its membrane (no open area)
+//! admits nothing. A fabric bag is never below ambient (it goes slack instead,
+//! [`crate::physics::fabric::slack_state`]), so its open vents only ever let gas out.
 
 use crate::physics::discharge::DischargeModel;
 use crate::physics::hinged_lid::{Flap, LidAreaLaw};

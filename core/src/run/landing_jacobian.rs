@@ -808,7 +808,8 @@ mod tests {
     }
 
     /// States of a preset's model: heights from touch-down to flattened bags, tilts that put
-    /// strips flat and airframe points into the ground, slides, rates, part-vented bags.
+    /// strips flat and airframe points into the ground, slides, rates, part-vented bags, and
+    /// slack ones.
     fn states(m: &Model) -> Vec<Vec<f64>> {
         let y0 = m.initial_state();
         let e = m.body_index();
@@ -825,6 +826,9 @@ mod tests {
             (0.005, -0.3, 1.0, -0.2, 0.0, 0.0, 0.0, 0.4, 0.0, 0.3),
             (0.005, -0.1, 0.0, 0.0, 0.0, 0.0, 0.3, 0.0, 0.0, 0.3),
             (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.3),
+            // Slack bags (their gas fills less than the envelope at ambient), tilted and level.
+            (0.8, 1.0, 2.0, 0.5, 4.0, -3.0, 0.3, -0.4, 0.1, 0.3),
+            (0.8, -1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5),
         ] {
             let mut y = y0.clone();
             y[H] = h;
@@ -848,7 +852,7 @@ mod tests {
 
     /// Every entry of the closed form equals central differences of the right-hand side, to
     /// 1e-5 of the larger of the entry and its row's largest, on the rigid-body presets (with
-    /// all vents open, so the vent laws count).
+    /// all vents open, so the vent laws count), with bags taut and slack.
     #[test]
     fn the_closed_form_jacobian_equals_differences() {
         for name in crate::document::presets::RIGID_BODY_PRESETS {
@@ -857,6 +861,11 @@ mod tests {
             m.open.iter_mut().for_each(|o| *o = true);
             let n = m.dim();
             let nc = m.stiff_dim();
+            let slack = states(&m)
+                .iter()
+                .filter(|y| (0..m.bags.len()).any(|i| m.gauge(i, y) == 0.0))
+                .count();
+            assert!(slack >= 2, "{name}: {slack} states with a slack bag");
             for (k, y) in states(&m).iter().enumerate() {
                 let mut jac = vec![f64::NAN; n * nc];
                 let steps: Vec<f64> = y[..nc].iter().map(|v| 1.5e-8 * v.abs().max(1e-3)).collect();

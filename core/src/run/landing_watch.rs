@@ -1,6 +1,8 @@
 //! What a rigid-body run watches besides the stroke: attitude extremes, seat peaks, the first
 //! airframe strike, the support margin and the tip-over verdict, and the landing's trace
-//! columns. The simulation feeds it every accepted step.
+//! columns. The simulation feeds it every accepted step, and locates the extremes (the
+//! largest pitch and roll, the seats' peaks, the least support margin) between the steps on
+//! the dense output, as it does the stroke's peak deceleration.
 //!
 //! **Tip-over** (after Messuri & Klein 1985 and Papadopoulos & Rey 1996, the force-angle
 //! family of stability measures): the support polygon is the convex hull, on the ground, of
@@ -10,6 +12,7 @@
 //! tipped over when it ends the landing with the CG outside the polygon (it is still going
 //! over the outermost support) or tilts past 90°.
 
+use crate::document::landing_section::{REST_RATE, REST_SPEED, REST_TIME};
 use crate::physics::rigid_body::{convex_hull_of_sorted, euler, hull_order, support_margin, tilt};
 use crate::physics::spine::{SpineModel, dri_response};
 use crate::run::landing::{BodyModel, Loads, Pose};
@@ -30,21 +33,27 @@ pub(crate) struct Watch {
     pub(crate) end_time: f64,
     /// Time followed after the stroke (s).
     pub(crate) settle_time: f64,
-    max_pitch: (f64, f64),
-    max_roll: (f64, f64),
-    min_margin: f64,
-    last_margin: f64,
+    /// The largest `|pitch|` (rad), refined between steps.
+    pub(crate) pitch_peak: Peak,
+    /// The largest `|roll|` (rad), refined between steps.
+    pub(crate) roll_peak: Peak,
+    /// The least support margin, as the largest of its negative (m), refined between steps.
+    pub(crate) margin_peak: Peak,
+    /// `|pitch|` (rad) at the last observation.
+    pub(crate) last_pitch: f64,
+    /// `|roll|` (rad) at the last observation.
+    pub(crate) last_roll: f64,
+    /// The support margin at the last observation (m).
+    pub(crate) last_margin: f64,
     last_tilt: f64,
     struck: Vec<bool>,
     strike: Option<(usize, f64)>,
     initial_energy: f64,
-    /// The support polygon's candidate points on the ground, in a fixed order.
-    pts: Vec<Vector2<f64>>,
-    /// `pts` in [`hull_order`] at the last observation: the order moves little between
-    /// steps, so re-sorting it by insertion costs about one comparison a point.
-    order: Vec<usize>,
-    sorted: Vec<Vector2<f64>>,
-    hull: Vec<Vector2<f64>>,
+    /// The support polygon at the step ends.
+    support: Support,
+    /// The support polygon for the margin between the steps (a margin found there is
+    /// refined on the dense output through a shared reference).
+    pub(crate) probe: std::cell::RefCell<Support>,
     /// The last observation's attitude and ground position, as bits: the rotation, the CG's
     /// ground point and its projection along gravity ([`Self::observe`]).
     last_key: Option<[u64; 13]>,
@@ -57,12 +66,17 @@ pub(crate) struct Watch {
     pub(crate) released: Option<f64>,
 }
 
-/// The body counts as at rest below this CG speed (m/s)...
-pub(crate) const REST_SPEED: f64 = 0.01;
-/// ...and this rotation rate (rad/s, 0.57°/s)...
-pub(crate) const REST_RATE: f64 = 0.01;
-/// ...held for this long (s): the landing then ends, settled.
-pub(crate) const REST_TIME: f64 = 0.05;
+/// The support polygon's buffers ([`Support::margin`]).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Support {
+    /// The support polygon's candidate points on the ground, in a fixed order.
+    pts: Vec<Vector2<f64>>,
+    /// `pts` in [`hull_order`] at the last observation: the order moves little between
+    /// steps, so re-sorting it by insertion costs about one comparison a point.
+    order: Vec<usize>,
+    sorted: Vec<Vector2<f64>>,
+    hull: Vec<Vector2<f64>>,
+}
 
 /// How far a body moving at `speed` (m/s) and turning at `rate` (rad/s) is from rest (–):
 /// `max(speed/REST_SPEED, rate/REST_RATE) − 1`, negative at rest. The one definition of rest,
@@ -91,18 +105,18 @@ impl Watch {
                 .collect(),
             end_time: f64::INFINITY,
             settle_time: body.settle_time,
-            max_pitch: (0.0, 0.0),
-            max_roll: (0.0, 0.0),
-            min_margin: f64::INFINITY,
+            pitch_peak: Peak::new(0.0, 0.0),
+            roll_peak: Peak::new(0.0, 0.0),
+            margin_peak: Peak::new(0.0, f64::NEG_INFINITY),
+            last_pitch: 0.0,
+            last_roll: 0.0,
             last_margin: f64::INFINITY,
             last_tilt: 0.0,
             struck: vec![false; body.points.len()],
             strike: None,
             initial_energy: model.body_energy(body, y0),
-            pts: Vec::new(),
-            order: Vec::new(),
-            sorted: Vec::new(),
-            hull: Vec::new(),
+            support: Support::default(),
+            probe: std::cell::RefCell::new(Support::default()),
             last_key: None,
             rest_since: None,
             last_t: 0.0,
@@ -113,6 +127,9 @@ impl Watch {
             released: None,
         };
         w.observe(body, &model.pose(body, y0), 0.0);
+        w.pitch_peak = Peak::resolved(0.0, w.last_pitch);
+        w.roll_peak = Peak::resolved(0.0, w.last_roll);
+        w.margin_peak = Peak::resolved(0.0, -w.last_margin);
         w
     }
 
@@ -158,7 +175,9 @@ impl Watch {
         }
     }
 
-    /// Takes in the body's `pose` at time `t` (s).
+    /// Takes in the body's `pose` at time `t` (s): whether it is at rest, and its attitude,
+    /// tilt and support margin there (the simulation takes the extremes from these,
+    /// [`Self::pitch_peak`] and its siblings).
     pub(crate) fn observe(&mut self, body: &BodyModel, pose: &Pose, t: f64) {
         let resting = rest_excess(pose.vel.norm(), pose.w_body.norm()) < 0.0;
         self.rest_since = if resting {
@@ -170,8 +189,8 @@ impl Watch {
         // The attitude's extremes, the tilt and the support margin are functions of the
         // rotation, the CG's ground point and its projection along gravity alone: where those
         // are the same to the bit as at the last observation (a level landing stays level),
-        // so are they, and nothing new is reached.
-        let cg = self.cg_projection(body, pose);
+        // so are they.
+        let cg = cg_projection(body, pose);
         let mut key = [0u64; 13];
         for (k, v) in pose
             .r
@@ -186,28 +205,35 @@ impl Watch {
         }
         self.last_key = Some(key);
         let (pitch, roll, _) = euler(&pose.r);
-        if pitch.abs() > self.max_pitch.0 {
-            self.max_pitch = (pitch.abs(), t);
-        }
-        if roll.abs() > self.max_roll.0 {
-            self.max_roll = (roll.abs(), t);
-        }
+        self.last_pitch = pitch.abs();
+        self.last_roll = roll.abs();
         self.last_tilt = tilt(&pose.r);
-        self.last_margin = self.margin(body, pose, cg);
-        self.min_margin = self.min_margin.min(self.last_margin);
+        self.last_margin = self.support.margin(body, pose, cg);
     }
+}
 
-    /// The CG's projection along gravity onto the ground (m, ground frame).
-    #[inline]
-    fn cg_projection(&self, body: &BodyModel, pose: &Pose) -> Vector2<f64> {
-        let g = body.gravity;
-        let k = pose.pos.z / g.z;
-        Vector2::new(pose.pos.x - g.x * k, pose.pos.y - g.y * k)
-    }
+/// `|pitch|` of the body at `pose` (rad): what [`Watch::pitch_peak`] follows.
+pub(crate) fn pitch_of(pose: &Pose) -> f64 {
+    euler(&pose.r).0.abs()
+}
 
+/// `|roll|` of the body at `pose` (rad): what [`Watch::roll_peak`] follows.
+pub(crate) fn roll_of(pose: &Pose) -> f64 {
+    euler(&pose.r).1.abs()
+}
+
+/// The CG's projection along gravity onto the ground (m, ground frame).
+#[inline]
+pub(crate) fn cg_projection(body: &BodyModel, pose: &Pose) -> Vector2<f64> {
+    let g = body.gravity;
+    let k = pose.pos.z / g.z;
+    Vector2::new(pose.pos.x - g.x * k, pose.pos.y - g.y * k)
+}
+
+impl Support {
     /// The support margin with the body at `pose` and the CG's projection `cg` (m), see the
     /// module docs.
-    fn margin(&mut self, body: &BodyModel, pose: &Pose, cg: Vector2<f64>) -> f64 {
+    pub(crate) fn margin(&mut self, body: &BodyModel, pose: &Pose, cg: Vector2<f64>) -> f64 {
         let c = Vector2::new(pose.pos.x, pose.pos.y);
         self.pts.clear();
         for (strips, e) in body.strips.iter().zip(&body.edges) {
@@ -242,7 +268,9 @@ impl Watch {
         convex_hull_of_sorted(&self.sorted, &mut self.hull);
         support_margin(&self.hull, cg)
     }
+}
 
+impl Watch {
     /// The landing's summary at the end of the run (state `y_end` at `t_end`).
     pub(crate) fn summary(
         &self,
@@ -275,12 +303,12 @@ impl Watch {
         let friction = y_end[model.friction_work_index()];
         let canopy_work = model.canopy_work(body, y_end);
         LandingSummary {
-            max_pitch_deg: self.max_pitch.0.to_degrees(),
-            max_pitch_time_s: self.max_pitch.1,
-            max_roll_deg: self.max_roll.0.to_degrees(),
-            max_roll_time_s: self.max_roll.1,
+            max_pitch_deg: self.pitch_peak.best.to_degrees(),
+            max_pitch_time_s: self.pitch_peak.t_best,
+            max_roll_deg: self.roll_peak.best.to_degrees(),
+            max_roll_time_s: self.roll_peak.t_best,
             tipped_over: self.beyond_recovery() || self.last_margin < 0.0,
-            tip_margin_m: self.min_margin,
+            tip_margin_m: -self.margin_peak.best,
             strike: self.strike.map(|(k, t)| Strike {
                 point: body.points[k].0.clone(),
                 time_s: t,
@@ -412,12 +440,70 @@ mod tests {
             skipped += usize::from(before == cached.last_key && before.is_some());
             fresh.last_key = None;
             fresh.observe(body, &pose, k as f64);
-            assert_eq!(cached.max_pitch, fresh.max_pitch);
-            assert_eq!(cached.max_roll, fresh.max_roll);
+            assert_eq!(cached.last_pitch.to_bits(), fresh.last_pitch.to_bits());
+            assert_eq!(cached.last_roll.to_bits(), fresh.last_roll.to_bits());
             assert_eq!(cached.last_tilt.to_bits(), fresh.last_tilt.to_bits());
             assert_eq!(cached.last_margin.to_bits(), fresh.last_margin.to_bits());
-            assert_eq!(cached.min_margin.to_bits(), fresh.min_margin.to_bits());
+            // The functions the extremes are refined with give the same numbers.
+            assert_eq!(pitch_of(&pose).to_bits(), fresh.last_pitch.to_bits());
+            assert_eq!(roll_of(&pose).to_bits(), fresh.last_roll.to_bits());
+            let probe = fresh
+                .probe
+                .borrow_mut()
+                .margin(body, &pose, cg_projection(body, &pose));
+            assert_eq!(probe.to_bits(), fresh.last_margin.to_bits());
         }
         assert_eq!(skipped, 20, "every second pose repeats the one before");
+    }
+
+    /// The least support margin is the dense output's: at most the margin at every point of a
+    /// 0.1 ms trace and within 1e-6 m of their least (the margin from the trace's attitude and
+    /// position), on the drift and crosswind presets and a slowly rocking two-box body.
+    #[test]
+    fn the_least_support_margin_is_located_between_steps() {
+        use crate::run::simulation::simulate;
+        let mut rocking =
+            crate::validation::problems::resting_two_box_body(600.0, 1.0, 0.6, 0.3, 670.0, 0.0);
+        rocking.solver.max_time_s = 1.5;
+        let t = &mut rocking.landing.as_mut().unwrap().touchdown;
+        t.pitch_rate_dps = 3.0;
+        t.roll_rate_dps = -2.0;
+        let presets = ["tl-stream-drift.ron", "tl-stream-crosswind.ron"];
+        let designs = presets
+            .iter()
+            .map(|n| preset(n).unwrap().unwrap())
+            .chain([rocking]);
+        for mut d in designs {
+            let located = simulate(&d).unwrap().summary.landing.unwrap().tip_margin_m;
+            d.solver.output_interval_s = Some(1e-4);
+            let r = simulate(&d).unwrap();
+            let m = Model::new(&d);
+            let body = m.body.as_ref().unwrap();
+            let tr = r.trace.landing.as_ref().unwrap();
+            let mut support = Support::default();
+            let least = (0..r.trace.len())
+                .map(|k| {
+                    let q = attitude(
+                        tr.pitch_deg[k].to_radians(),
+                        tr.roll_deg[k].to_radians(),
+                        tr.yaw_deg[k].to_radians(),
+                    );
+                    let zero = nalgebra::Vector3::zeros();
+                    let pose = Pose {
+                        r: q.to_rotation_matrix().into_inner(),
+                        pos: nalgebra::Vector3::new(tr.x_m[k], tr.y_m[k], tr.z_m[k]),
+                        vel: zero,
+                        w_body: zero,
+                        w: zero,
+                    };
+                    support.margin(body, &pose, cg_projection(body, &pose))
+                })
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                located <= least + 1e-9 && located >= least - 1e-6,
+                "{}: {located} against the trace's {least}",
+                d.name
+            );
+        }
     }
 }

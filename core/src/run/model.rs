@@ -13,8 +13,12 @@
 //! - per vent `j` (all bags, in order): `y[3+2·n_bags+j]`, mass vented through it (kg).
 //!
 //! Equations: `dh/dt = v`; `m·dv/dt = Σ_i (p_i − p_atm)·dV_i/dh − m·g` (virtual-work force,
-//! NOTES.md note 3); `dm_i/dt = −Σ ṁ_j` over the bag's open vents (orifice law, module
-//! [`crate::physics::orifice`]); `p_i = K_i·(m_i/V_i(h))^γ` (isentrope, [`crate::physics::gas`]).
+//! NOTES.md note 3); `dm_i/dt = −Σ ṁ_j` over the bag's open vents (orifice law between the bag
+//! and the atmosphere, module [`crate::physics::orifice`]); `p_i = K_i·(m_i/V_i(h))^γ`
+//! (isentrope, [`crate::physics::gas`]) while that is at least ambient, else the bag is slack:
+//! `p_i = p_atm` in the gas's own volume `m_i/ρ_a,i`, no push and no vent flow
+//! ([`crate::physics::fabric::slack_state`]). So no bag is ever below ambient, no outside air
+//! enters, and each bag's `K_i` holds for the whole run (module [`crate::physics::gas`]).
 //! Which vents have burst open, and whether each hinged lid sits on its seat, swings or rests
 //! against its limit, is discrete state held here, changed by the simulation's events.
 
@@ -22,7 +26,7 @@ use crate::document::design::Design;
 use crate::physics::discharge::DischargeModel;
 use crate::physics::gas::Isentrope;
 use crate::physics::hinged_lid::{Flap, LidMode};
-use crate::physics::orifice::{FlowRegime, Orifice};
+use crate::physics::orifice::{FlowRegime, Orifice, Stagnation};
 use crate::physics::shape::Shape;
 use crate::physics::vent::Vent;
 use crate::solver::integrator::OdeSystem;
@@ -57,7 +61,9 @@ pub struct BagModel {
     pub first_vent: usize,
     /// `c_p/R = γ/(γ − 1)` (–).
     pub cp_over_r: f64,
-    /// `(p_atm/K)^(1/γ)` (kg/m³): on the isentrope `(p_atm/p)^(1/γ)` is this over `ρ`.
+    /// `ρ_a = (p_atm/K)^(1/γ)` (kg/m³): the gas's density at ambient pressure, a slack bag's
+    /// ([`crate::physics::fabric::slack_state`]); on the isentrope `(p_atm/p)^(1/γ)` is this
+    /// over `ρ`.
     pub root_coeff: f64,
     /// The volume law, compiled.
     pub kernel: Kernel,
@@ -259,14 +265,18 @@ impl BagModel {
     }
 
     /// Pressure (Pa), volume (m³) and density (kg/m³) of gas mass `m` (kg) in geometric
-    /// volume `vg` (m³): the isentrope at `m/vg` (the volume floored at [`Self::v_floor`]),
-    /// or, for a compliant fabric above ambient, in the stretched volume `vg + C·(p − p_atm)`
-    /// ([`crate::physics::fabric::compliant_pressure`]).
+    /// volume `vg` (m³): the isentrope at `m/vg` (the volume floored at [`Self::v_floor`]);
+    /// below ambient the slack bag, the gas at ambient pressure in its own volume
+    /// ([`crate::physics::fabric::slack_state`]); for a compliant fabric above ambient, the
+    /// stretched volume `vg + C·(p − p_atm)` ([`crate::physics::fabric::compliant_pressure`]).
     #[inline(always)]
     pub fn gas_state(&self, vg: f64, m: f64, p_atm: f64) -> (f64, f64, f64) {
         let vol = vg.max(self.v_floor);
         let rho = m.max(0.0) / vol;
         let p = self.gas.pressure(rho);
+        if p < p_atm {
+            return crate::physics::fabric::slack_state(m.max(0.0), self.root_coeff, p_atm);
+        }
         if self.compliance == 0.0 || p <= p_atm {
             return (p, vol, rho);
         }
@@ -347,6 +357,8 @@ pub struct Model {
     pub p_atm: f64,
     /// Ambient temperature (K).
     pub t_atm: f64,
+    /// The atmosphere as the far side of every vent: ambient pressure and air density.
+    pub ambient: Stagnation,
     /// Payload height at touch-down (m).
     pub h0: f64,
     /// Impact speed (m/s, positive).
@@ -371,6 +383,7 @@ impl Model {
             g: 0.0,
             p_atm: 0.0,
             t_atm: 0.0,
+            ambient: Stagnation::default(),
             h0: 0.0,
             v1: 0.0,
             bags: Vec::new(),
@@ -451,6 +464,10 @@ impl Model {
         self.g = d.environment.gravity_mps2;
         self.p_atm = p_atm;
         self.t_atm = t_atm;
+        self.ambient = Stagnation {
+            pressure_pa: p_atm,
+            density_kg_m3: d.environment.ambient.density_kg_m3(),
+        };
         self.h0 = d.initial_height();
         self.v1 = d.impact_speed();
         self.open.clear();
@@ -703,7 +720,7 @@ impl Model {
     }
 
     /// Vent `j` of bag `i` at bag pressure `p` (Pa), given the bag's ideal mass flux per unit
-    /// effective area and regime (from [`Orifice::mass_flux_rho`], shared by its vents).
+    /// effective area and regime (from [`Self::flux`], shared by its vents).
     #[inline]
     pub(crate) fn vent_point(
         &self,
@@ -783,13 +800,23 @@ impl Model {
         }
     }
 
-    /// Ideal mass flux per unit effective area out of bag `i` at `(p, ρ)`, with
-    /// `(p_atm/p)^(1/γ)` taken from the isentrope (no transcendental).
+    /// Ideal mass flux per unit effective area out of bag `i` at `(p, ρ)` (kg/(s·m²)), the
+    /// orifice law between the bag and the atmosphere ([`Orifice::flow_with`]), with
+    /// `(p_atm/p)^(1/γ)` taken from the isentrope (no transcendental). The bag is never below
+    /// ambient ([`BagModel::gas_state`]), so it is the upstream side and the flux is never
+    /// negative: no outside air enters, which the isentrope needs (module
+    /// [`crate::physics::gas`]).
     #[inline]
     pub(crate) fn flux(&self, i: usize, p: f64, rho: f64) -> (f64, FlowRegime) {
         let b = &self.bags[i];
         let q = if rho > 0.0 { b.root_coeff / rho } else { 1.0 };
-        b.orifice.mass_flux_q(p, rho, self.p_atm, q)
+        let bag = Stagnation {
+            pressure_pa: p,
+            density_kg_m3: rho,
+        };
+        let f = b.orifice.flow_with(bag, self.ambient, q);
+        debug_assert!(f.flux >= 0.0, "bag {i} below ambient: {p} Pa");
+        (f.flux, f.regime)
     }
 
     /// Payload acceleration (m/s², up positive) at state `y`.

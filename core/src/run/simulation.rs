@@ -148,6 +148,7 @@ struct Scratch {
     y1: Vec<f64>,
     buf: Vec<f64>,
     pbuf: Vec<f64>,
+    gend: Vec<f64>,
     atol: Vec<f64>,
     end_y: Vec<f64>,
 }
@@ -212,6 +213,9 @@ pub(crate) struct Peak {
     a: (f64, f64),
     b: (f64, f64),
     samples: u8,
+    /// Relative spread (of the value) within which three samples count as one flat value,
+    /// not a maximum to refine (0: every local maximum is refined).
+    flat: f64,
 }
 
 impl Peak {
@@ -222,14 +226,30 @@ impl Peak {
             a: (t, q),
             b: (t, q),
             samples: 1,
+            flat: 0.0,
+        }
+    }
+
+    /// [`Self::new`] for a quantity whose rounding noise is not worth refining: a sample that
+    /// exceeds its neighbours by no more than [`FLAT`] of itself (a level landing's pitch,
+    /// roll and support margin, which move by rounding only) is kept as it is.
+    pub(crate) fn resolved(t: f64, q: f64) -> Self {
+        Self {
+            flat: FLAT,
+            ..Self::new(t, q)
         }
     }
 
     /// Adds a sample; returns true when the previous sample was a new best local maximum that
     /// should be refined over the two segments around it.
     fn push(&mut self, t: f64, q: f64) -> bool {
-        let refine =
-            self.samples >= 2 && self.b.1 >= self.a.1 && self.b.1 >= q && self.t_best == self.b.0;
+        let (a, b) = (self.a.1, self.b.1);
+        let noise = self.flat * b.abs();
+        let refine = self.samples >= 2
+            && b >= a
+            && b >= q
+            && self.t_best == self.b.0
+            && (self.flat == 0.0 || b - a > noise || b - q > noise);
         if q > self.best {
             self.best = q;
             self.t_best = t;
@@ -247,6 +267,10 @@ impl Peak {
         }
     }
 }
+
+/// Relative spread within which the samples of a [`Peak::resolved`] are one flat value (–):
+/// a thousand times the rounding of a step's state.
+const FLAT: f64 = 1e-12;
 
 /// Relative width (of the searched segment) to which [`peak_max`] locates a maximum (–). The
 /// value there is then exact to ~1e-12 of its curvature term, far below the integration error.
@@ -421,6 +445,9 @@ struct Simulation<'a> {
     buf: Vec<f64>,
     /// Gauge pressures (Pa) at the end of the last segment, the start of the next.
     pbuf: Vec<f64>,
+    /// Gauge pressures (Pa) at the end of the step just taken, as the vents' bursts see them
+    /// ([`Model::gauge`]), of the bags with a vent still shut (NaN for the others).
+    gend: Vec<f64>,
     /// Acceleration (g) at the end of the last segment.
     n_prev: f64,
     atol: Vec<f64>,
@@ -458,6 +485,7 @@ impl<'a> Simulation<'a> {
             mut y1,
             mut buf,
             mut pbuf,
+            mut gend,
             mut atol,
             end_y,
         } = sc;
@@ -488,6 +516,8 @@ impl<'a> Simulation<'a> {
         let nb = model.bags.len();
         pbuf.clear();
         pbuf.resize(nb, 0.0);
+        gend.clear();
+        gend.resize(nb, f64::NAN);
         let n0 = model.pressures_and_accel(&y0, &mut pbuf);
         peak_p.clear();
         peak_p.extend(pbuf.iter().map(|&p| Peak::new(0.0, p)));
@@ -527,6 +557,7 @@ impl<'a> Simulation<'a> {
             y1,
             buf,
             pbuf,
+            gend,
             n_prev: n0,
             atol,
             next_output: 0,
@@ -596,6 +627,7 @@ impl<'a> Simulation<'a> {
             y1,
             buf: self.buf,
             pbuf: self.pbuf,
+            gend: self.gend,
             atol: self.atol,
             end_y: self.end_y,
         }
@@ -722,11 +754,25 @@ impl<'a> Simulation<'a> {
                 }
                 done = true;
             }
+            if done {
+                // Extremes held by the run's last sample may lie inside its last segment.
+                self.refine_landing_tail();
+            }
+            // A vent whose bag has reached its opening pressure by the step's end without a
+            // crossing inside the step (the step ended within `BURST_TOLERANCE` below it, or
+            // the loads' rounding of the pressure at the step's start was already at it) opens
+            // here: rounding never keeps a vent shut.
+            let opened = !done
+                && match cut {
+                    // `y1` is the step's end, where the cut search took the gauge pressures.
+                    None => self.open_reached_at_step_end(t1, &y1),
+                    Some(_) => self.open_reached_vents(t1, &y1),
+                };
             let step_point = self.design.solver.output_interval_s.is_none();
             if step_point || cut.is_some() || done {
                 self.record_trace(t1, &y1);
             }
-            if cut.is_some() {
+            if cut.is_some() || opened {
                 self.integ.restart(&self.model, t1, &y1);
             } else {
                 self.integ.after_step(&self.model);
@@ -785,11 +831,13 @@ impl<'a> Simulation<'a> {
             };
         for (i, b) in model.bags.iter().enumerate() {
             let first = b.first_vent;
+            self.gend[i] = f64::NAN;
             if model.open[first..first + b.vents.len()].iter().all(|&o| o) {
                 continue;
             }
             // The gauge pressures at the segment start were computed at the end of the last one.
             let (ga, gb) = (self.pbuf[i], model.gauge(i, y1));
+            self.gend[i] = gb;
             for (j, v) in b.vents.iter().enumerate() {
                 if model.open[b.first_vent + j] {
                     continue;
@@ -1015,6 +1063,21 @@ impl<'a> Simulation<'a> {
                 refine(peak, f(y1), &f);
             }
             w.observe(body, pose, t1);
+            // The attitude's extremes and the least support margin, located on the dense
+            // output like the peaks above.
+            use crate::run::landing_watch::{cg_projection, pitch_of, roll_of};
+            let (pitch, roll, margin) = (w.last_pitch, w.last_roll, w.last_margin);
+            refine(&mut w.pitch_peak, pitch, &|y| {
+                pitch_of(&model.pose(body, y))
+            });
+            refine(&mut w.roll_peak, roll, &|y| roll_of(&model.pose(body, y)));
+            let probe = &w.probe;
+            refine(&mut w.margin_peak, -margin, &|y| {
+                let pose = model.pose(body, y);
+                -probe
+                    .borrow_mut()
+                    .margin(body, &pose, cg_projection(body, &pose))
+            });
         }
         for (l, peak) in self.lid_peaks.iter_mut().enumerate() {
             let (_, s) = model.flap(l);
@@ -1140,20 +1203,52 @@ impl<'a> Simulation<'a> {
         }
     }
 
-    /// Opens every closed vent whose opening pressure is reached at `(t, y)`, to within
-    /// [`BURST_TOLERANCE`] (bags that burst together in exact arithmetic do so here too,
-    /// whatever the rounding of their pressures).
-    fn open_reached_vents(&mut self, t: f64, y: &[f64]) {
+    /// Opens every closed vent whose opening pressure is reached at `(t, y)` ([`burst_reached`]:
+    /// to within rounding, so that bags that burst together in exact arithmetic do so here
+    /// too, and a vent that opens at 0 is open from the start whatever the rounding of its
+    /// bag's pressure). Returns whether one opened.
+    fn open_reached_vents(&mut self, t: f64, y: &[f64]) -> bool {
+        let mut opened = false;
         for i in 0..self.model.bags.len() {
+            let b = &self.model.bags[i];
+            if self.model.open[b.first_vent..b.first_vent + b.vents.len()]
+                .iter()
+                .all(|&o| o)
+            {
+                continue;
+            }
             let gauge = self.model.gauge(i, y);
             for j in 0..self.model.bags[i].vents.len() {
                 let k = self.model.bags[i].first_vent + j;
                 let p_open = self.model.bags[i].vents[j].open_pressure();
-                if !self.model.open[k] && gauge >= p_open - BURST_TOLERANCE * p_open.abs() {
+                if !self.model.open[k] && burst_reached(gauge, p_open, self.model.p_atm) {
                     self.open_vent(i, j, t, y);
+                    opened = true;
                 }
             }
         }
+        opened
+    }
+
+    /// [`Self::open_reached_vents`] at the end `(t, y)` of a step that no event cut, with the
+    /// gauge pressures the cut search took there (`gend`).
+    fn open_reached_at_step_end(&mut self, t: f64, y: &[f64]) -> bool {
+        let mut opened = false;
+        for i in 0..self.model.bags.len() {
+            let gauge = self.gend[i];
+            if gauge.is_nan() {
+                continue;
+            }
+            for j in 0..self.model.bags[i].vents.len() {
+                let k = self.model.bags[i].first_vent + j;
+                let p_open = self.model.bags[i].vents[j].open_pressure();
+                if !self.model.open[k] && burst_reached(gauge, p_open, self.model.p_atm) {
+                    self.open_vent(i, j, t, y);
+                    opened = true;
+                }
+            }
+        }
+        opened
     }
 
     fn open_vent(&mut self, i: usize, j: usize, t: f64, y: &[f64]) {
@@ -1304,6 +1399,41 @@ impl<'a> Simulation<'a> {
         for i in 0..model.bags.len() {
             last(&mut self.peak_p[i], &|y| model.gauge(i, y));
         }
+    }
+
+    /// [`Self::refine_last_segment`] for the landing's extremes, at the end of the run: the
+    /// seats' peaks, the largest pitch and roll, the least support margin, the canopy's
+    /// largest pull.
+    fn refine_landing_tail(&mut self) {
+        use crate::run::landing_watch::{cg_projection, pitch_of, roll_of};
+        let (Some(w), Some(body)) = (&mut self.landing, &self.model.body) else {
+            return;
+        };
+        let model = &self.model;
+        let dense = self.integ.dense();
+        let buf = &mut self.buf;
+        let mut last = |peak: &mut Peak, f: &dyn Fn(&[f64]) -> f64| {
+            let (ta, tb) = (peak.a.0, peak.b.0);
+            if peak.samples >= 2 && peak.t_best == tb && tb > ta && ta >= dense.t0 {
+                let (t, q) = peak_max(dense, ta, tb, buf, &|y: &[f64]| f(y));
+                peak.offer(t, q);
+            }
+        };
+        for (k, (_, r)) in body.seats.iter().enumerate() {
+            last(&mut w.seat_peaks[k], &|y| model.point_accel_g(body, y, r));
+        }
+        if let Some(peak) = &mut w.canopy_peak {
+            last(peak, &|y| model.canopy_force(body, y).norm());
+        }
+        last(&mut w.pitch_peak, &|y| pitch_of(&model.pose(body, y)));
+        last(&mut w.roll_peak, &|y| roll_of(&model.pose(body, y)));
+        let probe = &w.probe;
+        last(&mut w.margin_peak, &|y| {
+            let pose = model.pose(body, y);
+            -probe
+                .borrow_mut()
+                .margin(body, &pose, cg_projection(body, &pose))
+        });
     }
 
     fn push_event(&mut self, t: f64, kind: EventKind, bag: Option<usize>, vent: Option<usize>) {
@@ -1629,11 +1759,25 @@ pub fn bottom_out(design: &Design, h0: f64) -> f64 {
 /// `p_A-min` before a shut lid counts as reopened (–).
 pub const LID_HYSTERESIS: f64 = 0.01;
 
-/// Relative shortfall of a bag's gauge pressure below a vent's opening pressure within which
-/// the vent opens with another that burst at the same instant (–): the pressures of bags that
-/// are alike differ by rounding (1e-10 of the pressure in the TL Stream's three bags, whose
-/// bursts are then located 1e-12 s apart), and a second cut would restart the integrator.
+/// Shortfall of a bag's gauge pressure below a vent's opening pressure, relative to the
+/// absolute opening pressure `p_open + p_atm`, within which the vent counts as reached (–):
+/// [`burst_reached`]. Rounding of a pressure is relative to the absolute pressure (a bag's
+/// volume summed over 16 strips rounds to a few 1e-16 of itself, its gauge pressure then to
+/// ~1e-10 Pa of 0), and the pressures of bags that are alike differ by rounding (1e-10 of
+/// the pressure in the TL Stream's three bags, whose bursts are then located 1e-12 s apart,
+/// and a second cut would restart the integrator). 1e-9 of 101 kPa is 1e-4 Pa: far above
+/// any rounding, far below anything a vent's opening pressure means.
 pub const BURST_TOLERANCE: f64 = 1e-9;
+
+/// Whether a bag at gauge pressure `gauge` (Pa) has reached the opening pressure `p_open`
+/// (Pa, gauge) of a vent, at ambient pressure `p_atm` (Pa): `gauge ≥ p_open − ε`, `ε` =
+/// [`BURST_TOLERANCE`] of the absolute opening pressure. A vent at 0 is open from the start
+/// ([`crate::physics::vent::Vent::Fixed`]), though its bag's pressure at touch-down,
+/// computed from its gas mass and volume, rounds to a hair either side of ambient.
+#[inline]
+pub fn burst_reached(gauge: f64, p_open: f64, p_atm: f64) -> bool {
+    gauge >= p_open - BURST_TOLERANCE * (p_open + p_atm).abs()
+}
 
 /// Fraction of the initial height treated as the ground (–); see [`bottom_out`].
 pub const BOTTOM_MARGIN: f64 = 1e-2;
@@ -1752,14 +1896,23 @@ mod tests {
         (a - b).abs() / b.abs().max(1e-300)
     }
 
+    /// A sealed box stops where the closed-form adiabatic balance says, filled at ambient
+    /// pressure, pre-pressurised, or under-filled: a bag below ambient at touch-down is slack
+    /// and lets the payload fall freely until it has pressed the envelope down to the volume
+    /// its gas fills at ambient pressure (none of the fabric's pull a rigid envelope would
+    /// have: at −20 kPa, the box of 1.2 m is slack down to 1.026 m).
     #[test]
     fn sealed_box_reaches_the_closed_form_adiabatic_stroke() {
-        for (area, h0, m, v) in [
-            (2.88, 1.2, 630.0, 6.4),
-            (1.0, 0.5, 50.0, 8.0),
-            (9.0, 1.1, 600.0, 12.0),
+        for (area, h0, m, v, gauge) in [
+            (2.88, 1.2, 630.0, 6.4, 0.0),
+            (1.0, 0.5, 50.0, 8.0, 0.0),
+            (9.0, 1.1, 600.0, 12.0, 0.0),
+            (2.88, 1.2, 630.0, 6.4, 5_000.0),
+            (2.88, 1.2, 630.0, 6.4, -20_000.0),
+            (1.0, 0.5, 50.0, 8.0, -60_000.0),
         ] {
             let mut d = sealed_box(area, h0, m, v);
+            d.bags[0].gas.initial_gauge_pressure_pa = gauge;
             d.solver.rtol = 1e-10;
             let run = simulate(&d).unwrap();
             let s = &run.summary;
@@ -1767,12 +1920,19 @@ mod tests {
             assert_eq!(s.end_reason, EndReason::Stopped);
             assert!(
                 rel(s.end_height_m, h_star) < 1e-7,
-                "{} vs {h_star}",
+                "{gauge} Pa: {} vs {h_star}",
                 s.end_height_m
             );
-            // The pressure peaks at the stop: p0·(h0/h*)^γ − p_atm.
+            // The pressure peaks at the stop: p_s·(h_s/h*)^γ − p_atm, from where the bag
+            // first bears (module `validation::problems`).
             let (p_atm, _) = d.environment.ambient.conditions();
-            let p_expect = p_atm * (h0 / h_star).powf(1.4) - p_atm;
+            let p0 = p_atm + gauge;
+            let (p_s, h_s) = if gauge >= 0.0 {
+                (p0, h0)
+            } else {
+                (p_atm, h0 * (p0 / p_atm).powf(1.0 / 1.4))
+            };
+            let p_expect = p_s * (h_s / h_star).powf(1.4) - p_atm;
             assert!(
                 rel(s.peak_pressure_pa, p_expect) < 1e-7,
                 "{} vs {p_expect}",

@@ -35,8 +35,12 @@ pub fn sealed_box(area_m2: f64, h0_m: f64, mass_kg: f64, speed_mps: f64) -> Desi
 
 /// Closed-form end of the stroke of [`sealed_box`]: the height `h*` (m) where the payload
 /// stops, from the energy balance
-/// `½·m·v1² + m·g·(h0 − h) = p0·V0/(γ − 1)·((h0/h)^(γ−1) − 1) − p_atm·(V0 − V)`, `V = B·h`
-/// (adiabatic work of an ideal gas; `p0 = p_atm` at touch-down). Solved by bisection.
+/// `½·m·v1² + m·g·(h0 − h) = p_s·V_s/(γ − 1)·((h_s/h)^(γ−1) − 1) − p_atm·(V_s − V)`, `V = B·h`
+/// (adiabatic work of an ideal gas from `(p_s, V_s = B·h_s)`). A bag at or above ambient at
+/// touch-down starts taut, `(p_s, h_s) = (p0, h0)`; one below ambient (a negative initial gauge
+/// pressure) is slack ([`crate::physics::fabric::slack_state`]) and pushes nothing until the
+/// payload has pressed its envelope down to the volume its gas fills at ambient pressure:
+/// `(p_s, h_s) = (p_atm, h0·(p0/p_atm)^(1/γ))`. Solved by bisection.
 pub fn sealed_box_stroke(d: &Design) -> f64 {
     let (p_atm, _) = d.environment.ambient.conditions();
     let g = d.environment.gravity_mps2;
@@ -47,13 +51,18 @@ pub fn sealed_box_stroke(d: &Design) -> f64 {
     let h0 = bag.shape.initial_height();
     let b = bag.shape.dvdh(0.5 * h0);
     let p0 = p_atm + bag.gas.initial_gauge_pressure_pa;
-    let v0 = b * h0;
+    let (p_s, h_s) = if p0 >= p_atm {
+        (p0, h0)
+    } else {
+        (p_atm, h0 * (p0 / p_atm).powf(1.0 / gamma))
+    };
+    let v_s = b * h_s;
     let surplus = |h: f64| {
         let gas =
-            p0 * v0 / (gamma - 1.0) * ((h0 / h).powf(gamma - 1.0) - 1.0) - p_atm * (v0 - b * h);
+            p_s * v_s / (gamma - 1.0) * ((h_s / h).powf(gamma - 1.0) - 1.0) - p_atm * (v_s - b * h);
         gas - (0.5 * m * v1 * v1 + m * g * (h0 - h))
     };
-    let (mut lo, mut hi) = (1e-9 * h0, h0);
+    let (mut lo, mut hi) = (1e-9 * h0, h_s);
     for _ in 0..200 {
         let mid = 0.5 * (lo + hi);
         if surplus(mid) > 0.0 {
