@@ -836,6 +836,17 @@ fn energy_books_of_a_soft_bag_balance_against_the_gas_enthalpy() {
     assert!(e.gas_of_w < 1e-3, "{:.3e}", e.gas_of_w);
 }
 
+/// Shrunk from `random_rigid_body_designs_keep_every_invariant`: a sealed bag beside a hinged
+/// lid (forward-difference Jacobian) lost 6.5e-19 kg of its gas to LU pivoting on the body's
+/// rows; a sealed bag keeps its gas to the bit.
+#[test]
+fn a_sealed_bag_beside_a_hinged_lid_keeps_its_gas() {
+    let d = regression("sealed-bag-beside-a-hinged-lid.ron");
+    let r = simulate(&d).unwrap();
+    check_run(&d, &r).unwrap();
+    assert_eq!(r.summary.bags[1].vented_mass_kg, 0.0);
+}
+
 /// Found by `random_designs_keep_every_invariant`: no work at all, so only the energy scales
 /// can measure the books.
 #[test]

@@ -843,6 +843,14 @@ impl OdeSystem for Model {
         2 + self.bags.len() + self.extra()
     }
 
+    /// A sealed bag's gas mass under a rigid body: its row of the Jacobian is zero, but the
+    /// body's equations depend on it, and a pivot on one of their rows would round its zero
+    /// increment off zero. (The closed-form Jacobian zeroes the column itself; in the vertical
+    /// model no row below a bag's mass depends on it, so its pivot is always its own.)
+    fn is_constant(&self, j: usize) -> bool {
+        self.body.is_some() && j >= 2 && self.bags.get(j - 2).is_some_and(|b| b.vents.is_empty())
+    }
+
     /// The vertical model's count: a level rigid-body landing, whose extra states stay at
     /// rest, takes exactly the vertical model's steps.
     fn norm_dim(&self) -> usize {

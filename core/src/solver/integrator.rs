@@ -48,6 +48,13 @@ pub trait OdeSystem {
     ) -> std::ops::Range<usize> {
         0..0
     }
+    /// Whether core state `j` never changes (its derivative is zero whatever the state): a
+    /// stiff solver then zeroes its Jacobian column, which only ever multiplies its increment,
+    /// zero, so that no pivot of the linear solves swaps its row out and the state stays bit
+    /// for bit. Default: none.
+    fn is_constant(&self, _j: usize) -> bool {
+        false
+    }
 }
 
 /// Why the integrator could not go on.

@@ -287,8 +287,8 @@ impl Rodas3 {
     }
 
     /// Jacobian columns of the core states at `(t, y)`: the system's own
-    /// ([`OdeSystem::jacobian`]) where it has them, forward differences for the rest,
-    /// `f0 = f(t, y)`.
+    /// ([`OdeSystem::jacobian`]) where it has them, zero for states that never change
+    /// ([`OdeSystem::is_constant`]), forward differences for the rest, `f0 = f(t, y)`.
     fn jacobian(&mut self, sys: &impl OdeSystem) {
         let n = self.y.len();
         let nc = self.nc;
@@ -299,6 +299,11 @@ impl Rodas3 {
         let own = sys.jacobian(self.t, &self.y, &self.deltas, &mut self.jac);
         self.ytmp.copy_from_slice(&self.y);
         for j in (0..nc).filter(|j| !own.contains(j)) {
+            let col = &mut self.jac[j * n..(j + 1) * n];
+            if sys.is_constant(j) {
+                col.fill(0.0);
+                continue;
+            }
             let yj = self.y[j];
             let delta = self.deltas[j];
             // Perturb one state at a time, restoring it after.
