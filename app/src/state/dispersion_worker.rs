@@ -6,16 +6,13 @@
 //! milliseconds per frame) and the slices' parts are joined with `dispersion::merge`, as a
 //! cluster's shards are, with the same progress and cancel.
 
-use crate::state::job::{self, Inbox};
+use crate::state::job::Job;
 use airbag_core::Design;
 use airbag_core::study::dispersion::{
-    DispersionError, DispersionPart, DispersionReport, DispersionSpec, Study, analyse, merge,
-    run_range,
+    DispersionPart, DispersionReport, DispersionSpec, Study, analyse, merge, run_range,
 };
 use airbag_core::study::sweep::SweepControl;
-use std::sync::Arc;
 use std::sync::atomic::Ordering;
-use web_time::{Duration, Instant};
 
 /// A finished study: the checked study (to redraw inputs and rebuild samples as designs), the
 /// raw per-sample results and their statistics.
@@ -28,37 +25,16 @@ pub struct DispersionResult {
     pub report: DispersionReport,
 }
 
-/// Samples per slice in the browser (a slice is repeated until [`job::SLICE_TIME`] is spent).
+/// Samples per slice in the browser (a slice is repeated until
+/// [`SLICE_TIME`](crate::state::job::SLICE_TIME) is spent).
 const SLICE_SAMPLES: u64 = 8;
 
-/// Where a study runs.
-enum Engine {
-    /// On its own thread, sending the result.
-    Thread(Inbox<(), Result<DispersionResult, String>>),
-    /// In slices at each poll, on the caller's thread.
-    Slices(Box<Slices>),
-}
-
-/// A study run in slices: the samples done so far.
-struct Slices {
-    study: Study,
-    part: Option<DispersionPart>,
-    next: u64,
-    ctx: Option<egui::Context>,
-}
-
-/// A study under way.
-pub struct DispersionJob {
-    control: Arc<SweepControl>,
-    engine: Engine,
-    /// Samples in the study.
-    pub total: u64,
-    started: Instant,
-}
+/// A study under way: no parts, its end the result (or why there is none).
+pub type DispersionJob = Job<SweepControl, (), Result<DispersionResult, String>>;
 
 impl DispersionJob {
-    /// Checks `spec` against `base` and starts it on a new thread; `ctx` is asked to repaint
-    /// while it runs.
+    /// Checks `spec` against `base` and starts it on a new thread (in the browser: in slices at
+    /// each [`Job::poll`]); `ctx` is asked to repaint while it runs.
     pub fn start(
         base: &Design,
         spec: &DispersionSpec,
@@ -68,134 +44,76 @@ impl DispersionJob {
             return Self::start_sliced(base, spec, ctx);
         }
         let study = Study::new(base, spec).map_err(|e| e.to_string())?;
-        let total = study.len();
-        let control = Arc::new(SweepControl::default());
-        let thread_control = Arc::clone(&control);
-        let inbox = job::spawn("airbag-dispersion", ctx, move |out| {
-            let part = run_range(&study, 0..study.len(), &thread_control, |_| {
-                out.repaint_now_and_then();
-            });
-            analyse(&part)
-                .map(|report| DispersionResult {
-                    study,
-                    part,
-                    report,
-                })
-                .map_err(|e| e.to_string())
-        })
-        .map_err(|e| format!("cannot start the dispersion thread: {e}"))?;
-        Ok(Self {
-            control,
-            engine: Engine::Thread(inbox),
-            total,
-            started: Instant::now(),
-        })
+        Self::thread(
+            "airbag-dispersion",
+            samples(&study),
+            ctx,
+            || Err("the dispersion thread stopped".into()),
+            move |control, out| {
+                let part = run_range(&study, 0..study.len(), control, |_| {
+                    out.repaint_now_and_then();
+                });
+                analyse(&part)
+                    .map(|report| DispersionResult {
+                        study,
+                        part,
+                        report,
+                    })
+                    .map_err(|e| e.to_string())
+            },
+        )
+        .map_err(|e| format!("cannot start the dispersion thread: {e}"))
     }
 
-    /// Checks `spec` against `base` and starts it to run in slices at each
-    /// [`DispersionJob::poll`] on the caller's thread (the browser's way; the same result as
-    /// [`DispersionJob::start`]).
+    /// Checks `spec` against `base` and starts it to run in slices at each [`Job::poll`] on the
+    /// caller's thread (the browser's way; the same result as [`Self::start`]): the slices' parts are
+    /// joined with `dispersion::merge`, as a cluster's shards are.
     pub fn start_sliced(
         base: &Design,
         spec: &DispersionSpec,
         ctx: Option<egui::Context>,
     ) -> Result<Self, String> {
         let study = Study::new(base, spec).map_err(|e| e.to_string())?;
-        Ok(Self {
-            control: Arc::new(SweepControl::default()),
-            total: study.len(),
-            engine: Engine::Slices(Box::new(Slices {
-                study,
-                part: None,
-                next: 0,
-                ctx,
-            })),
-            started: Instant::now(),
-        })
-    }
-
-    /// Samples done so far.
-    pub fn done(&self) -> u64 {
-        self.control.done.load(Ordering::Relaxed) as u64
-    }
-
-    /// Asks the study to stop after its current chunk (the samples done are analysed).
-    pub fn cancel(&self) {
-        self.control.cancel.store(true, Ordering::Relaxed);
-    }
-
-    /// True once cancelling was asked for.
-    pub fn cancelling(&self) -> bool {
-        self.control.cancel.load(Ordering::Relaxed)
-    }
-
-    /// Estimated time left, from the rate so far.
-    pub fn eta(&self) -> Option<Duration> {
-        job::eta(
-            self.started.elapsed(),
-            self.done() as usize,
-            self.total as usize,
-        )
-    }
-
-    /// The result, once the study has ended (in slices: runs the next slices first).
-    pub fn poll(&mut self) -> Option<Result<DispersionResult, String>> {
-        match &mut self.engine {
-            Engine::Thread(inbox) => {
-                inbox.drain(|()| {}, || Err("the dispersion thread stopped".into()))
-            }
-            Engine::Slices(slices) => slices
-                .run(&self.control)
-                .map(|r| r.map_err(|e| e.to_string())),
-        }
-    }
-}
-
-impl Slices {
-    /// Runs slices for [`job::SLICE_TIME`] (at least one), or ends the study.
-    fn run(&mut self, control: &SweepControl) -> Option<Result<DispersionResult, DispersionError>> {
-        let total = self.study.len();
-        job::run_slices(self.ctx.as_ref(), || {
+        let total = study.len();
+        let mut part: Option<DispersionPart> = None;
+        let mut next = 0;
+        Ok(Self::sliced(samples(&study), ctx, move |control, _| {
             let cancel = control.cancel.load(Ordering::Relaxed);
-            if cancel || self.next >= total {
-                let mut part = match self.part.take() {
+            if cancel || next >= total {
+                let mut part = match part.take() {
                     Some(p) => p,
-                    None => run_range(&self.study, 0..0, &SweepControl::default(), |_| {}),
+                    None => run_range(&study, 0..0, &SweepControl::default(), |_| {}),
                 };
-                part.cancelled |= self.next < total;
-                let study = self.study.clone();
-                return Some(analyse(&part).map(|report| DispersionResult {
-                    study,
-                    part,
-                    report,
-                }));
+                part.cancelled |= next < total;
+                return Some(
+                    analyse(&part)
+                        .map(|report| DispersionResult {
+                            study: study.clone(),
+                            part,
+                            report,
+                        })
+                        .map_err(|e| e.to_string()),
+                );
             }
-            let end = (self.next + SLICE_SAMPLES).min(total);
-            let slice = run_range(
-                &self.study,
-                self.next..end,
-                &SweepControl::default(),
-                |_| {},
-            );
-            self.part = Some(match self.part.take() {
+            let end = (next + SLICE_SAMPLES).min(total);
+            let slice = run_range(&study, next..end, &SweepControl::default(), |_| {});
+            part = Some(match part.take() {
                 Some(p) => match merge(vec![p, slice]) {
                     Ok(p) => p,
-                    Err(e) => return Some(Err(e)),
+                    Err(e) => return Some(Err(e.to_string())),
                 },
                 None => slice,
             });
-            self.next = end;
+            next = end;
             control.done.store(end as usize, Ordering::Relaxed);
             None
-        })
+        }))
     }
 }
 
-impl Drop for DispersionJob {
-    fn drop(&mut self) {
-        // A job dropped (window closed, new study) stops its thread after the current chunk.
-        self.cancel();
-    }
+/// The study's samples, as units of work.
+fn samples(study: &Study) -> usize {
+    usize::try_from(study.len()).unwrap_or(usize::MAX)
 }
 
 #[cfg(test)]
@@ -203,6 +121,7 @@ mod tests {
     use super::*;
     use airbag_core::document::io::{Format, parse};
     use airbag_core::document::presets::default_design;
+    use web_time::{Duration, Instant};
 
     fn spec() -> DispersionSpec {
         let text = include_str!("../../../presets/tl-stream-dispersion.ron");
@@ -219,7 +138,7 @@ mod tests {
                 started.elapsed() < Duration::from_secs(120),
                 "the study hangs"
             );
-            if let Some(r) = job.poll() {
+            if let Some(r) = job.poll().done {
                 return r.unwrap();
             }
             std::thread::sleep(Duration::from_millis(2));
@@ -236,18 +155,19 @@ mod tests {
         assert_eq!(a.report, b.report);
         assert_eq!(b.part.evaluated, 30);
         assert_eq!(sliced.done(), 30);
+        assert_eq!(sliced.total(), 30);
     }
 
     #[test]
     fn a_sliced_study_cancels_with_the_samples_done() {
         let base = default_design();
         let mut job = DispersionJob::start_sliced(&base, &spec(), None).unwrap();
-        if job.poll().is_none() {
+        if job.poll().done.is_none() {
             job.cancel();
             let r = finish(&mut job);
             // (The first poll may have run the last slice without ending the study yet.)
             assert_eq!(r.part.cancelled, r.part.evaluated < 30);
-            assert_eq!(r.part.evaluated, job.done());
+            assert_eq!(r.part.evaluated, job.done() as u64);
         }
     }
 }

@@ -6,49 +6,21 @@
 //! (`LandingEnvelopeSteps`, directions in order) in slices at each poll (a few milliseconds
 //! per frame), with the same directions, envelope, progress and cancel.
 
-use crate::state::job::{self, Inbox};
+use crate::state::job::Job;
 use airbag_core::Design;
 use airbag_core::study::landing_envelope::{
     DirectionLimit, EnvelopeControl, LandingEnvelope, LandingEnvelopeSpec, LandingEnvelopeSteps,
     run_landing_envelope,
 };
-use std::sync::Arc;
 use std::sync::atomic::Ordering;
-use web_time::{Duration, Instant};
 
-/// Where an envelope runs.
-enum Engine {
-    /// On its own thread, sending each direction as it finishes.
-    Thread(Inbox<DirectionLimit, Result<LandingEnvelope, String>>),
-    /// In slices at each poll, on the caller's thread (`Err`: the inputs do not check, said at
-    /// the first poll as the thread would).
-    Slices(
-        Box<Result<LandingEnvelopeSteps, String>>,
-        Option<egui::Context>,
-    ),
-}
-
-/// A landing envelope under way.
-pub struct EnvelopeJob {
-    control: Arc<EnvelopeControl>,
-    engine: Engine,
-    /// Directions in the envelope.
-    pub total: usize,
-    started: Instant,
-}
-
-/// What polling a job produced.
-#[derive(Default)]
-pub struct Polled {
-    /// Directions finished since the last poll, in the order they finished.
-    pub directions: Vec<DirectionLimit>,
-    /// The envelope (or why there is none), once the job has ended.
-    pub done: Option<Result<LandingEnvelope, String>>,
-}
+/// A landing envelope under way: its parts are the directions finished (in the order they
+/// finish), its end the envelope (or why there is none).
+pub type EnvelopeJob = Job<EnvelopeControl, DirectionLimit, Result<LandingEnvelope, String>>;
 
 impl EnvelopeJob {
     /// Starts the envelope of `base` on a new thread (in the browser: in slices at each
-    /// [`EnvelopeJob::poll`]); `ctx` is asked to repaint as directions finish.
+    /// [`Job::poll`]); `ctx` is asked to repaint as directions finish.
     pub fn start(
         base: &Design,
         spec: &LandingEnvelopeSpec,
@@ -57,99 +29,53 @@ impl EnvelopeJob {
         if cfg!(target_arch = "wasm32") {
             return Ok(Self::start_sliced(base, spec, ctx));
         }
-        let control = Arc::new(EnvelopeControl::default());
-        let (base, spec, thread_control) = (base.clone(), spec.clone(), Arc::clone(&control));
-        let total = spec.directions_deg.len();
-        let inbox = job::spawn("airbag-landing-envelope", ctx, move |out| {
-            let out = &*out;
-            run_landing_envelope(&base, &spec, &thread_control, |d| {
-                out.send(d.clone());
-                out.repaint();
-            })
-            .map_err(|e| e.to_string())
-        })
-        .map_err(|e| format!("cannot start the landing-envelope thread: {e}"))?;
-        Ok(Self {
-            control,
-            engine: Engine::Thread(inbox),
-            total,
-            started: Instant::now(),
-        })
+        let (base, spec) = (base.clone(), spec.clone());
+        Self::thread(
+            "airbag-landing-envelope",
+            spec.directions_deg.len(),
+            ctx,
+            || Err("the landing-envelope thread stopped".into()),
+            move |control, out| {
+                let out = &*out;
+                run_landing_envelope(&base, &spec, control, |d| {
+                    out.send(d.clone());
+                    out.repaint();
+                })
+                .map_err(|e| e.to_string())
+            },
+        )
+        .map_err(|e| format!("cannot start the landing-envelope thread: {e}"))
     }
 
-    /// Starts the envelope of `base` to run in slices at each [`EnvelopeJob::poll`] on the
-    /// caller's thread (the browser's way; the same envelope as [`EnvelopeJob::start`]).
+    /// Starts the envelope of `base` to run in slices at each [`Job::poll`] on the caller's
+    /// thread (the browser's way; the same envelope as [`Self::start`]): a simulation at a time,
+    /// directions in order. Inputs that do not check are the end at the first poll, as the
+    /// thread's would be.
     pub fn start_sliced(
         base: &Design,
         spec: &LandingEnvelopeSpec,
         ctx: Option<egui::Context>,
     ) -> Self {
-        let steps = LandingEnvelopeSteps::new(base, spec).map_err(|e| e.to_string());
-        Self {
-            control: Arc::new(EnvelopeControl::default()),
-            engine: Engine::Slices(Box::new(steps), ctx),
-            total: spec.directions_deg.len(),
-            started: Instant::now(),
-        }
-    }
-
-    /// Directions finished so far.
-    pub fn done(&self) -> usize {
-        self.control.done.load(Ordering::Relaxed)
+        let mut steps = LandingEnvelopeSteps::new(base, spec).map_err(|e| e.to_string());
+        Self::sliced(
+            spec.directions_deg.len(),
+            ctx,
+            move |control, parts| match &mut steps {
+                Err(e) => Some(Err(e.clone())),
+                Ok(steps) => {
+                    if control.cancel.load(Ordering::Relaxed) || steps.finished() {
+                        return Some(Ok(steps.envelope()));
+                    }
+                    parts.extend(steps.step(control));
+                    None
+                }
+            },
+        )
     }
 
     /// Simulations run so far.
     pub fn runs(&self) -> usize {
-        self.control.runs.load(Ordering::Relaxed)
-    }
-
-    /// Asks the job to stop at its next simulation.
-    pub fn cancel(&self) {
-        self.control.cancel.store(true, Ordering::Relaxed);
-    }
-
-    /// True once cancelling was asked for.
-    pub fn cancelling(&self) -> bool {
-        self.control.cancel.load(Ordering::Relaxed)
-    }
-
-    /// Time since the start.
-    pub fn elapsed(&self) -> Duration {
-        self.started.elapsed()
-    }
-
-    /// Estimated time left, from the directions finished so far.
-    pub fn eta(&self) -> Option<Duration> {
-        job::eta(self.elapsed(), self.done(), self.total)
-    }
-
-    /// Takes in what the worker sent (in slices: runs the next simulations first).
-    pub fn poll(&mut self) -> Polled {
-        let mut out = Polled::default();
-        out.done = match &mut self.engine {
-            Engine::Thread(inbox) => inbox.drain(
-                |d| out.directions.push(d),
-                || Err("the landing-envelope thread stopped".into()),
-            ),
-            Engine::Slices(steps, ctx) => match steps.as_mut() {
-                Err(e) => Some(Err(e.clone())),
-                Ok(steps) => job::run_slices(ctx.as_ref(), || {
-                    if self.control.cancel.load(Ordering::Relaxed) || steps.finished() {
-                        return Some(Ok(steps.envelope()));
-                    }
-                    out.directions.extend(steps.step(&self.control));
-                    None
-                }),
-            },
-        };
-        out
-    }
-}
-
-impl Drop for EnvelopeJob {
-    fn drop(&mut self) {
-        // A job dropped (window closed, a new run) stops its thread at the next simulation.
-        self.cancel();
+        self.control().runs.load(Ordering::Relaxed)
     }
 }
 
@@ -157,6 +83,7 @@ impl Drop for EnvelopeJob {
 mod tests {
     use super::*;
     use airbag_core::document::presets::preset;
+    use web_time::{Duration, Instant};
 
     fn level() -> Design {
         preset("tl-stream-level.ron").unwrap().unwrap()
@@ -180,7 +107,7 @@ mod tests {
                 "the envelope hangs"
             );
             let polled = job.poll();
-            directions.extend(polled.directions);
+            directions.extend(polled.parts);
             if let Some(done) = polled.done {
                 return (directions, done);
             }

@@ -8,7 +8,7 @@
 use crate::state::dispersion_worker::{DispersionJob, DispersionResult};
 use crate::widgets::param::ERROR_COLOR;
 use crate::widgets::pick::clicked_point;
-use crate::widgets::progress::progress_row;
+use crate::widgets::progress::job_row;
 use airbag_core::Design;
 use airbag_core::document::io::{self, Format};
 use airbag_core::document::param::{ParamPath, Split};
@@ -250,7 +250,7 @@ impl DispersionView {
             self.spec.parameters = defaults_for(design);
             self.initialised = true;
         }
-        if let Some(r) = self.job.as_mut().and_then(DispersionJob::poll) {
+        if let Some(r) = self.job.as_mut().and_then(|job| job.poll().done) {
             self.job = None;
             match r {
                 Ok(r) => self.result = Some(r),
@@ -386,7 +386,7 @@ impl DispersionView {
     fn run_ui(&mut self, ui: &mut Ui, design: &Design) {
         ui.horizontal(|ui| match &self.job {
             Some(job) => {
-                if progress_row(ui, job.done(), job.total, job.eta(), job.cancelling()) {
+                if job_row(ui, job) {
                     job.cancel();
                 }
             }

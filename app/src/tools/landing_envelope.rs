@@ -7,7 +7,7 @@
 
 use crate::state::landing_worker::EnvelopeJob;
 use crate::tools::envelope_plot::{self, EnvelopeData};
-use crate::widgets::progress::{format_duration, progress_row};
+use crate::widgets::progress::{format_duration, job_row};
 use airbag_core::Design;
 use airbag_core::study::landing_envelope::{DirectionLimit, LandingEnvelope, LandingEnvelopeSpec};
 use egui::{RichText, Ui};
@@ -129,7 +129,7 @@ impl LandingEnvelopeView {
     fn poll(&mut self) {
         let Some(job) = &mut self.job else { return };
         let polled = job.poll();
-        self.directions.extend(polled.directions);
+        self.directions.extend(polled.parts);
         self.directions
             .sort_by(|a, b| a.direction_deg.total_cmp(&b.direction_deg));
         if let Some(done) = polled.done {
@@ -232,7 +232,7 @@ impl LandingEnvelopeView {
         match job {
             Some(j) => {
                 ui.horizontal(|ui| {
-                    if progress_row(ui, j.done() as u64, j.total as u64, j.eta(), j.cancelling()) {
+                    if job_row(ui, j) {
                         j.cancel();
                     }
                     ui.label(format!("{} runs", j.runs()));

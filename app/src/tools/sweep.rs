@@ -5,10 +5,10 @@
 use crate::state::Command;
 use crate::state::platform;
 use crate::state::session::{SavedResults, SavedSweep};
-use crate::state::sweep_worker::{MAX_ROWS, SweepJob};
+use crate::state::sweep_worker::{self, MAX_ROWS, SweepJob};
 use crate::widgets::param::{ERROR_COLOR, entry_row};
 use crate::widgets::pick::clicked_point;
-use crate::widgets::progress::progress_row;
+use crate::widgets::progress::job_row;
 use airbag_core::Design;
 use airbag_core::document::catalog::{self, Entry, Scope};
 use airbag_core::document::io::{self, Format};
@@ -637,7 +637,7 @@ impl SweepView {
         let total = grid.len();
         match SweepJob::start(&base, &self.spec, total, ctx) {
             Ok(job) => {
-                self.best_only = !job.keep_rows;
+                self.best_only = !sweep_worker::keeps_rows(total);
                 self.job = Some(job);
                 self.grid = Some(grid);
                 self.rows.clear();
@@ -683,8 +683,8 @@ impl SweepView {
     pub fn poll(&mut self) {
         let Some(job) = &mut self.job else { return };
         let polled = job.poll();
-        if !polled.rows.is_empty() {
-            self.rows.extend(polled.rows);
+        if !polled.parts.is_empty() {
+            self.rows.extend(polled.parts.into_iter().flatten());
             self.order_dirty = true;
         }
         if let Some(done) = polled.done {
@@ -1128,13 +1128,7 @@ impl SweepView {
             let points = self.grid_points();
             match &self.job {
                 Some(job) => {
-                    if progress_row(
-                        ui,
-                        job.done() as u64,
-                        job.total as u64,
-                        job.eta(),
-                        job.cancelling(),
-                    ) {
+                    if job_row(ui, job) {
                         job.cancel();
                     }
                 }

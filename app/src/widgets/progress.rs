@@ -1,8 +1,22 @@
-//! The progress row of a study running on a worker thread: a bar with the count and the
-//! estimated time left, and a Cancel button.
+//! The progress row of a study running on a worker thread (or in slices in the browser): a
+//! bar with the count and the estimated time left, and a Cancel button.
 
+use crate::state::job::{Control, Job};
 use egui::Ui;
 use std::time::Duration;
+
+/// [`progress_row`] of a job: its units done of its total, its time left and whether it is
+/// cancelling. Returns true when Cancel was clicked.
+#[must_use = "cancel the job when this is true"]
+pub fn job_row<C: Control, P, D>(ui: &mut Ui, job: &Job<C, P, D>) -> bool {
+    progress_row(
+        ui,
+        job.done() as u64,
+        job.total() as u64,
+        job.eta(),
+        job.cancelling(),
+    )
+}
 
 /// Shows `done / total` with the ETA and a Cancel button (reading "Cancelling…" once asked).
 /// Returns true when Cancel was clicked.
