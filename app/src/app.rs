@@ -16,14 +16,15 @@ use crate::state::undo::History;
 use crate::state::view::ViewSettings;
 use crate::state::{Command, export};
 use crate::status::{self, StatusInput};
-use crate::tools::Tools;
 use crate::tools::sweep::SweepView;
+use crate::tools::{ToolInput, Tools};
 use crate::widgets::animation::Animation;
 use crate::widgets::editor::Editor;
 use crate::widgets::plots::{PlotInput, Plots};
 use crate::widgets::results::{self, ResultsInput};
 use airbag_core::document::presets::{self, PRESETS};
 use airbag_core::document::share;
+use airbag_core::validation::metrics::Overlay;
 use airbag_core::{Design, Problems, Run};
 use egui::{ColorImage, Context, Key, KeyboardShortcut, Modifiers, Rect, Ui, ViewportCommand};
 use std::path::{Path, PathBuf};
@@ -58,6 +59,8 @@ pub struct WorkbenchApp {
     files: FileDialogs,
     message: Option<(String, Instant)>,
     plots_rect: Rect,
+    /// The screen between the menu bar and the status bar, where tool windows stay.
+    work_area: Rect,
     screenshot: ScreenshotSlot,
     pending_png: Option<PathBuf>,
     frame_time: Duration,
@@ -67,10 +70,11 @@ pub struct WorkbenchApp {
     /// A command to go on with once the design has been saved (after "Save" in the
     /// unsaved-edits question).
     after_save: Option<Command>,
-    /// The sweep window.
-    sweep: SweepView,
-    /// The budget, crew, validation and drop-test windows.
+    /// The Tools menu's windows (the sweep, budget, crew, validation, drop test, dispersion
+    /// and landing envelope).
     tools: Tools,
+    /// Measured curves from the drop-test window, overlaid on the live plots.
+    measured: Vec<Overlay>,
     /// Autosave of unsaved edits for crash recovery.
     recovery: Recovery,
     /// The lessons window.
@@ -190,6 +194,7 @@ impl WorkbenchApp {
             files: FileDialogs::default(),
             message: None,
             plots_rect: Rect::NOTHING,
+            work_area: Rect::NOTHING,
             screenshot: Arc::default(),
             pending_png: None,
             frame_time: Duration::ZERO,
@@ -197,8 +202,8 @@ impl WorkbenchApp {
             dark: None,
             allow_close: false,
             after_save: None,
-            sweep: session.sweep.map(SweepView::restored).unwrap_or_default(),
-            tools: Tools::default(),
+            tools: tools_from(session.sweep),
+            measured: Vec::new(),
             recovery: Recovery::new(None),
             lessons: LessonsView::default(),
             presented: None,
@@ -219,7 +224,7 @@ impl WorkbenchApp {
             recent: self.recent.clone(),
             baselines: self.baselines.iter().map(SavedBaseline::from).collect(),
             cursor_s: self.cursor_s,
-            sweep: Some(self.sweep.saved()),
+            sweep: self.tools.view::<SweepView>().map(SweepView::saved),
         }
     }
 
@@ -425,7 +430,9 @@ impl WorkbenchApp {
 
     /// The sweep window's state.
     pub fn sweep_view(&mut self) -> &mut SweepView {
-        &mut self.sweep
+        self.tools
+            .view_mut::<SweepView>()
+            .expect("`Tools::default` registers the sweep window")
     }
 
     fn replace(&mut self, doc: Document) {
@@ -560,8 +567,8 @@ impl WorkbenchApp {
             Command::SetCursor(t) => {
                 self.cursor_s = if t.is_finite() { t.max(0.0) } else { 0.0 };
             }
-            Command::ShowSweep => self.sweep.open = true,
             Command::ShowTool(tool) => self.tools.show(tool),
+            Command::ShowMeasured(curves) => self.measured = curves,
             Command::EditDesign(design) => {
                 self.doc.design = *design;
             }
@@ -803,12 +810,14 @@ impl WorkbenchApp {
         self.layout(ui, &mut commands);
         let (dialog_commands, answer) = self.dialogs.ui(&ctx, &self.doc.file_name());
         commands.extend(dialog_commands);
-        commands.extend(self.sweep.ui(&ctx, &self.doc.design));
-        let good = self
-            .runner
-            .good()
-            .and_then(|r| r.run().map(|run| (&r.design, run.as_ref())));
-        commands.extend(self.tools.ui(&ctx, &self.doc.design, good));
+        let input = ToolInput {
+            design: &self.doc.design,
+            good: self
+                .runner
+                .good()
+                .and_then(|r| r.run().map(|run| (&r.design, run.as_ref()))),
+        };
+        commands.extend(self.tools.ui(&ctx, self.work_area, &input));
         commands.extend(self.recovery.ui(&ctx));
         commands.extend(self.lessons.ui(&ctx, &self.doc.design, &mut self.view));
         if let Some((choice, pending)) = answer {
@@ -887,21 +896,24 @@ impl WorkbenchApp {
             cursor_s,
             message,
             plots_rect,
+            work_area,
             frame_time,
             tools,
+            measured,
             ..
         } = self;
         let has_run = runner.good().is_some();
-        egui::Panel::top("menu_bar").show(ui, |ui| {
+        let menu_bar = egui::Panel::top("menu_bar").show(ui, |ui| {
             let input = MenuInput {
                 can_undo: history.can_undo(&doc.design),
                 can_redo: history.can_redo(),
                 recent,
                 has_run,
+                tools: &tools.menu(),
             };
             commands.extend(menu::ui(ui, &input, view));
         });
-        egui::Panel::bottom("status_bar").show(ui, |ui| {
+        let status_bar = egui::Panel::bottom("status_bar").show(ui, |ui| {
             let file = doc
                 .path
                 .as_ref()
@@ -918,6 +930,11 @@ impl WorkbenchApp {
                 },
             );
         });
+        let screen = ui.ctx().content_rect();
+        *work_area = Rect::from_x_y_ranges(
+            screen.x_range(),
+            menu_bar.response.rect.bottom()..=status_bar.response.rect.top(),
+        );
         if view.editor {
             egui::Panel::left("editor_panel")
                 .resizable(true)
@@ -981,7 +998,7 @@ impl WorkbenchApp {
                 baselines,
                 cursor_s: *cursor_s,
                 stale,
-                measured: &tools.measured,
+                measured,
             };
             let (c, rect) = plots.ui(ui, view, &input);
             commands.extend(c);
@@ -1034,6 +1051,15 @@ fn sync_run(
         }
         Err(p) => *problems = Some(p),
     }
+}
+
+/// The tool windows, the sweep's as `saved` in the last session (if it was).
+fn tools_from(saved: Option<crate::state::session::SavedSweep>) -> Tools {
+    let mut tools = Tools::default();
+    if let (Some(saved), Some(sweep)) = (saved, tools.view_mut::<SweepView>()) {
+        *sweep = SweepView::restored(saved);
+    }
+    tools
 }
 
 /// A path's file name for titles.

@@ -1,7 +1,7 @@
-//! The menu bar: File, Edit, View, Help.
+//! The menu bar: File, Edit, View, Tools, Help.
 
-use crate::state::Command;
 use crate::state::view::{Curve, ViewSettings};
+use crate::state::{Command, Tool};
 use airbag_core::document::presets::PRESETS;
 use egui::{Button, Ui};
 use std::path::PathBuf;
@@ -16,6 +16,8 @@ pub struct MenuInput<'a> {
     pub recent: &'a [PathBuf],
     /// There is a run to export or pin.
     pub has_run: bool,
+    /// The Tools menu's entries: each tool and its label.
+    pub tools: &'a [(Tool, String)],
 }
 
 /// Shows the menu bar; view toggles change `view` directly.
@@ -171,12 +173,9 @@ pub fn ui(ui: &mut Ui, input: &MenuInput<'_>, view: &mut ViewSettings) -> Vec<Co
             }
         });
         ui.menu_button("Tools", |ui| {
-            if ui.button("Sweep…").clicked() {
-                commands.push(Command::ShowSweep);
-            }
-            for (tool, label) in crate::state::Tool::ALL {
+            for (tool, label) in input.tools {
                 if ui.button(label).clicked() {
-                    commands.push(Command::ShowTool(tool));
+                    commands.push(Command::ShowTool(*tool));
                 }
             }
         });

@@ -1,6 +1,7 @@
 //! The tool windows reached from the app's Tools menu, headless through AccessKit.
 
 use airbag_workbench::WorkbenchApp;
+use airbag_workbench::tools::Tools;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
@@ -54,5 +55,28 @@ fn the_crew_validation_and_drop_test_windows_open_from_the_menu() {
         let mut h = harness();
         open_tool(&mut h, item);
         assert!(h.query_by_label(shows).is_some(), "{item} did not open");
+    }
+}
+
+#[test]
+fn every_registered_tool_opens_its_window_from_the_menu() {
+    let tools = Tools::default();
+    let menu = tools.menu();
+    assert_eq!(menu.len(), 7, "the sweep and the six other tools");
+    let mut h = harness();
+    for (tool, label) in &menu {
+        let title = tools.title(*tool).unwrap();
+        assert!(
+            h.query_by_label(title).is_none(),
+            "{title} is open before its menu entry is clicked"
+        );
+        open_tool(&mut h, label);
+        let window = h
+            .query_by_label(title)
+            .unwrap_or_else(|| panic!("{label} did not open {title}"))
+            .rect();
+        // Every window stays below the menu bar, so the next menu entry can be reached.
+        let menu = h.get_by_label("Tools").rect();
+        assert!(window.top() >= menu.bottom(), "{title} covers the menu bar");
     }
 }

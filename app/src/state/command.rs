@@ -53,11 +53,12 @@ pub enum Command {
     TogglePlay,
     /// Move the time cursor (s).
     SetCursor(f64),
-    /// Show the sweep window.
-    ShowSweep,
-    /// Show one of the tool windows (budget, crew, validation, drop test, dispersion, landing
-    /// envelope).
+    /// Show one of the tool windows (sweep, budget, crew, validation, drop test, dispersion,
+    /// landing envelope).
     ShowTool(Tool),
+    /// Draw these measured drop-test curves (SI units, on the simulation's clock) on the live
+    /// plots from now on, replacing any earlier ones; none clears them.
+    ShowMeasured(Vec<airbag_core::validation::metrics::Overlay>),
     /// Make this design the current design (an undoable edit, e.g. a sweep row).
     EditDesign(Box<airbag_core::Design>),
     /// Simulate this design and pin it as a baseline with this name.
@@ -97,9 +98,12 @@ impl Command {
     }
 }
 
-/// Which tool window.
+/// Which tool window: the name commands and lessons give it. The window itself, its title
+/// and menu entry are its `ToolWindow` implementation (`app/src/tools/`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Tool {
+    /// A design-space sweep (grid search) over parameters of the design.
+    Sweep,
     /// Weight budget and rescue envelope.
     Budget,
     /// DRI and time above the g limit.
@@ -113,16 +117,4 @@ pub enum Tool {
     /// The landing envelope of a rigid-body design: the largest passing drift speed per
     /// direction.
     LandingEnvelope,
-}
-
-impl Tool {
-    /// Every tool, in menu order, with its menu label.
-    pub const ALL: [(Tool, &'static str); 6] = [
-        (Tool::Budget, "Weight budget and rescue envelope…"),
-        (Tool::Crew, "Crew tolerance (DRI)…"),
-        (Tool::Validation, "Validation report…"),
-        (Tool::DropTest, "Compare with a drop test…"),
-        (Tool::Dispersion, "Dispersion…"),
-        (Tool::LandingEnvelope, "Landing envelope…"),
-    ];
 }

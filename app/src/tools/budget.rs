@@ -4,6 +4,8 @@
 //! activation height with its summary numbers. Everything follows the edited design; the
 //! reports are recomputed only when the design changed.
 
+use crate::state::{Command, Tool};
+use crate::tools::window::{ToolInput, ToolWindow};
 use crate::widgets::param::{ERROR_COLOR, Param};
 use crate::widgets::units::format_sig;
 use crate::widgets::worksheet;
@@ -645,4 +647,24 @@ fn envelope_ui(ui: &mut Ui, e: &EnvelopeReport) {
     .id_salt("envelope_sheet")
     .default_open(false)
     .show(ui, |ui| worksheet::show(ui, &e.sheet, "envelope_sheet"));
+}
+
+impl ToolWindow for BudgetView {
+    type Command = BudgetCommand;
+    const TOOL: Tool = Tool::Budget;
+
+    fn name(&self) -> &'static str {
+        "Weight budget and rescue envelope"
+    }
+
+    fn ui(&mut self, ui: &mut Ui, input: &ToolInput<'_>) -> BudgetCommand {
+        BudgetView::ui(self, ui, input.design, None)
+    }
+
+    fn commands(command: BudgetCommand) -> Vec<Command> {
+        match command {
+            BudgetCommand::Edit(d) => vec![Command::EditDesign(d)],
+            BudgetCommand::None => Vec::new(),
+        }
+    }
 }

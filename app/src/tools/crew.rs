@@ -1,6 +1,8 @@
 //! The crew-tolerance view: the Dynamic Response Index and the time above the g limit of the
 //! current run, each against its limit in green or red, and the crew worksheet.
 
+use crate::state::{Command, Tool};
+use crate::tools::window::{ToolInput, ToolWindow};
 use crate::widgets::param::ERROR_COLOR;
 use crate::widgets::units::format_sig;
 use crate::widgets::worksheet;
@@ -119,4 +121,34 @@ fn check_row(ui: &mut Ui, name: &str, value: String, passed: bool, tooltip: &str
     ui.ctx()
         .accesskit_node_builder(response.id, |node| node.set_value(text));
     ui.end_row();
+}
+
+impl ToolWindow for CrewView {
+    type Command = CrewCommand;
+    const TOOL: Tool = Tool::Crew;
+
+    fn name(&self) -> &'static str {
+        "Crew tolerance"
+    }
+
+    fn menu_label(&self) -> String {
+        "Crew tolerance (DRI)…".into()
+    }
+
+    fn ui(&mut self, ui: &mut Ui, input: &ToolInput<'_>) -> CrewCommand {
+        match input.good {
+            Some((design, run)) => CrewView::ui(self, ui, design, Some(run)),
+            None => {
+                ui.label("No run yet: fix the design's problems to see its crew loads.");
+                CrewCommand::None
+            }
+        }
+    }
+
+    fn commands(command: CrewCommand) -> Vec<Command> {
+        match command {
+            CrewCommand::SetCursor(t) => vec![Command::SetCursor(t)],
+            CrewCommand::None => Vec::new(),
+        }
+    }
 }

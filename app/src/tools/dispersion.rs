@@ -6,6 +6,8 @@
 //! undoable edit.
 
 use crate::state::dispersion_worker::{DispersionJob, DispersionResult};
+use crate::state::{Command, Tool};
+use crate::tools::window::{ToolInput, ToolWindow};
 use crate::widgets::param::ERROR_COLOR;
 use crate::widgets::pick::clicked_point;
 use crate::widgets::progress::job_row;
@@ -244,12 +246,9 @@ impl DispersionView {
         }
     }
 
-    /// Draws the window's contents.
-    pub fn ui(&mut self, ui: &mut Ui, design: &Design) -> DispersionCommand {
-        if !self.initialised {
-            self.spec.parameters = defaults_for(design);
-            self.initialised = true;
-        }
+    /// Takes in the study's result once it has ended (in the browser: runs its next slices);
+    /// call once a frame, whether the window is open or not.
+    pub fn poll(&mut self, ctx: &egui::Context) {
         if let Some(r) = self.job.as_mut().and_then(|job| job.poll().done) {
             self.job = None;
             match r {
@@ -258,8 +257,15 @@ impl DispersionView {
             }
         }
         if self.job.is_some() {
-            ui.ctx()
-                .request_repaint_after(std::time::Duration::from_millis(100));
+            ctx.request_repaint_after(std::time::Duration::from_millis(100));
+        }
+    }
+
+    /// Draws the window's contents.
+    pub fn ui(&mut self, ui: &mut Ui, design: &Design) -> DispersionCommand {
+        if !self.initialised {
+            self.spec.parameters = defaults_for(design);
+            self.initialised = true;
         }
         let mut command = DispersionCommand::None;
         self.spec_ui(ui, design);
@@ -656,6 +662,30 @@ fn distribution_fields(ui: &mut Ui, path: &str, d: &mut Distribution) {
     }
     if let Err((f, why)) = d.check() {
         ui.colored_label(ERROR_COLOR, format!("{f}: {why}"));
+    }
+}
+
+impl ToolWindow for DispersionView {
+    type Command = DispersionCommand;
+    const TOOL: Tool = Tool::Dispersion;
+
+    fn name(&self) -> &'static str {
+        "Dispersion"
+    }
+
+    fn background(&mut self, ctx: &egui::Context) {
+        self.poll(ctx);
+    }
+
+    fn ui(&mut self, ui: &mut Ui, input: &ToolInput<'_>) -> DispersionCommand {
+        DispersionView::ui(self, ui, input.design)
+    }
+
+    fn commands(command: DispersionCommand) -> Vec<Command> {
+        match command {
+            DispersionCommand::Edit(d) => vec![Command::EditDesign(d)],
+            DispersionCommand::None => Vec::new(),
+        }
     }
 }
 

@@ -4,6 +4,8 @@
 //! CFC), and compare it with the current run: peak error, time-of-peak error and RMSE per
 //! channel, and a plot of measured against simulated. The overlays go to the host's plots.
 
+use crate::state::{Command, Tool};
+use crate::tools::window::{ToolInput, ToolWindow};
 use crate::widgets::param::ERROR_COLOR;
 use crate::widgets::units::format_sig;
 use airbag_core::physics::atmosphere::STANDARD_GRAVITY;
@@ -710,4 +712,28 @@ fn pick_csv(ctx: &egui::Context) -> Receiver<Picked> {
         ctx.request_repaint();
     });
     rx
+}
+
+impl ToolWindow for DropTestView {
+    type Command = DropTestCommand;
+    const TOOL: Tool = Tool::DropTest;
+
+    fn name(&self) -> &'static str {
+        "Compare with a drop test"
+    }
+
+    fn ui(&mut self, ui: &mut Ui, input: &ToolInput<'_>) -> DropTestCommand {
+        match input.good {
+            Some((design, run)) => DropTestView::ui(self, ui, design, Some(run)),
+            None => DropTestView::ui(self, ui, input.design, None),
+        }
+    }
+
+    fn commands(command: DropTestCommand) -> Vec<Command> {
+        match command {
+            DropTestCommand::Overlay(v) => vec![Command::ShowMeasured(v)],
+            DropTestCommand::ClearOverlay => vec![Command::ShowMeasured(Vec::new())],
+            DropTestCommand::None => Vec::new(),
+        }
+    }
 }

@@ -6,7 +6,9 @@
 //! the design's drift to that boundary, as an undoable edit.
 
 use crate::state::landing_worker::EnvelopeJob;
+use crate::state::{Command, Tool};
 use crate::tools::envelope_plot::{self, EnvelopeData};
+use crate::tools::window::{ToolInput, ToolWindow};
 use crate::widgets::progress::{format_duration, job_row};
 use airbag_core::Design;
 use airbag_core::study::landing_envelope::{DirectionLimit, LandingEnvelope, LandingEnvelopeSpec};
@@ -125,8 +127,9 @@ impl LandingEnvelopeView {
         self.job.is_some()
     }
 
-    /// Takes in the job's results.
-    fn poll(&mut self) {
+    /// Takes in the job's results (in the browser: runs its next slices); call once a frame,
+    /// whether the window is open or not.
+    pub fn poll(&mut self) {
         let Some(job) = &mut self.job else { return };
         let polled = job.poll();
         self.directions.extend(polled.parts);
@@ -149,7 +152,6 @@ impl LandingEnvelopeView {
 
     /// Draws the window's contents for the current `design`.
     pub fn ui(&mut self, ui: &mut Ui, design: &Design) -> LandingEnvelopeCommand {
-        self.poll();
         let mut command = LandingEnvelopeCommand::None;
         if design.landing.is_none() {
             ui.label("The landing envelope needs the rigid-body landing model: tick \"Rigid-body landing\" in the editor's Landing attitude and wind section, or open tl-stream-drift.ron.");
@@ -362,6 +364,30 @@ impl LandingEnvelopeView {
                     });
             });
         command
+    }
+}
+
+impl ToolWindow for LandingEnvelopeView {
+    type Command = LandingEnvelopeCommand;
+    const TOOL: Tool = Tool::LandingEnvelope;
+
+    fn name(&self) -> &'static str {
+        "Landing envelope"
+    }
+
+    fn background(&mut self, _ctx: &egui::Context) {
+        self.poll();
+    }
+
+    fn ui(&mut self, ui: &mut Ui, input: &ToolInput<'_>) -> LandingEnvelopeCommand {
+        LandingEnvelopeView::ui(self, ui, input.design)
+    }
+
+    fn commands(command: LandingEnvelopeCommand) -> Vec<Command> {
+        match command {
+            LandingEnvelopeCommand::Edit(d) => vec![Command::EditDesign(d)],
+            LandingEnvelopeCommand::None => Vec::new(),
+        }
     }
 }
 

@@ -1,6 +1,8 @@
-//! The tool windows beside the sweep: weight budget and rescue envelope, crew tolerance,
-//! validation report, drop-test comparison, landing dispersion and the landing envelope. Each view is a self-contained widget; this
-//! file owns their windows and turns what they ask for into app [`Command`]s.
+//! The Tools menu's windows: the sweep, weight budget and rescue envelope, crew tolerance,
+//! validation report, drop-test comparison, landing dispersion and the landing envelope. Each
+//! view is a self-contained widget that implements [`ToolWindow`]; [`Tools`] registers them
+//! once, keeps their open flags, draws the open ones and gathers the app [`Command`]s they ask
+//! for.
 
 pub mod budget;
 pub mod crew;
@@ -10,16 +12,19 @@ pub mod envelope_plot;
 pub mod landing_envelope;
 pub(crate) mod sweep;
 pub mod validation;
+pub mod window;
 
 use crate::state::{Command, Tool};
-use crate::tools::budget::{BudgetCommand, BudgetView};
-use crate::tools::crew::{CrewCommand, CrewView};
-use crate::tools::dispersion::{DispersionCommand, DispersionView};
-use crate::tools::droptest::{DropTestCommand, DropTestView};
-use crate::tools::landing_envelope::{LandingEnvelopeCommand, LandingEnvelopeView};
-use crate::tools::validation::{ValidationCommand, ValidationView};
-use airbag_core::validation::metrics::Overlay;
-use airbag_core::{Design, Run};
+use crate::tools::budget::BudgetView;
+use crate::tools::crew::CrewView;
+use crate::tools::dispersion::DispersionView;
+use crate::tools::droptest::DropTestView;
+use crate::tools::landing_envelope::LandingEnvelopeView;
+use crate::tools::sweep::SweepView;
+use crate::tools::validation::ValidationView;
+pub use crate::tools::window::{Registered, ToolInput, ToolWindow};
+use airbag_core::Design;
+use std::any::Any;
 
 /// Every parameter path the sweep window offers for `design` (from the parameter table).
 pub fn sweep_candidates(design: &Design) -> Vec<String> {
@@ -29,133 +34,126 @@ pub fn sweep_candidates(design: &Design) -> Vec<String> {
         .collect()
 }
 
+/// A registered window and whether it is shown.
+struct Entry {
+    open: bool,
+    window: Box<dyn Registered>,
+}
+
 /// The tool windows and what they hold.
-#[derive(Default)]
 pub struct Tools {
-    budget: BudgetView,
-    crew: CrewView,
-    validation: ValidationView,
-    droptest: DropTestView,
-    dispersion: DispersionView,
-    landing_envelope: LandingEnvelopeView,
-    open: [bool; 6],
-    /// Measured curves from the drop-test view, overlaid on the live plots.
-    pub measured: Vec<Overlay>,
+    entries: Vec<Entry>,
+}
+
+impl Default for Tools {
+    /// Every tool window, in the Tools menu's order, closed. A new tool is registered here.
+    fn default() -> Self {
+        let windows: Vec<Box<dyn Registered>> = vec![
+            Box::new(SweepView::default()),
+            Box::new(BudgetView::default()),
+            Box::new(CrewView::default()),
+            Box::new(ValidationView::default()),
+            Box::new(DropTestView::default()),
+            Box::new(DispersionView::default()),
+            Box::new(LandingEnvelopeView::default()),
+        ];
+        Self {
+            entries: windows
+                .into_iter()
+                .map(|window| Entry {
+                    open: false,
+                    window,
+                })
+                .collect(),
+        }
+    }
 }
 
 impl Tools {
-    fn index(tool: Tool) -> usize {
-        match tool {
-            Tool::Budget => 0,
-            Tool::Crew => 1,
-            Tool::Validation => 2,
-            Tool::DropTest => 3,
-            Tool::Dispersion => 4,
-            Tool::LandingEnvelope => 5,
-        }
+    /// The Tools menu: every tool with its entry's label, in order.
+    pub fn menu(&self) -> Vec<(Tool, String)> {
+        self.entries
+            .iter()
+            .map(|e| (e.window.tool(), e.window.menu_label()))
+            .collect()
+    }
+
+    /// A tool window's title.
+    pub fn title(&self, tool: Tool) -> Option<&'static str> {
+        self.entries
+            .iter()
+            .find(|e| e.window.tool() == tool)
+            .map(|e| e.window.title())
     }
 
     /// Opens a tool window.
     pub fn show(&mut self, tool: Tool) {
-        self.open[Self::index(tool)] = true;
+        if let Some(e) = self.entries.iter_mut().find(|e| e.window.tool() == tool) {
+            e.open = true;
+        }
     }
 
     /// Whether a tool window is open.
     pub fn is_open(&self, tool: Tool) -> bool {
-        self.open[Self::index(tool)]
+        self.entries
+            .iter()
+            .any(|e| e.open && e.window.tool() == tool)
     }
 
-    /// Draws the open windows. `design` is the design being edited, `good` the last good run
-    /// and the design that made it.
+    /// The registered view of type `T`, if there is one.
+    pub fn view<T: ToolWindow>(&self) -> Option<&T> {
+        self.entries.iter().find_map(|e| {
+            let any: &dyn Any = &*e.window;
+            any.downcast_ref()
+        })
+    }
+
+    /// The registered view of type `T`, if there is one, to change.
+    pub fn view_mut<T: ToolWindow>(&mut self) -> Option<&mut T> {
+        self.entries.iter_mut().find_map(|e| {
+            let any: &mut dyn Any = &mut *e.window;
+            any.downcast_mut()
+        })
+    }
+
+    /// Does every window's background work and draws the open ones inside `area` (the
+    /// screen between the menu bar and the status bar); returns what they ask of the app.
     #[must_use]
     pub fn ui(
         &mut self,
         ctx: &egui::Context,
-        design: &Design,
-        good: Option<(&Design, &Run)>,
+        area: egui::Rect,
+        input: &ToolInput<'_>,
     ) -> Vec<Command> {
-        let Self {
-            budget,
-            crew,
-            validation,
-            droptest,
-            dispersion,
-            landing_envelope,
-            open,
-            measured,
-        } = self;
         let mut commands = Vec::new();
-        let window = |title: &'static str| {
-            egui::Window::new(title)
-                .vscroll(true)
-                .default_size([760.0, 720.0])
-        };
-        if open[0] {
-            let mut c = BudgetCommand::None;
-            window("Weight budget and rescue envelope")
-                .open(&mut open[0])
-                .show(ctx, |ui| c = budget.ui(ui, design, None));
-            if let BudgetCommand::Edit(d) = c {
-                commands.push(Command::EditDesign(d));
-            }
-        }
-        if open[1] {
-            let mut c = CrewCommand::None;
-            window("Crew tolerance")
-                .open(&mut open[1])
-                .show(ctx, |ui| match good {
-                    Some((d, run)) => c = crew.ui(ui, d, Some(run)),
-                    None => {
-                        ui.label("No run yet: fix the design's problems to see its crew loads.");
-                    }
-                });
-            if let CrewCommand::SetCursor(t) = c {
-                commands.push(Command::SetCursor(t));
-            }
-        }
-        if open[2] {
-            let mut c = ValidationCommand::None;
-            window("Validation report")
-                .open(&mut open[2])
-                .show(ctx, |ui| c = validation.ui(ui, design, None));
-            match c {
-                ValidationCommand::OpenPreset(i) => commands.push(Command::OpenPreset(i)),
-                ValidationCommand::Edit(d) => commands.push(Command::EditDesign(d)),
-                ValidationCommand::None => {}
-            }
-        }
-        if open[3] {
-            let mut c = DropTestCommand::None;
-            window("Compare with a drop test")
-                .open(&mut open[3])
-                .show(ctx, |ui| match good {
-                    Some((d, run)) => c = droptest.ui(ui, d, Some(run)),
-                    None => c = droptest.ui(ui, design, None),
-                });
-            match c {
-                DropTestCommand::Overlay(v) => *measured = v,
-                DropTestCommand::ClearOverlay => measured.clear(),
-                DropTestCommand::None => {}
-            }
-        }
-        if open[4] {
-            let mut c = DispersionCommand::None;
-            window("Dispersion")
-                .open(&mut open[4])
-                .show(ctx, |ui| c = dispersion.ui(ui, design));
-            if let DispersionCommand::Edit(d) = c {
-                commands.push(Command::EditDesign(d));
-            }
-        }
-        if open[5] {
-            let mut c = LandingEnvelopeCommand::None;
-            window("Landing envelope")
-                .open(&mut open[5])
-                .show(ctx, |ui| c = landing_envelope.ui(ui, design));
-            if let LandingEnvelopeCommand::Edit(d) = c {
-                commands.push(Command::EditDesign(d));
-            }
+        for e in &mut self.entries {
+            commands.extend(e.window.show(ctx, area, &mut e.open, input));
         }
         commands
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_tool_is_registered_once_and_opens() {
+        let mut tools = Tools::default();
+        let menu = tools.menu();
+        assert_eq!(menu[0], (Tool::Sweep, "Sweep…".to_owned()));
+        for (k, (tool, label)) in menu.iter().enumerate() {
+            assert!(label.ends_with('…'), "{label}");
+            assert!(
+                menu[k + 1..].iter().all(|(t, l)| t != tool && l != label),
+                "{tool:?} is registered twice"
+            );
+            assert!(!tools.is_open(*tool));
+            tools.show(*tool);
+            assert!(tools.is_open(*tool));
+        }
+        assert_eq!(menu.len(), 7);
+        assert!(tools.view::<SweepView>().is_some());
+        assert!(tools.view_mut::<LandingEnvelopeView>().is_some());
     }
 }

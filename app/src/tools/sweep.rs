@@ -2,10 +2,11 @@
 //! worker thread with progress, ETA and cancel, then sort, filter, plot and export the rows;
 //! a row loads into the editor or is pinned as a baseline.
 
-use crate::state::Command;
 use crate::state::platform;
 use crate::state::session::{SavedResults, SavedSweep};
 use crate::state::sweep_worker::{self, MAX_ROWS, SweepJob};
+use crate::state::{Command, Tool};
+use crate::tools::window::{ToolInput, ToolWindow};
 use crate::widgets::param::{ERROR_COLOR, entry_row};
 use crate::widgets::pick::clicked_point;
 use crate::widgets::progress::job_row;
@@ -322,8 +323,6 @@ pub const MAX_SAVED_ROWS: usize = 3000;
 
 /// The sweep window's state.
 pub struct SweepView {
-    /// The window is shown.
-    pub open: bool,
     spec: SweepSpec,
     /// Text of each parameter's explicit list, parallel to `spec.parameters`.
     lists: Vec<String>,
@@ -361,7 +360,6 @@ type Chosen = Option<(PathBuf, Option<String>)>;
 impl Default for SweepView {
     fn default() -> Self {
         Self {
-            open: false,
             spec: SweepSpec {
                 rtol: Some(1e-6),
                 ..SweepSpec::default()
@@ -868,33 +866,6 @@ impl SweepView {
         if let Err(e) = r {
             self.error = Some(e);
         }
-    }
-
-    /// Shows the window (when open); returns the commands of the row actions.
-    pub fn ui(&mut self, ctx: &egui::Context, design: &Design) -> Vec<Command> {
-        self.poll();
-        self.poll_dialog();
-        let mut commands = Vec::new();
-        if self.job.is_some() {
-            ctx.request_repaint_after(Duration::from_millis(100));
-        }
-        if !self.open {
-            return commands;
-        }
-        let mut open = true;
-        egui::Window::new("Sweep")
-            .open(&mut open)
-            .default_size([980.0, 760.0])
-            .vscroll(true)
-            .show(ctx, |ui| {
-                self.spec_ui(ui, design);
-                ui.separator();
-                self.run_ui(ui, design);
-                ui.separator();
-                self.results_ui(ui, &mut commands);
-            });
-        self.open = open;
-        commands
     }
 
     fn spec_ui(&mut self, ui: &mut Ui, design: &Design) {
@@ -1454,6 +1425,42 @@ fn fmt(v: f64) -> String {
     } else {
         let digits = (3 - a.log10().floor() as i32).max(0) as usize;
         format!("{v:.digits$}")
+    }
+}
+
+impl ToolWindow for SweepView {
+    /// The row actions' app commands.
+    type Command = Vec<Command>;
+    const TOOL: Tool = Tool::Sweep;
+
+    fn name(&self) -> &'static str {
+        "Sweep"
+    }
+
+    fn default_size(&self) -> egui::Vec2 {
+        egui::vec2(980.0, 760.0)
+    }
+
+    fn background(&mut self, ctx: &egui::Context) {
+        self.poll();
+        self.poll_dialog();
+        if self.job.is_some() {
+            ctx.request_repaint_after(Duration::from_millis(100));
+        }
+    }
+
+    fn ui(&mut self, ui: &mut Ui, input: &ToolInput<'_>) -> Vec<Command> {
+        let mut commands = Vec::new();
+        self.spec_ui(ui, input.design);
+        ui.separator();
+        self.run_ui(ui, input.design);
+        ui.separator();
+        self.results_ui(ui, &mut commands);
+        commands
+    }
+
+    fn commands(commands: Vec<Command>) -> Vec<Command> {
+        commands
     }
 }
 

@@ -2,6 +2,8 @@
 //! published ones, each with its tolerance, deviation and verdict, and the source citation.
 //! The cases run on a worker thread; the view polls it each frame and shows a spinner.
 
+use crate::state::{Command, Tool};
+use crate::tools::window::{ToolInput, ToolWindow};
 use crate::widgets::param::ERROR_COLOR;
 use crate::widgets::units::format_sig;
 use airbag_core::Design;
@@ -332,4 +334,25 @@ fn row_ui(ui: &mut Ui, case: &str, row: &RowReport, case_status: CaseStatus) {
         node.set_value(mark);
     });
     ui.end_row();
+}
+
+impl ToolWindow for ValidationView {
+    type Command = ValidationCommand;
+    const TOOL: Tool = Tool::Validation;
+
+    fn name(&self) -> &'static str {
+        "Validation report"
+    }
+
+    fn ui(&mut self, ui: &mut Ui, input: &ToolInput<'_>) -> ValidationCommand {
+        ValidationView::ui(self, ui, input.design, None)
+    }
+
+    fn commands(command: ValidationCommand) -> Vec<Command> {
+        match command {
+            ValidationCommand::OpenPreset(i) => vec![Command::OpenPreset(i)],
+            ValidationCommand::Edit(d) => vec![Command::EditDesign(d)],
+            ValidationCommand::None => Vec::new(),
+        }
+    }
 }
