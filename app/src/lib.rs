@@ -10,10 +10,12 @@
 
 #![warn(missing_docs)]
 
-// The shell: the app, its menu, status bar and dialogs.
+// The shell: the app, its menu, status bar and dialogs, and its start from the command line.
 mod app;
 mod dialogs;
 mod help;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod launch;
 mod lessons;
 mod menu;
 mod status;

@@ -1,11 +1,33 @@
 //! The Airbag Workbench: a desktop window (`airbag-workbench [DESIGN]` opens on the last
-//! session, or on the design file given), or (built for `wasm32` by `app/web/build.sh`) the
-//! same app on the canvas of `app/web/index.html`.
+//! session, or on the design file given; `--help` says so), or (built for `wasm32` by
+//! `app/web/build.sh`) the same app on the canvas of `app/web/index.html`.
 
 use airbag_workbench::WorkbenchApp;
 
 #[cfg(not(target_arch = "wasm32"))]
-fn main() -> eframe::Result {
+fn main() -> std::process::ExitCode {
+    use airbag_workbench::launch::{self, Launch};
+    use std::process::ExitCode;
+
+    let design = match launch::parse(std::env::args_os().skip(1)) {
+        Launch::Window(design) => design,
+        Launch::Help => {
+            print!("{}", launch::usage());
+            return ExitCode::SUCCESS;
+        }
+        Launch::Version => {
+            println!("airbag-workbench {}", env!("CARGO_PKG_VERSION"));
+            return ExitCode::SUCCESS;
+        }
+        Launch::Wrong(why) => {
+            eprintln!("airbag-workbench: {why}\n\n{}", launch::usage());
+            return ExitCode::from(2);
+        }
+    };
+    if let Some(reason) = launch::missing_display(|v| std::env::var_os(v)) {
+        eprintln!("{}", launch::no_window(&reason));
+        return ExitCode::FAILURE;
+    }
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("Airbag Workbench")
@@ -14,18 +36,25 @@ fn main() -> eframe::Result {
             .with_drag_and_drop(true),
         ..Default::default()
     };
-    eframe::run_native(
+    let started = eframe::run_native(
         "airbag-workbench",
         options,
-        Box::new(|cc| {
+        Box::new(move |cc| {
             let mut app = WorkbenchApp::new(cc);
-            if let Some(path) = std::env::args_os().nth(1) {
+            if let Some(path) = design {
                 // A file that does not open is shown in the error dialog; the session stays.
-                let _ = app.open_path(std::path::Path::new(&path));
+                let _ = app.open_path(&path);
             }
             Ok(Box::new(app))
         }),
-    )
+    );
+    match started {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("{}", launch::no_window(&launch::start_error(&e)));
+            ExitCode::FAILURE
+        }
+    }
 }
 
 /// In the browser: starts eframe's web runner on the page's `airbag_canvas`. A panic is shown

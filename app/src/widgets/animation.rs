@@ -3,13 +3,13 @@
 //! [`crate::widgets::landing_view`] instead (side and front views with the attitude).
 
 use crate::state::Command;
-use crate::widgets::sample;
+use crate::widgets::bag_paint::{self, FlapWall, max_width, pressure_color};
 use crate::widgets::units::{Unit, format_sig};
-use airbag_core::{Design, Run, Shape};
+use crate::widgets::{landing_view, sample};
+use airbag_core::{Design, Run};
 use egui::{
     Align2, Color32, FontId, Pos2, Rect, Sense, Shape as Paint, Stroke, Ui, Vec2, pos2, vec2,
 };
-use std::f64::consts::PI;
 
 /// Playback state of the animation.
 #[derive(Clone, Debug)]
@@ -116,7 +116,7 @@ impl Animation {
             ui.checkbox(looping, "Loop");
         });
         if run.trace.landing.is_some() {
-            crate::widgets::landing_view::draw(ui, design, run, cursor);
+            landing_view::draw(ui, design, run, cursor);
         } else {
             draw(ui, design, run, cursor);
         }
@@ -124,147 +124,71 @@ impl Animation {
     }
 }
 
-/// The cross-section outline of a bag of initial height `h0` squashed to `h`, in metres:
-/// width at the base, width of the top contact patch and the corner radius.
-struct Section {
-    base: f64,
-    top: f64,
-    radius: f64,
+/// Where the side view's parts go: a band at the top for the scale bar and the cursor's
+/// read-out, the stroke's picture below it (the payload block at its highest still under the
+/// band), the bags' labels under the ground.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct SideLayout {
+    /// The painting's height (points).
+    height: f32,
+    /// Points per metre.
+    scale: f32,
+    /// Height of the top band (points).
+    band: f32,
 }
 
-/// The section at height `h`, following each shape's constant-perimeter law.
-fn section(shape: &Shape, h: f64) -> Section {
-    let h0 = shape.initial_height();
-    let h = h.clamp(0.0, h0);
-    match shape {
-        Shape::Box { length_m, .. } => Section {
-            base: *length_m,
-            top: *length_m,
-            radius: 0.0,
-        },
-        Shape::VerticalCylinder { diameter_m, .. } => Section {
-            base: *diameter_m,
-            top: *diameter_m,
-            radius: 0.0,
-        },
-        // Flat patches of width π(D − h)/2 top and bottom, half-circle ends of radius h/2.
-        Shape::HorizontalCylinder { diameter_m, .. } => {
-            let flat = PI * (diameter_m - h) / 2.0;
-            Section {
-                base: flat + h,
-                top: flat + h,
-                radius: h / 2.0,
-            }
+/// Space under the ground for the bags' labels, and around the picture (points).
+const LABEL_H: f32 = 30.0;
+const MARGIN: f32 = 12.0;
+
+impl SideLayout {
+    /// The layout of a painting `width` wide whose bags and gaps span `span_m` across and
+    /// whose payload block (`block_m` high) rises at most to `top_m` above the ground, with a
+    /// read-out `readout_h` high in the top band.
+    fn new(width: f32, span_m: f64, top_m: f64, block_m: f64, readout_h: f32) -> Self {
+        let scale =
+            ((f64::from(width - 2.0 * MARGIN) / span_m).min(200.0 / (top_m + block_m))) as f32;
+        let band = readout_h.max(16.0) + 8.0;
+        let height = ((top_m + block_m) as f32 * scale + band + LABEL_H + MARGIN).max(120.0);
+        Self {
+            height,
+            scale,
+            band,
         }
-        // Flat top f = (R − h)(1 + π/2), quarter circles of radius h, base f + 2h.
-        Shape::Semicylinder { radius_m, .. } => {
-            let f = (radius_m - h) * (1.0 + PI / 2.0);
-            Section {
-                base: f + 2.0 * h,
-                top: f,
-                radius: h,
-            }
-        }
-        Shape::Pillow {
-            diameter_m,
-            height_m,
-        } => {
-            let a = diameter_m / 2.0 - height_m / 2.0 + PI * (height_m - h) / 4.0;
-            Section {
-                base: 2.0 * a + h,
-                top: 2.0 * a + h,
-                radius: h / 2.0,
-            }
-        }
-        Shape::Table { .. } => {
-            let w = (shape.initial_volume() / h0.max(1e-9)).sqrt();
-            Section {
-                base: w,
-                top: w,
-                radius: 0.0,
-            }
-        }
+    }
+
+    /// Screen y of the ground in a painting at `rect`.
+    fn ground_y(&self, rect: Rect) -> f32 {
+        rect.bottom() - LABEL_H
+    }
+
+    /// The payload block (`used_w` points wide, `block_m` high) resting at `h` (m).
+    fn block(&self, rect: Rect, used_w: f32, h: f64, block_m: f64) -> Rect {
+        let y_bottom = self.ground_y(rect) - h as f32 * self.scale;
+        Rect::from_min_max(
+            pos2(
+                rect.center().x - used_w / 2.0 - 4.0,
+                y_bottom - block_m as f32 * self.scale,
+            ),
+            pos2(rect.center().x + used_w / 2.0 + 4.0, y_bottom),
+        )
+    }
+
+    /// The top band, where the scale bar and the read-out go.
+    fn band(&self, rect: Rect) -> Rect {
+        Rect::from_min_max(rect.min, pos2(rect.right(), rect.top() + self.band))
     }
 }
 
-/// The widest a bag gets over its stroke (m).
-fn max_width(shape: &Shape) -> f64 {
-    let h0 = shape.initial_height();
-    (0..=10)
-        .map(|k| section(shape, h0 * k as f64 / 10.0).base)
-        .fold(0.0, f64::max)
-}
-
-/// Pressure colour: blue at ambient to red at `p_max` (also the landing views').
-pub(crate) fn pressure_color(p: f64, p_max: f64) -> Color32 {
-    let x = if p_max > 0.0 {
-        (p / p_max).clamp(0.0, 1.0) as f32
-    } else {
-        0.0
-    };
-    let lerp = |a: f32, b: f32| (a + (b - a) * x) as u8;
-    Color32::from_rgb(lerp(60.0, 235.0), lerp(110.0, 70.0), lerp(200.0, 50.0))
-}
-
-/// The outline of a section standing on `ground_y` at centre `cx`, in screen points.
-fn outline(s: &Section, h: f64, cx: f32, ground_y: f32, scale: f32) -> Vec<Pos2> {
-    let px = |x: f64| x as f32 * scale;
-    let hh = px(h);
-    let (b, t) = (px(s.base), px(s.top));
-    let r = px(s.radius).min(hh);
-    let mut pts = Vec::new();
-    let arc = |pts: &mut Vec<Pos2>, c: Pos2, r: f32, a0: f32, a1: f32| {
-        for k in 0..=12 {
-            let a = a0 + (a1 - a0) * k as f32 / 12.0;
-            pts.push(pos2(c.x + r * a.cos(), c.y - r * a.sin()));
-        }
-    };
-    if r <= 0.0 {
-        pts.extend([
-            pos2(cx - b / 2.0, ground_y),
-            pos2(cx + b / 2.0, ground_y),
-            pos2(cx + t / 2.0, ground_y - hh),
-            pos2(cx - t / 2.0, ground_y - hh),
-        ]);
-    } else if (s.base - s.top).abs() < 1e-9 {
-        // Stadium: flat top and bottom, round ends of radius h/2.
-        let half = (b / 2.0 - r).max(0.0);
-        let mid = ground_y - hh / 2.0;
-        arc(
-            &mut pts,
-            pos2(cx + half, mid),
-            r,
-            -std::f32::consts::FRAC_PI_2,
-            std::f32::consts::FRAC_PI_2,
-        );
-        arc(
-            &mut pts,
-            pos2(cx - half, mid),
-            r,
-            std::f32::consts::FRAC_PI_2,
-            3.0 * std::f32::consts::FRAC_PI_2,
-        );
-    } else {
-        // Semicylinder: flat base, flat top, quarter circles of radius h at the sides.
-        let half = t / 2.0;
-        pts.push(pos2(cx - half - r, ground_y));
-        pts.push(pos2(cx + half + r, ground_y));
-        arc(
-            &mut pts,
-            pos2(cx + half, ground_y),
-            r,
-            0.0,
-            std::f32::consts::FRAC_PI_2,
-        );
-        arc(
-            &mut pts,
-            pos2(cx - half, ground_y),
-            r,
-            std::f32::consts::FRAC_PI_2,
-            std::f32::consts::PI,
-        );
-    }
-    pts
+/// The cursor's read-out: time and height, then speed and acceleration.
+fn readout(t: f64, h: f64, v: f64, n: f64) -> String {
+    format!(
+        "t {} ms  h {}\nv {}  n {}",
+        format_sig(t * 1e3, 4),
+        Unit::M.format(h),
+        Unit::MPS.format(v),
+        Unit::G.format(n)
+    )
 }
 
 fn draw(ui: &mut Ui, design: &Design, run: &Run, t: f64) {
@@ -274,28 +198,32 @@ fn draw(ui: &mut Ui, design: &Design, run: &Run, t: f64) {
     let v = sample::at(ts, &tr.velocity_mps, t).unwrap_or(0.0);
     let n = sample::at(ts, &tr.accel_g, t).unwrap_or(0.0);
     let h0 = design.initial_height().max(1e-6);
+    // A rebound may lift the payload above the inflated bags.
+    let top = tr.height_m.iter().copied().fold(h0, f64::max);
     let gap = 0.15 * h0;
     let widths: Vec<f64> = design.bags.iter().map(|b| max_width(&b.shape)).collect();
     let total_w = widths.iter().sum::<f64>() + gap * (widths.len().saturating_sub(1)) as f64;
     let block_h = 0.35 * h0;
-    let (margin, label_h, top_h) = (12.0, 30.0, 22.0);
+    let visuals = ui.visuals().clone();
+    let text = visuals.text_color();
+    let readout = ui
+        .painter()
+        .layout_no_wrap(readout(t, h, v, n), FontId::monospace(11.0), text);
     let width = ui.available_width().max(100.0);
-    let scale = ((f64::from(width - 2.0 * margin) / (total_w + 2.0 * gap))
-        .min(200.0 / (h0 + block_h))) as f32;
-    let height = (h0 + block_h) as f32 * scale + top_h + label_h + margin;
-    let (response, painter) = ui.allocate_painter(vec2(width, height.max(120.0)), Sense::hover());
+    let layout = SideLayout::new(width, total_w + 2.0 * gap, top, block_h, readout.size().y);
+    let scale = layout.scale;
+    let (response, painter) = ui.allocate_painter(vec2(width, layout.height), Sense::hover());
     let rect = response.rect;
-    let visuals = ui.visuals();
     painter.rect_filled(rect, 4.0, visuals.extreme_bg_color);
-    let ground_y = rect.bottom() - label_h;
-    let stroke = Stroke::new(1.0, visuals.text_color());
+    let ground_y = layout.ground_y(rect);
+    let stroke = Stroke::new(1.0, text);
     // Ground with hatching.
     painter.line_segment(
         [
             pos2(rect.left() + 4.0, ground_y),
             pos2(rect.right() - 4.0, ground_y),
         ],
-        Stroke::new(2.0, visuals.text_color()),
+        Stroke::new(2.0, text),
     );
     let mut x = rect.left() + 8.0;
     while x < rect.right() - 8.0 {
@@ -311,7 +239,6 @@ fn draw(ui: &mut Ui, design: &Design, run: &Run, t: f64) {
     for (i, bag) in design.bags.iter().enumerate() {
         let bh0 = bag.shape.initial_height();
         let bh = h.min(bh0).max(0.0);
-        let s = section(&bag.shape, bh);
         let w = widths[i] as f32 * scale;
         let cx = left + w / 2.0;
         let p = tr
@@ -319,8 +246,12 @@ fn draw(ui: &mut Ui, design: &Design, run: &Run, t: f64) {
             .get(i)
             .and_then(|b| sample::at(ts, &b.gauge_pressure_pa, t))
             .unwrap_or(0.0);
-        let pts = outline(&s, bh, cx, ground_y, scale);
-        let flaps = bag_flaps(design, run, i, t);
+        // The bag's cross-section, seen along its axis.
+        let pts: Vec<Pos2> = bag_paint::outline_seen(&bag.shape, bh, 0.0)
+            .into_iter()
+            .map(|[x, y]| pos2(cx + x as f32 * scale, ground_y - y as f32 * scale))
+            .collect();
+        let flaps = bag_paint::bag_flaps(design, run, i, t);
         let wall = FlapWall {
             ground_y,
             top_y: ground_y - bh as f32 * scale,
@@ -333,26 +264,19 @@ fn draw(ui: &mut Ui, design: &Design, run: &Run, t: f64) {
             stroke,
         ));
         for f in drawn {
-            draw_flap(&painter, &f, visuals.text_color());
+            bag_paint::draw_flap(&painter, &f, text);
         }
         painter.text(
             pos2(cx, ground_y + 10.0),
             Align2::CENTER_TOP,
             format!("{} {}", bag.name, Unit::KPA.format(p)),
             FontId::proportional(11.0),
-            visuals.text_color(),
+            text,
         );
         left += w + gap as f32 * scale;
     }
     // Payload block resting on the tallest bag.
-    let y_bottom = ground_y - h as f32 * scale;
-    let block = Rect::from_min_max(
-        pos2(
-            rect.center().x - used_w / 2.0 - 4.0,
-            y_bottom - block_h as f32 * scale,
-        ),
-        pos2(rect.center().x + used_w / 2.0 + 4.0, y_bottom),
-    );
+    let block = layout.block(rect, used_w, h, block_h);
     painter.rect(
         block,
         3.0,
@@ -378,172 +302,24 @@ fn draw(ui: &mut Ui, design: &Design, run: &Run, t: f64) {
             Stroke::new(2.0, Color32::from_rgb(0x4e, 0xa8, 0xff)),
         );
     }
-    // Scale bar and readout.
+    // The top band: the scale bar on the left, the read-out on the right.
+    let band = layout.band(rect);
     let bar_m = nice_length(h0 / 2.0);
     let bar = bar_m as f32 * scale;
-    let bx = rect.left() + 10.0;
-    let by = rect.top() + 12.0;
-    painter.line_segment(
-        [pos2(bx, by), pos2(bx + bar, by)],
-        Stroke::new(2.0, visuals.text_color()),
-    );
+    let (bx, by) = (rect.left() + 10.0, band.center().y);
+    painter.line_segment([pos2(bx, by), pos2(bx + bar, by)], Stroke::new(2.0, text));
     painter.text(
         pos2(bx + bar + 4.0, by),
         Align2::LEFT_CENTER,
         format!("{bar_m} m"),
         FontId::proportional(11.0),
-        visuals.text_color(),
-    );
-    painter.text(
-        pos2(rect.right() - 8.0, rect.top() + 6.0),
-        Align2::RIGHT_TOP,
-        format!(
-            "t {} ms\nh {}\nv {}\nn {}",
-            format_sig(t * 1e3, 4),
-            Unit::M.format(h),
-            Unit::MPS.format(v),
-            Unit::G.format(n)
-        ),
-        FontId::monospace(11.0),
-        visuals.text_color(),
-    );
-}
-
-/// Colour of a hinged lid's flap in the side view.
-const FLAP_COLOR: Color32 = Color32::from_rgb(0xff, 0x9f, 0x40);
-
-/// A hinged lid of a bag at the cursor: its length (m) and opening angle (degrees).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct FlapAt {
-    length_m: f64,
-    angle_deg: f64,
-}
-
-/// The hinged lids of bag `i` at time `t`, their angles interpolated from the trace (shut
-/// where the trace has no angle, e.g. before the run).
-pub(crate) fn bag_flaps(design: &Design, run: &Run, i: usize, t: f64) -> Vec<FlapAt> {
-    let Some(bag) = design.bags.get(i) else {
-        return Vec::new();
-    };
-    let ts = &run.trace.time_s;
-    let traced = run.trace.bags.get(i);
-    bag.vents
-        .iter()
-        .enumerate()
-        .filter_map(|(j, vent)| {
-            let flap = vent.flap()?;
-            let angle_deg = traced
-                .and_then(|b| b.vents.get(j))
-                .and_then(|v| sample::at(ts, &v.lid_angle_deg, t))
-                .filter(|a| a.is_finite())
-                .unwrap_or(0.0);
-            Some(FlapAt {
-                length_m: flap.length,
-                angle_deg,
-            })
-        })
-        .collect()
-}
-
-/// A flap as drawn: its hinge, its free edge and its angle (degrees).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct DrawnFlap {
-    hinge: Pos2,
-    tip: Pos2,
-    angle_deg: f64,
-}
-
-/// Where a bag's flaps go on its drawn wall: the bag's top and the ground (screen y) and the
-/// drawing's scale (points per metre).
-pub(crate) struct FlapWall {
-    /// Screen y of the bag's bottom.
-    pub ground_y: f32,
-    /// Screen y of the bag's top.
-    pub top_y: f32,
-    /// Points per metre.
-    pub scale: f32,
-}
-
-impl FlapWall {
-    /// Shortest and longest flap drawn (points): a real flap may be a few centimetres on a
-    /// bag of metres, or longer than a squashed bag is high.
-    const LENGTH_PX: (f32, f32) = (8.0, 36.0);
-
-    /// The flaps on the bag outlined by `pts`: alternately on its right and left walls,
-    /// centred at mid-height and stacked upwards, each hinged at its top edge and swung
-    /// outwards by its angle (0° lies along the wall, 90° sticks straight out).
-    pub(crate) fn place(&self, pts: &[Pos2], flaps: &[FlapAt]) -> Vec<DrawnFlap> {
-        let mut out = Vec::new();
-        let mid = 0.5 * (self.ground_y + self.top_y);
-        for (k, f) in flaps.iter().enumerate() {
-            let (lo, hi) = Self::LENGTH_PX;
-            let len = (f.length_m as f32 * self.scale).clamp(lo, hi);
-            let right = k % 2 == 0;
-            let level = (k / 2) as f32;
-            let hinge_y = (mid - 0.5 * len - level * (len + 4.0)).min(self.ground_y - len);
-            // The wall where the orifice's middle is (the widest point at the bag's top or
-            // bottom when the bag is flatter than the flap).
-            let y = (hinge_y + 0.5 * len).clamp(self.top_y, self.ground_y);
-            let Some(x) = wall_x(pts, y, right) else {
-                continue;
-            };
-            let hinge = pos2(x, hinge_y);
-            let side = if right { 1.0 } else { -1.0 };
-            out.push(DrawnFlap {
-                hinge,
-                tip: flap_tip(hinge, len, f.angle_deg, side),
-                angle_deg: f.angle_deg,
-            });
-        }
-        out
-    }
-}
-
-/// The free edge of a flap of `len` points hinged at `hinge`, hanging down along its wall
-/// when shut and swung outwards (`side` +1 to the right, −1 to the left) by `angle_deg`.
-fn flap_tip(hinge: Pos2, len: f32, angle_deg: f64, side: f32) -> Pos2 {
-    let a = angle_deg.to_radians() as f32;
-    pos2(hinge.x + side * len * a.sin(), hinge.y + len * a.cos())
-}
-
-/// The outermost x of the closed outline `pts` at height `y`: its right wall if `right`,
-/// else its left; `None` if the outline does not reach `y`.
-fn wall_x(pts: &[Pos2], y: f32, right: bool) -> Option<f32> {
-    let n = pts.len();
-    let xs = (0..n).filter_map(|k| {
-        let (a, b) = (pts[k], pts[(k + 1) % n]);
-        let (y0, y1) = (a.y.min(b.y), a.y.max(b.y));
-        if y < y0 || y > y1 {
-            return None;
-        }
-        if (b.y - a.y).abs() < 1e-6 {
-            return Some(if right { a.x.max(b.x) } else { a.x.min(b.x) });
-        }
-        Some(a.x + (b.x - a.x) * (y - a.y) / (b.y - a.y))
-    });
-    if right {
-        xs.reduce(f32::max)
-    } else {
-        xs.reduce(f32::min)
-    }
-}
-
-/// Paints one flap: its plate, its hinge and its angle.
-pub(crate) fn draw_flap(painter: &egui::Painter, f: &DrawnFlap, text: Color32) {
-    painter.line_segment([f.hinge, f.tip], Stroke::new(3.0, FLAP_COLOR));
-    painter.circle_filled(f.hinge, 2.5, text);
-    let right = f.tip.x >= f.hinge.x;
-    painter.text(
-        f.tip + vec2(if right { 3.0 } else { -3.0 }, 0.0),
-        if right {
-            Align2::LEFT_CENTER
-        } else {
-            Align2::RIGHT_CENTER
-        },
-        format!("{:.0}°", f.angle_deg),
-        FontId::proportional(10.0),
         text,
     );
+    let at = pos2(
+        rect.right() - 8.0 - readout.size().x,
+        band.center().y - readout.size().y / 2.0,
+    );
+    painter.galley(at, readout, text);
 }
 
 /// A round length near `x` (1, 2 or 5 × 10^k).
@@ -568,74 +344,37 @@ mod tests {
     use super::*;
 
     #[test]
-    fn sections_keep_their_area_law() {
-        // The drawn semicylinder section has the model's area R·h·(1 + π/2) − h².
-        let s = Shape::Semicylinder {
-            radius_m: 1.1,
-            length_m: 2.0,
-        };
-        for h in [0.2, 0.5, 1.0] {
-            let sec = section(&s, h);
-            let area = sec.top * h + PI * h * h / 2.0;
-            let model = 1.1 * h * (1.0 + PI / 2.0) - h * h;
-            assert!((area - model).abs() < 1e-12);
+    fn the_read_out_stays_clear_of_the_payload_block() {
+        // The default design: three semicylinders under a 600 kg payload, in a 340-point
+        // panel, with a two-line read-out 28 points high.
+        let d = airbag_core::document::presets::default_design();
+        let run = airbag_core::simulate(&d).unwrap();
+        let h0 = d.initial_height();
+        let top = run.trace.height_m.iter().copied().fold(h0, f64::max);
+        let gap = 0.15 * h0;
+        let widths: f64 = d.bags.iter().map(|b| max_width(&b.shape)).sum();
+        let span = widths + gap * (d.bags.len() + 1) as f64;
+        let layout = SideLayout::new(340.0, span, top, 0.35 * h0, 28.0);
+        let rect = Rect::from_min_size(pos2(0.0, 0.0), vec2(340.0, layout.height));
+        let band = layout.band(rect);
+        assert!(band.height() >= 28.0);
+        let used_w = (widths + gap * (d.bags.len() - 1) as f64) as f32 * layout.scale;
+        for &h in &run.trace.height_m {
+            let block = layout.block(rect, used_w, h, 0.35 * h0);
+            assert!(
+                block.top() >= band.bottom(),
+                "the block at h = {h} m reaches the read-out"
+            );
+            assert!(block.bottom() <= layout.ground_y(rect) + 1e-3);
         }
+        assert_eq!(readout(0.0, 1.1, -12.0, -1.0).lines().count(), 2);
+    }
+
+    #[test]
+    fn scale_bars_are_round_lengths() {
         assert_eq!(nice_length(0.55), 0.5);
         assert_eq!(nice_length(0.3), 0.2);
-    }
-
-    #[test]
-    fn a_flap_hangs_along_its_wall_when_shut_and_swings_out() {
-        let hinge = pos2(100.0, 50.0);
-        let shut = flap_tip(hinge, 20.0, 0.0, 1.0);
-        assert!((shut.x - 100.0).abs() < 1e-4 && (shut.y - 70.0).abs() < 1e-4);
-        let out = flap_tip(hinge, 20.0, 90.0, 1.0);
-        assert!((out.x - 120.0).abs() < 1e-4 && (out.y - 50.0).abs() < 1e-4);
-        let left = flap_tip(hinge, 20.0, 90.0, -1.0);
-        assert!((left.x - 80.0).abs() < 1e-4);
-    }
-
-    #[test]
-    fn flaps_sit_on_the_walls_of_the_drawn_bag() {
-        // A 2 m box, 1 m high, at 100 pt/m on a ground at y = 300 around x = 200.
-        let s = section(
-            &Shape::Box {
-                length_m: 2.0,
-                width_m: 1.0,
-                height_m: 1.0,
-            },
-            1.0,
-        );
-        let pts = outline(&s, 1.0, 200.0, 300.0, 100.0);
-        assert_eq!(wall_x(&pts, 250.0, true), Some(300.0));
-        assert_eq!(wall_x(&pts, 250.0, false), Some(100.0));
-        assert_eq!(wall_x(&pts, 100.0, true), None, "above the bag");
-        let wall = FlapWall {
-            ground_y: 300.0,
-            top_y: 200.0,
-            scale: 100.0,
-        };
-        let flap = |angle_deg| FlapAt {
-            length_m: 0.2,
-            angle_deg,
-        };
-        let drawn = wall.place(&pts, &[flap(0.0), flap(45.0)]);
-        assert_eq!(drawn.len(), 2);
-        // The first on the right wall, 20 pt long, centred at mid-height; the second on the
-        // left, swung out to the left.
-        assert_eq!(drawn[0].hinge, pos2(300.0, 240.0));
-        assert!((drawn[0].tip.y - 260.0).abs() < 1e-4);
-        assert_eq!(drawn[1].hinge.x, 100.0);
-        assert!(drawn[1].tip.x < 100.0);
-        // The stroke's end: a bag flatter than the flap still shows it, above the ground.
-        let flat = outline(&s, 0.02, 200.0, 300.0, 100.0);
-        let low = FlapWall {
-            ground_y: 300.0,
-            top_y: 298.0,
-            scale: 100.0,
-        };
-        let drawn = low.place(&flat, &[flap(10.0)]);
-        assert_eq!(drawn.len(), 1);
-        assert!(drawn[0].hinge.y <= 300.0 - 20.0 + 1e-4);
+        assert_eq!(nice_length(1.5), 1.0);
+        assert_eq!(nice_length(f64::NAN), 1.0);
     }
 }

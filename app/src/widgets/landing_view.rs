@@ -10,12 +10,13 @@
 //! model computes along the bag.
 
 use crate::widgets::units::{Unit, format_sig};
-use crate::widgets::{animation, sample};
+use crate::widgets::{bag_paint, sample};
 use airbag_core::Run;
-use airbag_core::document::landing_section::{Landing, bag_length, bag_width};
+use airbag_core::document::landing_section::{Landing, Mount};
 use airbag_core::run::results::EventKind;
 use airbag_core::{Design, Shape};
 use egui::{Align2, Color32, FontId, Pos2, Sense, Shape as Paint, Stroke, Ui, pos2, vec2};
+use std::f64::consts::FRAC_PI_2;
 
 /// Colour of an airframe point that has struck the ground.
 const STRUCK: Color32 = Color32::from_rgb(0xff, 0x40, 0x40);
@@ -118,6 +119,40 @@ fn extent(l: &Landing, view: View) -> (f64, f64) {
     (lo, hi)
 }
 
+/// The outline of the bag on mount `m` in `view` (world points, m): the shape as the view
+/// sees it (its cross-section from ahead of a bag along the body's x, its length from the
+/// side, in between at other angles) at the height of its mount above the ground, hanging
+/// from the mount and squashed where the body is low. Each point of the outline hangs below
+/// the mount's line at its place across the view, so a pitched or rolled body squashes one
+/// end more than the other, as the strip model does.
+fn bag_outline(shape: &Shape, m: &Mount, pose: &Pose, view: View) -> Vec<[f64; 3]> {
+    let bh0 = shape.initial_height();
+    // The body's axis across the view, and the bag's axis against the view's line of sight.
+    let (across, angle) = match view {
+        View::Side => ([1.0, 0.0, 0.0], m.axis_deg.to_radians() - FRAC_PI_2),
+        View::Front => ([0.0, 1.0, 0.0], m.axis_deg.to_radians()),
+    };
+    let top = |x: f64| {
+        pose.world([
+            m.x_m + x * across[0],
+            m.y_m + x * across[1],
+            m.z_m + x * across[2],
+        ])
+    };
+    // The bag's height under the middle of its mount, which its section is drawn at.
+    let h = top(0.0)[2].clamp(0.0, bh0);
+    bag_paint::outline_seen(shape, h, angle)
+        .into_iter()
+        .map(|[x, y]| {
+            let w = top(x);
+            // The bag under this point of the mount: from the mount down, at most bh0.
+            let here = w[2].clamp(0.0, bh0);
+            let up = if h > 0.0 { y / h } else { 1.0 };
+            [w[0], w[1], w[2] - (1.0 - up) * here]
+        })
+        .collect()
+}
+
 /// Draws one view.
 #[allow(clippy::too_many_lines)]
 fn view_ui(ui: &mut Ui, design: &Design, run: &Run, t: f64, view: View) {
@@ -179,24 +214,10 @@ fn view_ui(ui: &mut Ui, design: &Design, run: &Run, t: f64, view: View) {
             continue;
         };
         let shape: &Shape = &design.bags[i].shape;
-        let bh0 = shape.initial_height();
-        let (s, c) = m.axis_deg.to_radians().sin_cos();
-        let (len, wid) = (bag_length(shape), bag_width(shape));
-        // Half extents of the footprint along the body's x and y.
-        let ex = 0.5 * ((len * c).abs() + (wid * s).abs());
-        let ey = 0.5 * ((len * s).abs() + (wid * c).abs());
-        let ends = match view {
-            View::Side => [[m.x_m - ex, m.y_m, m.z_m], [m.x_m + ex, m.y_m, m.z_m]],
-            View::Front => [[m.x_m, m.y_m - ey, m.z_m], [m.x_m, m.y_m + ey, m.z_m]],
-        };
-        let tops = ends.map(|e| pose.world(e));
-        let bottom = |w: [f64; 3]| [w[0], w[1], (w[2] - bh0).max(0.0)];
-        let pts = vec![
-            screen(bottom(tops[0])),
-            screen(bottom(tops[1])),
-            screen(tops[1]),
-            screen(tops[0]),
-        ];
+        let pts: Vec<Pos2> = bag_outline(shape, m, &pose, view)
+            .into_iter()
+            .map(screen)
+            .collect();
         let p = run
             .trace
             .bags
@@ -209,8 +230,8 @@ fn view_ui(ui: &mut Ui, design: &Design, run: &Run, t: f64, view: View) {
             .fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), q| {
                 (lo.min(q.y), hi.max(q.y))
             });
-        let flaps = animation::bag_flaps(design, run, i, t);
-        let drawn = animation::FlapWall {
+        let flaps = bag_paint::bag_flaps(design, run, i, t);
+        let drawn = bag_paint::FlapWall {
             ground_y,
             top_y,
             scale,
@@ -218,11 +239,11 @@ fn view_ui(ui: &mut Ui, design: &Design, run: &Run, t: f64, view: View) {
         .place(&pts, &flaps);
         painter.add(Paint::convex_polygon(
             pts,
-            animation::pressure_color(p, p_max).gamma_multiply(0.7),
+            bag_paint::pressure_color(p, p_max).gamma_multiply(0.7),
             stroke,
         ));
         for f in drawn {
-            animation::draw_flap(&painter, &f, visuals.text_color());
+            bag_paint::draw_flap(&painter, &f, visuals.text_color());
         }
     }
     // The airframe: a fuselage (side) or the wing and fuselage section (front).

@@ -120,13 +120,68 @@ struct Series {
     points: Vec<[f64; 2]>,
 }
 
-/// The plots' persistent state: a pending zoom reset, the legend entries hidden per plot, and
-/// the height a legend strip took in the last frame (to share the height between the plots).
-#[derive(Default, Debug)]
+/// The plots' persistent state: a pending zoom reset, whether the time axis shows the whole
+/// run or its stroke, the legend entries hidden per plot, and the height a legend strip took
+/// in the last frame (to share the height between the plots).
+#[derive(Debug)]
 pub struct Plots {
     reset: bool,
+    /// The time axis fits its range again next frame (the first, after a reset or a switch
+    /// between the stroke and the whole run); after that it keeps fitting it until the user
+    /// zooms, and again after a double-click.
+    fit: bool,
+    /// The time axis shows the whole run rather than the stroke.
+    whole_run: bool,
     hidden: HashSet<(Curve, String)>,
     legend_h: f32,
+}
+
+impl Default for Plots {
+    fn default() -> Self {
+        Self {
+            reset: false,
+            fit: true,
+            whole_run: false,
+            hidden: HashSet::new(),
+            legend_h: 0.0,
+        }
+    }
+}
+
+/// The payload counts as stopped once its speed is below this share of the impact speed and
+/// its acceleration below this share of its largest, for [`stroke_end_s`].
+const SETTLED: f64 = 0.05;
+
+/// The end of a run's stroke for the plots' first view (s): the first time after the peak
+/// deceleration that the payload has stopped (speed and acceleration below [`SETTLED`] of the
+/// impact speed and of the peak: free fall at a rebound's apex is not stopped), with a quarter
+/// of that time after it. `None` when the payload never stops or that is most of the run
+/// anyway, so the whole run is shown. (A design that bottoms out slowly creeps on for a second
+/// after its ~0.1 s stroke, and a landing slides on: the whole run squeezes the stroke into
+/// the axis' first tenth.)
+pub fn stroke_end_s(run: &Run) -> Option<f64> {
+    let tr = &run.trace;
+    let v0 = tr.velocity_mps.first()?.abs();
+    let n_peak = tr.accel_g.iter().fold(0.0_f64, |m, n| m.max(n.abs()));
+    let stopped = tr
+        .time_s
+        .iter()
+        .zip(tr.velocity_mps.iter().zip(&tr.accel_g))
+        .find(|&(t, (v, n))| {
+            *t >= run.summary.peak_g_time_s
+                && v.abs() <= SETTLED * v0
+                && n.abs() <= SETTLED * n_peak
+        })
+        .map(|(t, _)| *t)?;
+    let end = 1.25 * stopped;
+    (end > 0.0 && end < 0.6 * run_end_s(run)).then_some(end)
+}
+
+/// The run's last time (s): the end of the stroke, or of the trace when it goes on after.
+fn run_end_s(run: &Run) -> f64 {
+    run.summary
+        .end_time_s
+        .max(run.trace.time_s.last().copied().unwrap_or(0.0))
 }
 
 /// How a legend entry's line is drawn.
@@ -538,6 +593,7 @@ impl Plots {
     /// Asks for the zoom to be reset on the next frame.
     pub fn reset_zoom(&mut self) {
         self.reset = true;
+        self.fit = true;
     }
 
     /// Draws the plots; returns commands and the screen rectangle they cover.
@@ -549,6 +605,8 @@ impl Plots {
     ) -> (Vec<Command>, Rect) {
         let Self {
             reset,
+            fit,
+            whole_run,
             hidden,
             legend_h: last_legend_h,
         } = self;
@@ -560,7 +618,26 @@ impl Plots {
             });
             return (commands, Rect::from_min_size(top, ui.available_size()));
         };
-        readout(ui, run, input.cursor_s, input.stale);
+        let stroke_ms = stroke_end_s(run).map(|t| t * 1e3);
+        let run_ms = run_end_s(run).max(1e-6) * 1e3;
+        // One click between the stroke and the whole run, when they differ.
+        let switch = stroke_ms.map(|stroke_ms| {
+            if *whole_run {
+                (
+                    format!("Stroke (0–{} ms)", format_sig(stroke_ms, 3)),
+                    "Show the stroke on the time axis.",
+                )
+            } else {
+                (
+                    format!("Whole run (0–{} ms)", format_sig(run_ms, 4)),
+                    "Show the whole run on the time axis: the slow settling after the stroke too.",
+                )
+            }
+        });
+        if readout(ui, run, input.cursor_s, input.stale, switch) {
+            *whole_run = !*whole_run;
+            *fit = true;
+        }
         // The rigid body's plots only for its runs.
         let rigid = run.trace.landing.is_some();
         // The lid-angle plot only for runs with a hinged lid, the canopy's for runs with one.
@@ -596,9 +673,14 @@ impl Plots {
             .count() as f32;
         let height =
             ((ui.available_height() - spacing * (n - 1.0) - legends * legend_h) / n).max(90.0);
-        let t_end_ms = run.summary.end_time_s.max(1e-6) * 1e3;
+        // The time axis: the stroke, or the whole run when asked or when that is the stroke.
+        let t_end_ms = match stroke_ms {
+            Some(stroke) if !*whole_run => stroke,
+            _ => run_ms,
+        };
         let mut rect = Rect::NOTHING;
         let do_reset = std::mem::take(reset);
+        let do_fit = std::mem::take(fit) || do_reset;
         egui::ScrollArea::vertical()
             .id_salt("plots_scroll")
             .auto_shrink([false, false])
@@ -634,8 +716,7 @@ impl Plots {
                         .allow_drag(false)
                         .allow_scroll(false)
                         .allow_zoom([true, false])
-                        .include_x(0.0)
-                        .include_x(t_end_ms)
+                        .default_x_bounds(0.0, t_end_ms)
                         .grid_spacing(egui::Rangef::new(GRID_MIN_PX, 300.0))
                         .x_grid_spacer(move |input| {
                             let (marks, step) = time_grid(input);
@@ -815,6 +896,11 @@ impl Plots {
                                 .width(1.0)
                                 .allow_hover(false),
                         );
+                        if do_fit {
+                            // Fit the time axis to its range, and keep fitting it (as edits
+                            // change the run) until the user zooms.
+                            pui.set_auto_bounds(true);
+                        }
                         let r = pui.response();
                         if r.clicked() || r.dragged() {
                             pui.pointer_coordinate().map(|p| p.x / 1e3)
@@ -822,10 +908,20 @@ impl Plots {
                             None
                         }
                     });
-                    // The plot is named by its title for screen readers (and tests).
+                    // The plot is named by its title for screen readers (and tests), its value
+                    // the time range it shows.
+                    let (t0, t1) = (
+                        response.transform.bounds().min()[0],
+                        response.transform.bounds().max()[0],
+                    );
                     ui.ctx()
                         .accesskit_node_builder(response.response.id, |node| {
                             node.set_label(curve.title());
+                            node.set_value(format!(
+                                "t {} to {} ms",
+                                format_sig(t0, 4),
+                                format_sig(t1, 4)
+                            ));
                         });
                     rect = rect.union(response.response.rect);
                     if let Some(t) = response.inner {
@@ -853,8 +949,9 @@ fn has_canopy_pull(run: &Run) -> bool {
         .is_some_and(|l| !l.canopy_force_n.is_empty())
 }
 
-/// The values at the time cursor, one line above the plots.
-fn readout(ui: &mut Ui, run: &Run, t: f64, stale: bool) {
+/// The values at the time cursor, one line above the plots, after the button `switch`
+/// (its label and hover text), if any; true when the button was clicked.
+fn readout(ui: &mut Ui, run: &Run, t: f64, stale: bool, switch: Option<(String, &str)>) -> bool {
     let tr = &run.trace;
     let ts = &tr.time_s;
     let at = |ys: &[f64]| sample::at(ts, ys, t).unwrap_or(f64::NAN);
@@ -885,12 +982,17 @@ fn readout(ui: &mut Ui, run: &Run, t: f64, stale: bool) {
         parts.push(format!("canopy {}", Unit::N.format(at(&l.canopy_force_n))));
     }
     ui.horizontal_wrapped(|ui| {
+        let clicked = switch.is_some_and(|(label, hover)| {
+            ui.small_button(label).on_hover_text(hover).clicked()
+        });
         if stale {
             ui.label(RichText::new("last valid run").color(crate::widgets::param::ERROR_COLOR).small());
         }
         ui.label(RichText::new(format!("Cursor  {}", parts.join("  ·  "))).monospace().small())
             .on_hover_text("Values at the time cursor. Click or drag in a plot to move it; the animation follows. Hover a curve for its value; box-zoom with the right mouse button, Ctrl+scroll to zoom, double-click to reset.\n\nMarkers: yellow dotted = a vent opened, cyan = a lid shut or reopened, white dashed = end of stroke, violet dashed = the canopy released. Red lines: limits (solid) and vent pressures.");
-    });
+        clicked
+    })
+    .inner
 }
 
 #[cfg(test)]
@@ -911,6 +1013,27 @@ mod tests {
             .filter(|m| m.step_size / ms_per_px >= 60.0)
             .map(|m| time_tick(m.value, tick_decimals(step)))
             .collect()
+    }
+
+    #[test]
+    fn the_plots_open_on_the_stroke_of_a_run_that_creeps_on() {
+        // The default design bottoms out slowly: its stroke is over in about 150 ms of 1.36 s.
+        let run = airbag_core::simulate(&airbag_core::document::presets::default_design()).unwrap();
+        let end = stroke_end_s(&run).unwrap();
+        assert!(end > 0.14 && end < 0.25, "{end}");
+        assert!(end > run.summary.peak_g_time_s);
+        assert!(run_end_s(&run) > 5.0 * end);
+        // A rigid-body landing slides on after its stroke.
+        let level = airbag_core::document::presets::preset("tl-stream-level.ron")
+            .unwrap()
+            .unwrap();
+        let run = airbag_core::simulate(&level).unwrap();
+        assert!(stroke_end_s(&run).is_some_and(|t| t < 0.3));
+        // The Lee box bounces to the end of its short run: the whole run is the stroke.
+        let lee = airbag_core::document::presets::preset("lee-1991-box.ron")
+            .unwrap()
+            .unwrap();
+        assert_eq!(stroke_end_s(&airbag_core::simulate(&lee).unwrap()), None);
     }
 
     #[test]
