@@ -1,6 +1,8 @@
 //! The side and front views of a rigid-body landing at the time cursor: the airframe drawn at
 //! its height, rotated by its pitch (side view) and roll (front view), each bag from its mount
-//! down to the ground, squashed where the body is low and coloured by its pressure, the seats,
+//! down to the ground as the view sees its shape (a bag along the fuselage shows its
+//! cross-section from ahead, its length from the side; `bag_paint`), squashed where the body
+//! is low and coloured by its pressure, the seats,
 //! and the airframe points — red once they have struck — and, for a design with a canopy pull,
 //! the riser attachment with an arrow for the canopy's pull.
 //!
