@@ -1,6 +1,6 @@
 //! The shape of a tool window (egui demo's `Demo` and `View` in one trait): a name, the
 //! contents drawn by `ui`, which returns the tool's own `#[must_use]` command, and how that
-//! command becomes app [`Command`]s. [`crate::tools::Tools`] keeps every registered window
+//! command becomes app [`Command`]s. `Tools` (`tools/mod.rs`) keeps every registered window
 //! with its open flag and shows it from the Tools menu.
 
 use crate::state::{Command, Tool};
@@ -19,7 +19,7 @@ pub struct ToolInput<'a> {
 }
 
 /// One window of the Tools menu. Implement it and register the view once in
-/// [`crate::tools::Tools`]: the menu entry, the window (title, size, close button, scrolling)
+/// `Tools` (`tools/mod.rs`): the menu entry, the window (title, size, close button, scrolling)
 /// and the translation of its commands follow.
 pub trait ToolWindow: Any {
     /// What the tool's `ui` asks for (its own `#[must_use]` command).
@@ -52,7 +52,7 @@ pub trait ToolWindow: Any {
     fn commands(command: Self::Command) -> Vec<Command>;
 }
 
-/// A registered tool window as [`crate::tools::Tools`] keeps it: every [`ToolWindow`] is one.
+/// A registered tool window as `Tools` (`tools/mod.rs`) keeps it: every [`ToolWindow`] is one.
 pub trait Registered: Any {
     /// Which tool.
     fn tool(&self) -> Tool;

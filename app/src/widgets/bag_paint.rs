@@ -1,5 +1,5 @@
-//! The painting of a bag that the vertical side view ([`crate::widgets::animation`]) and the
-//! rigid body's side and front views ([`crate::widgets::landing_view`]) share: each shape's
+//! The painting of a bag that the vertical side view (`animation`) and the rigid body's side
+//! and front views (`landing_view`) share: each shape's
 //! cross-section at a height, to scale, and its outline as seen from any direction, the
 //! pressure colour, and the hinged lids drawn on the bag's walls.
 //!
