@@ -24,7 +24,6 @@ use crate::tools::sweep::SweepView;
 use crate::tools::validation::ValidationView;
 pub use crate::tools::window::{Registered, ToolInput, ToolWindow};
 use airbag_core::Design;
-use std::any::Any;
 
 /// Every parameter path the sweep window offers for `design` (from the parameter table).
 pub fn sweep_candidates(design: &Design) -> Vec<String> {
@@ -102,18 +101,16 @@ impl Tools {
 
     /// The registered view of type `T`, if there is one.
     pub fn view<T: ToolWindow>(&self) -> Option<&T> {
-        self.entries.iter().find_map(|e| {
-            let any: &dyn Any = &*e.window;
-            any.downcast_ref()
-        })
+        self.entries
+            .iter()
+            .find_map(|e| e.window.as_any().downcast_ref())
     }
 
     /// The registered view of type `T`, if there is one, to change.
     pub fn view_mut<T: ToolWindow>(&mut self) -> Option<&mut T> {
-        self.entries.iter_mut().find_map(|e| {
-            let any: &mut dyn Any = &mut *e.window;
-            any.downcast_mut()
-        })
+        self.entries
+            .iter_mut()
+            .find_map(|e| e.window.as_any_mut().downcast_mut())
     }
 
     /// Does every window's background work and draws the open ones inside `area` (the

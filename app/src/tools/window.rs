@@ -53,7 +53,7 @@ pub trait ToolWindow: Any {
 }
 
 /// A registered tool window as `Tools` (`tools/mod.rs`) keeps it: every [`ToolWindow`] is one.
-pub trait Registered: Any {
+pub trait Registered {
     /// Which tool.
     fn tool(&self) -> Tool;
 
@@ -62,6 +62,12 @@ pub trait Registered: Any {
 
     /// Its Tools menu entry.
     fn menu_label(&self) -> String;
+
+    /// The view itself, to be looked at as its own type.
+    fn as_any(&self) -> &dyn Any;
+
+    /// The view itself, to be changed as its own type.
+    fn as_any_mut(&mut self) -> &mut dyn Any;
 
     /// Its background work, then its window when `open` (the close button clears `open`),
     /// kept inside `area` (below the menu bar, above the status bar); returns the app
@@ -86,6 +92,14 @@ impl<T: ToolWindow> Registered for T {
 
     fn menu_label(&self) -> String {
         ToolWindow::menu_label(self)
+    }
+
+    fn as_any(&self) -> &dyn Any {
+        self
+    }
+
+    fn as_any_mut(&mut self) -> &mut dyn Any {
+        self
     }
 
     fn show(
