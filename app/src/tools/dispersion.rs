@@ -6,9 +6,11 @@
 //! undoable edit.
 
 use crate::state::dispersion_worker::{DispersionJob, DispersionResult};
+use crate::state::{Command, Tool};
+use crate::tools::window::{ToolInput, ToolWindow};
 use crate::widgets::param::ERROR_COLOR;
 use crate::widgets::pick::clicked_point;
-use crate::widgets::progress::progress_row;
+use crate::widgets::progress::job_row;
 use airbag_core::Design;
 use airbag_core::document::io::{self, Format};
 use airbag_core::document::param::{ParamPath, Split};
@@ -175,13 +177,10 @@ impl DispersionView {
         }
     }
 
-    /// Draws the window's contents.
-    pub fn ui(&mut self, ui: &mut Ui, design: &Design) -> DispersionCommand {
-        if !self.initialised {
-            self.spec.parameters = default_parameters(design);
-            self.initialised = true;
-        }
-        if let Some(r) = self.job.as_mut().and_then(DispersionJob::poll) {
+    /// Takes in the study's result once it has ended (in the browser: runs its next slices);
+    /// call once a frame, whether the window is open or not.
+    pub fn poll(&mut self, ctx: &egui::Context) {
+        if let Some(r) = self.job.as_mut().and_then(|job| job.poll().done) {
             self.job = None;
             match r {
                 Ok(r) => self.result = Some(r),
@@ -189,8 +188,15 @@ impl DispersionView {
             }
         }
         if self.job.is_some() {
-            ui.ctx()
-                .request_repaint_after(std::time::Duration::from_millis(100));
+            ctx.request_repaint_after(std::time::Duration::from_millis(100));
+        }
+    }
+
+    /// Draws the window's contents.
+    pub fn ui(&mut self, ui: &mut Ui, design: &Design) -> DispersionCommand {
+        if !self.initialised {
+            self.spec.parameters = default_parameters(design);
+            self.initialised = true;
         }
         let mut command = DispersionCommand::None;
         self.spec_ui(ui, design);
@@ -317,7 +323,7 @@ impl DispersionView {
     fn run_ui(&mut self, ui: &mut Ui, design: &Design) {
         ui.horizontal(|ui| match &self.job {
             Some(job) => {
-                if progress_row(ui, job.done(), job.total, job.eta(), job.cancelling()) {
+                if job_row(ui, job) {
                     job.cancel();
                 }
             }
@@ -587,6 +593,30 @@ fn distribution_fields(ui: &mut Ui, path: &str, d: &mut Distribution) {
     }
     if let Err((f, why)) = d.check() {
         ui.colored_label(ERROR_COLOR, format!("{f}: {why}"));
+    }
+}
+
+impl ToolWindow for DispersionView {
+    type Command = DispersionCommand;
+    const TOOL: Tool = Tool::Dispersion;
+
+    fn name(&self) -> &'static str {
+        "Dispersion"
+    }
+
+    fn background(&mut self, ctx: &egui::Context) {
+        self.poll(ctx);
+    }
+
+    fn ui(&mut self, ui: &mut Ui, input: &ToolInput<'_>) -> DispersionCommand {
+        DispersionView::ui(self, ui, input.design)
+    }
+
+    fn commands(command: DispersionCommand) -> Vec<Command> {
+        match command {
+            DispersionCommand::Edit(d) => vec![Command::EditDesign(d)],
+            DispersionCommand::None => Vec::new(),
+        }
     }
 }
 
