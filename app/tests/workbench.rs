@@ -279,12 +279,19 @@ fn the_results_show_table_2s_published_values_for_a_table_2_preset() {
         airbag_core::validation::reference::fmt_num(peak)
     );
     assert_eq!(shown, want);
+    // The case's own discussion line, whatever it cites.
+    let (_, text) = airbag_core::validation::reference::BUILTIN
+        .iter()
+        .find(|(f, _)| *f == "tl-stream-2524.ron")
+        .unwrap();
+    let case = airbag_core::validation::reference::ReferenceCase::parse(text, "tl-stream-2524.ron")
+        .unwrap();
+    let why = format!("Why they differ: {}", case.discussion);
     assert!(
-        h.query_all_by(|n| n
-            .value()
-            .is_some_and(|l| l.starts_with("Why they differ: README")))
+        h.query_all_by(|n| n.value().is_some_and(|l| l == why))
             .next()
-            .is_some()
+            .is_some(),
+        "no {why:?}"
     );
     // The paper's recommended set 2509, through the built-in presets menu.
     h.get_by_label("File").click();
