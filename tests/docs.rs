@@ -46,7 +46,10 @@ fn text_files(dir: &Path, out: &mut Vec<PathBuf>) {
             }
         } else {
             let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
-            let script = path.parent().is_some_and(|p| p.ends_with(".ci"));
+            let script = path
+                .parent()
+                .and_then(Path::file_name)
+                .is_some_and(|n| n == ".ci");
             if script || ["md", "rs", "ron", "toml", "sh", "py", "html"].contains(&ext) {
                 out.push(path);
             }
@@ -409,7 +412,7 @@ fn every_cited_section_exists() {
                 ));
                 continue;
             };
-            if !headings(&target).iter().any(|h| *h == section) {
+            if !headings(&target).contains(&section) {
                 problems.push(format!(
                     "{file}:{}: cites {cited}, '{section}', which is not a heading there",
                     line_of(&text, at)
