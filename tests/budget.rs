@@ -1,5 +1,5 @@
 //! Weight budget, rescue envelope and crew tolerance across the presets and the design file:
-//! the TL Stream presets reproduce the paper's figures (sections 1.13–1.14, 3; NOTES.md note 9),
+//! the TL Stream presets reproduce the paper's figures (sections 1.13–1.14, 3; docs/model.md, 'Inflation and weight arithmetic'),
 //! the envelope needs ≈ 110 m without the airbag (Figure 1b), and the JSON the CLI prints has
 //! its documented keys.
 

@@ -1,8 +1,8 @@
 //! The layers of `core/src` and `app/src` import one way, down (README, "Architecture").
 //!
 //! Each top-level folder of a crate's `src` is a layer; a `crate::LAYER` reference in a file of
-//! another layer (outside its `#[cfg(test)]` part, doc links included, the way the pre-stop
-//! hook reads them) must go to a layer below it. Layers on the same level do not use each
+//! another layer (outside its `#[cfg(test)]` part, doc links included)
+//! must go to a layer below it. Layers on the same level do not use each
 //! other.
 
 use std::collections::{BTreeMap, BTreeSet};

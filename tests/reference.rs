@@ -28,7 +28,7 @@ fn validation_report_cases_pass_or_are_known_discrepancies() {
         }
     }
     assert!(report.ok());
-    // The cases the issue names are all there.
+    // Every case the validation report promises is there.
     for f in [
         "analytic-sealed-box.ron",
         "lee-1991-box.ron",

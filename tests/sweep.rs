@@ -24,7 +24,7 @@ const TABLE_2: [(usize, [f64; 6]); 4] = [
 
 #[test]
 fn table_2_ids_are_grid_indices_of_the_corrected_table_1() {
-    // NOTES.md note 4's reading of Table 1, enumerated with the last row varying fastest,
+    // Table 1 as docs/model.md, 'Table 1 row labels' reads it, enumerated with the last row varying fastest,
     // puts every Table 2 set at the index the paper gives it: the IDs are 0-based grid indices.
     let base = preset("tl-stream.ron").unwrap().unwrap();
     let grid = Grid::new(&base, &spec()).unwrap();
@@ -119,7 +119,7 @@ fn early_exit_keeps_every_valid_row_and_count() {
 
 #[test]
 fn a_rigid_body_design_sweeps_drift_speed_by_direction() {
-    // The landing section's scalars are sweep parameters like any other (issue 11).
+    // The landing section's scalars are sweep parameters like any other.
     use airbag_core::study::sweep::{SweepParameter, Values};
     let base = preset("tl-stream-level.ron").unwrap().unwrap();
     let spec = SweepSpec {

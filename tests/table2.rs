@@ -1,7 +1,7 @@
 //! The four TL Stream presets against the paper's Table 2 (section 2.4).
 //!
 //! W must agree within 2 %. The rest depends on the bag geometry the paper does not give (the
-//! presets' descriptions and the README say what was chosen); the bounds below hold the current
+//! presets' descriptions and docs/validation.md say what was chosen); the bounds below hold the current
 //! agreement so a change that moves it is noticed.
 
 use airbag_core::document::presets::preset;

@@ -1,5 +1,5 @@
 //! Frame time of one edit → rerun → replot of `tl-stream-2509` (the three-bag TL Stream with
-//! the paper's recommended vent set, the design the README's figure was measured on): the mass
+//! the paper's recommended vent set, the design docs/performance.md's frame figures are measured on): the mass
 //! slider is moved through AccessKit and one frame of the real app (layout, simulation, plots)
 //! is run headless.
 

@@ -1,4 +1,4 @@
-//! The compliant fabric (issue 15 item 3) in the real app, headless through AccessKit:
+//! The compliant fabric in the real app, headless through AccessKit:
 //! switching it on in a bag's Fabric section, editing its stiffness, and undoing it.
 
 use airbag_workbench::WorkbenchApp;

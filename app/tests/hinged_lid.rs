@@ -1,4 +1,4 @@
-//! The hinged lid (issue 15) in the real app, headless through AccessKit: adding one with the
+//! The hinged lid in the real app, headless through AccessKit: adding one with the
 //! editor's button, editing its mass through its row, converting a variable vent, and the
 //! lid-angle plot and results that follow.
 

@@ -1,6 +1,6 @@
 #!/bin/bash
 # A landing dispersion split over a SLURM job array: one shard per array task, merged by a
-# dependent job into exactly the result a single run gives (README, "Dispersion on a cluster").
+# dependent job into exactly the result a single run gives (docs/studies.md, "Dispersion on a cluster").
 #
 #   sbatch cli/slurm/dispersion-array.sh                      # 64 tasks, 10^7 samples
 #   SPEC=my-dispersion.ron SAMPLES=1000000 sbatch --array=0-15 cli/slurm/dispersion-array.sh

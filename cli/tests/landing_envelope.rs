@@ -1,4 +1,4 @@
-//! `airbag landing-envelope`, end to end (issue 11, item 6).
+//! `airbag landing-envelope`, end to end.
 
 use std::process::{Command, Output};
 
@@ -17,7 +17,7 @@ fn json(o: &Output) -> serde_json::Value {
 
 /// The level TL Stream: a crosswind drift passes up to the searched limit in both mirror
 /// directions alike; along the fuselage friction pitches it onto its propeller at once
-/// (README, "Landing dynamics"), and the limiting criterion says so.
+/// (docs/landing.md, "The landing envelope"), and the limiting criterion says so.
 #[test]
 fn the_level_tl_streams_envelope_is_mirror_symmetric_and_names_its_limit() {
     let v = json(&airbag(&[

@@ -1,5 +1,5 @@
 //! One rigid-body landing of the TL Stream against one vertical run of the same design
-//! (issue 11: at most 5× the vertical run).
+//! (its budget: at most 5× the vertical run bag by bag).
 //!
 //! `cargo bench -p airbag_core --bench landing`. "vertical" is `tl-stream.ron` as it runs
 //! (its three similar bags as one) and bag by bag; the landings are the rigid-body presets

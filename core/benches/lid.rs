@@ -1,4 +1,4 @@
-//! The cost of a hinged lid with inertia (issue 15) against the static variable vent it
+//! The cost of a hinged lid with inertia against the static variable vent it
 //! replaces: one summary run of each, on one reused [`Simulator`].
 //!
 //! `cargo bench -p airbag_core --bench lid`. The static TL Stream set merges its three bags

@@ -19,7 +19,7 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("simulate");
     for (label, name) in [
         ("lee-box", "lee-1991-box.ron"),
-        // Set 2509, the paper's recommended set, as measured in the README.
+        // Set 2509, the paper's recommended set, as measured in docs/performance.md.
         ("tl-stream-2509", "tl-stream-2509.ron"),
     ] {
         for rtol in [1e-5, 1e-7] {

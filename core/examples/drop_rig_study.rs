@@ -1,4 +1,4 @@
-//! The drop rig's 7 g (issue 15, README "Vents that move"): the least peak g over a grid of
+//! The drop rig's 7 g (docs/validation.md, "Hinged lid"): the least peak g over a grid of
 //! hinged flaps, and the fixed and variable vents under a plate-limited volume law (the force
 //! acting on the 364 × 305 mm plate only). `cargo run --release -p airbag_core --example
 //! drop_rig_study`.

@@ -1,7 +1,7 @@
 //! `airbag_core`: the physics, design document and simulation of vented impact-attenuation
 //! airbags, after Hájek, Grim & Popela (2023), *Implementation study of a passive safety
 //! feature in the rescue systems of small aircraft*, with the corrections of
-//! `../shared/paper/NOTES.md`. No GUI dependency: everything a test or a script needs.
+//! docs/model.md. No GUI dependency: everything a test or a script needs.
 //!
 //! ```
 //! let design = airbag_core::Design::default();

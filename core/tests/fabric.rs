@@ -1,4 +1,4 @@
-//! Fabric compliance (issue 15, item 3): a bag whose volume grows with its gauge pressure stops
+//! Fabric compliance: a bag whose volume grows with its gauge pressure stops
 //! where the energy balance says, and becomes today's bag as the fabric stiffens.
 
 use airbag_core::document::design::Design;

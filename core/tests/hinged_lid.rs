@@ -1,4 +1,4 @@
-//! The hinged lid with inertia (issue 15): its quasi-static limit is today's variable vent, a
+//! The hinged lid with inertia: its quasi-static limit is today's variable vent, a
 //! real flap lags and overshoots, its stops hold, and no plausible lid gives the drop rig's 7 g.
 
 use airbag_core::document::design::Design;
@@ -37,7 +37,7 @@ fn curtain_flap(area: f64, mass: f64, crack: f64, span: f64, membrane: f64, zeta
     v
 }
 
-/// Item 1: with a vanishing inertia (1e-10 kg, critically damped) the proportional-law flap
+/// With a vanishing inertia (1e-10 kg, critically damped) the proportional-law flap
 /// that matches a variable vent gives every summary number of the TL Stream presets and the
 /// drop rig within 1e-4 relative (the lag error falls as √m: 6e-4 at 1e-6 kg, 6e-5 at 1e-8).
 #[test]
@@ -68,7 +68,7 @@ fn quasi_static_limit_is_the_variable_vent() {
     }
 }
 
-/// Item 2: a flap with mass lags behind the pressure, so the peak pressure climbs above the
+/// A flap with mass lags behind the pressure, so the peak pressure climbs above the
 /// membrane's 12 kPa, the further the heavier the flap (set 2509, proportional law).
 #[test]
 fn a_heavier_flap_overshoots_more() {
@@ -135,10 +135,10 @@ fn the_flap_stays_between_its_stops() {
     assert!(closed >= 3, "{closed}");
 }
 
-/// Item 2's honest answer: over a grid of plausible flaps for the drop rig's 0.0118 m²
+/// Over a grid of plausible flaps for the drop rig's 0.0118 m²
 /// orifice (10–100 g, crack pressure 0–8 kPa, fully open 0.3–30 kPa above it, with and without
 /// the 5.5 kPa O-ring, ζ 0.2 and 1) none comes near the measured 7 g at 4.85 m/s: the least is
-/// 11.9 g, against 12.5 g with the fixed orifice (README, "Vents that move").
+/// 11.9 g, against 12.5 g with the fixed orifice (docs/validation.md, "Hinged lid").
 #[test]
 fn no_plausible_flap_gives_the_rigs_seven_g() {
     let var = load("drop-rig-variable-vent.ron");
@@ -201,9 +201,9 @@ fn plausible(d: &Design, rho_a: f64) -> Design {
     h
 }
 
-/// Item 2, Table 2: with flaps of 2.4 kg/m² every set's peak pressure climbs above its static
+/// Table 2: with flaps of 2.4 kg/m² every set's peak pressure climbs above its static
 /// value (the membrane's, or p_A-max for 2104) and the peak g rises; with 0.1 kg/m² flaps the
-/// overshoot stays under 1 kPa. The 2509 preset is this rule (README, "Vents that move").
+/// overshoot stays under 1 kPa. The 2509 preset is this rule (docs/validation.md, "Hinged lid").
 #[test]
 fn table_2_sets_overshoot_with_a_plausible_flap() {
     for name in [

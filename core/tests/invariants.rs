@@ -14,7 +14,7 @@
 //! - each bag's vented mass is the sum of its vents' and `m0` minus the trace's last gas mass;
 //! - two runs are bit-identical.
 //!
-//! The same invariants hold for random rigid-body designs (issue 11, validation f): a random
+//! The same invariants hold for random rigid-body designs (docs/validation.md, 'Rigid-body landing', check f): a random
 //! design above under a random body (inertia, mounts, touch-down attitude, rates, drift,
 //! friction, slope, strips; one in four touching down exactly level, where a bag's volume
 //! summed over its strips rounds a hair off its own), followed 0.5 s past the stroke as it
@@ -182,7 +182,7 @@ fn vent() -> impl Strategy<Value = Vent> {
                 max_pressure_pa: lo + span,
                 discharge: cd,
             }),
-        // Hinged lids with inertia (issue 15): from a variable vent's window, then the flap's
+        // Hinged lids with inertia: from a variable vent's window, then the flap's
         // own numbers.
         (
             (log_uniform(1e-4, 1.0), open_pressure(), 0.0f64..15_000.0),
@@ -248,7 +248,7 @@ fn bag() -> impl Strategy<Value = Bag> {
         shape(),
         gas(),
         prop::collection::vec(vent(), 0..=4),
-        // A compliant fabric in one bag of four (issue 15): from a stiff coated fabric to a
+        // A compliant fabric in one bag of four: from a stiff coated fabric to a
         // soft one, radius from the shape (tables get one).
         prop_oneof![
             3 => Just(None),

@@ -1,4 +1,4 @@
-//! Validation of the rigid-body landing model (issue 11, item 7): each a published or
+//! Validation of the rigid-body landing model (docs/validation.md, 'Rigid-body landing'): each a published or
 //! analytic answer.
 
 use airbag_core::document::design::Design;

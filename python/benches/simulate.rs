@@ -1,6 +1,6 @@
 //! The Rust side of `airbag.simulate`'s cost: the run (with its trace and DRI check) and the
 //! summary's outputs, without Python. `airbag.simulate(design)` timed from Python minus this
-//! is what the binding adds (see `docs/python.md`, "Speed").
+//! is what the binding adds (its "Speed" section in the package guide, python/README).
 
 use _native::outputs::outputs;
 use _native::simulate::run_design;

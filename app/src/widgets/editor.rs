@@ -61,7 +61,7 @@ mod tip {
     pub const FULL_OPEN: &str = "Proportional law: the angle at which the orifice is fully open. Converting a variable vent sets it to the flap's opening limit.";
     pub const HINGED: &str = "A hinged lid with inertia: a flap on a torsion spring whose angle is part of the simulation. It lags, overshoots and can flutter. Defaults from this bag's first variable vent if it has one (its quasi-static twin), else a plausible square flap.";
     pub const CONVERT: &str = "Replace this variable vent by the hinged lid it describes: the same orifice, cracking at p_A-min, the spring that holds it full open at p_A-max (proportional area law), a square flap of 2 kg/m², damping 0.2 of critical (one undo step).";
-    pub const FABRIC: &str = "A fabric that stretches with pressure (issue 15 item 3): the bag gains C·(p − p_atm) of volume, C = V₀·r·(5/2 − 2ν)/(E·t), as a thin closed cylinder (Roark). Off: inextensible, as in the paper. Switched on at E·t = 1e6 N/m (an assumption), ν = 0.3 and the shape's radius.";
+    pub const FABRIC: &str = "A fabric that stretches with pressure: the bag gains C·(p − p_atm) of volume, C = V₀·r·(5/2 − 2ν)/(E·t), as a thin closed cylinder (Roark). Off: inextensible, as in the paper. Switched on at E·t = 1e6 N/m (an assumption), ν = 0.3 and the shape's radius.";
     pub const FABRIC_FIGURES: &str = "Derived (read only): the membrane radius used, the bag's bulk stiffness K = E·t/(r·(5/2 − 2ν)) and the share of its volume it gains per kPa of gauge pressure (1 kPa / K).";
     pub const DERIVED: &str = "Derived from the flap (read only): its undamped natural frequency √(k/I)/2π; the variable vent it becomes as its mass vanishes (p_A-min = crack pressure, p_A-max = the pressure that holds it at full open; exact for the proportional law); and the angle at which the orifice is fully uncovered.";
 }
@@ -421,7 +421,7 @@ fn bag_ui(
 }
 
 /// Membrane stiffness of the fabric the "Compliant fabric" box switches on (N/m): a stiff
-/// coated fabric, an assumption (README, "Vents that move": 1e6 N/m raises the rig's peak by
+/// coated fabric, an assumption (docs/validation.md, "Fabric stretch": 1e6 N/m raises the rig's peak by
 /// 1 %, 1e4 N/m by a third).
 const FABRIC_STIFFNESS: f64 = 1e6;
 
@@ -532,7 +532,7 @@ fn shape_ui(ui: &mut Ui, i: usize, bag: &mut Bag, problems: Option<&Problems>) {
                 }
             })
             .response
-            .on_hover_text("The bag's shape family. Each keeps its fabric section's perimeter as it is squashed (NOTES.md note 3); switching keeps the height.");
+            .on_hover_text("The bag's shape family. Each keeps its fabric section's perimeter as it is squashed (docs/model.md, 'Shape laws'); switching keeps the height.");
     });
     grid(ui, "shape", |ui| {
         bag_rows(ui, "shape.", i, bag, problems);

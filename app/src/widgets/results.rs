@@ -69,7 +69,7 @@ fn published_text(r: &RowReport) -> String {
 }
 
 /// When the run's design is a reference case's (a Table 2 set, the validation box, …): what
-/// the source published beside our value, and where the README explains the difference. Each
+/// the source published beside our value, and where docs/validation.md explains the difference. Each
 /// value's accessible name is `Published <quantity>`, its value the text shown.
 fn published_ui(ui: &mut Ui, design: &Design, s: &airbag_core::Summary) {
     let Some(found) = reference::case_for_design(design) else {

@@ -78,7 +78,7 @@ pub struct Fabric {
     /// Thickness `t_f` (m). Default 0.000 82 (0.82 mm, section 1.13).
     pub thickness_m: f64,
     /// Areal density `ρ_A` (kg/m²). Default 0.0719: the paper prints no areal density; 2.7 kg of
-    /// fabric on 37.55 m² (section 1.13) is 71.9 g/m² (NOTES.md note 9).
+    /// fabric on 37.55 m² (section 1.13) is 71.9 g/m² (docs/model.md, 'Inflation and weight arithmetic').
     pub areal_density_kg_m2: f64,
 }
 
@@ -197,7 +197,7 @@ pub struct Inflation {
     /// Time within which every bag must be full `t_req` (s). Default 3 (section 1.10).
     pub required_time_s: f64,
     /// Air density for the fans' mass flow `ρ` (kg/m³). Default `None`: the design's ambient air
-    /// (1.225 at ISA sea level). The paper's figures use 1.2 (NOTES.md note 9). The fill time
+    /// (1.225 at ISA sea level). The paper's figures use 1.2 (docs/model.md, 'Inflation and weight arithmetic'). The fill time
     /// does not depend on it (it cancels in Eq. 9).
     pub air_density_kg_m3: Option<f64>,
 }

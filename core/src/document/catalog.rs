@@ -148,7 +148,7 @@ pub struct Info {
     pub label: String,
     /// The editor's accessible name (after `bag: ` or `bag/vent: ` for bag and vent fields).
     pub name: String,
-    /// The symbol, as the paper or NOTES.md writes it ("" when none).
+    /// The symbol, as the paper or docs/model.md writes it ("" when none).
     #[serde(default)]
     pub symbol: String,
     /// SI unit ("" for a pure number).

@@ -155,7 +155,7 @@ impl Default for SolverSettings {
     }
 }
 
-/// Pass/fail limits, each optional (NOTES.md note 7 says how the paper's list is read).
+/// Pass/fail limits, each optional (docs/model.md, 'End-of-stroke criteria' says how the paper's list is read).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Criteria {

@@ -51,7 +51,7 @@ pub struct Landing {
     /// contact. Default empty.
     pub points: Vec<BodyPoint>,
     /// Strips each bag is cut into along its axis (–). Default 16: the TL Stream's drift case
-    /// moves by under 1e-3 against a 4× finer cut (README, "Landing dynamics").
+    /// moves by under 1e-3 against a 4× finer cut (docs/landing.md, "Strips").
     pub strips: usize,
     /// How long the landing is followed after the stroke ends, at most (s): pitch, roll,
     /// slide, strikes and tip-over are judged over the stroke and this time. The landing ends

@@ -63,7 +63,7 @@ pub const PRESETS: &[(&str, &str)] = &[
     ),
 ];
 
-/// The built-in presets with a rigid-body landing section (issue 11), in [`PRESETS`] order.
+/// The built-in presets with a rigid-body landing section, in [`PRESETS`] order.
 pub const RIGID_BODY_PRESETS: [&str; 4] = [
     "tl-stream-level.ron",
     "tl-stream-drift.ron",

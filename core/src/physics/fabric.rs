@@ -1,4 +1,4 @@
-//! Fabric compliance: a bag whose volume grows with its gauge pressure (issue 15, item 3).
+//! Fabric compliance: a bag whose volume grows with its gauge pressure.
 //!
 //! The paper's model treats the fabric as inextensible; its section 1.7 (after Do 2011) names
 //! that as the model's largest simplification. Here the fabric is a thin linear-elastic

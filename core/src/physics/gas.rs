@@ -1,7 +1,7 @@
 //! The gas in a bag: an ideal gas whose remaining mass follows the isentrope `p/ρ^γ = const`.
 //!
 //! Source: the paper, section 1.3 (ideal gas, isentropic process), with the standard forms of
-//! NOTES.md. Outflow through a vent carries the enthalpy of the bag gas, so the gas
+//! docs/model.md. Outflow through a vent carries the enthalpy of the bag gas, so the gas
 //! left behind expands or compresses isentropically; this is exactly the adiabatic energy
 //! balance `dU = −p·dV − c_p·T·ṁ·dt` (checked in the tests of `simulation`).
 //!

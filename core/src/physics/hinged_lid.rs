@@ -1,6 +1,6 @@
 //! A hinged lid with inertia: the paper's variable vent (section 1.4) as a flap on a torsion
 //! spring, with the dynamics the static map of [`crate::physics::vent::Vent::Variable`] leaves
-//! out (issue 15).
+//! out.
 //!
 //! The flap is a rigid rectangular plate of area `A` (m², the orifice it covers), length `L`
 //! (m) from the hinge to its free edge and width `b = A/L`, hinged along one edge. Its angle

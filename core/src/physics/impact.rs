@@ -27,7 +27,7 @@ impl Default for Payload {
 pub enum Impact {
     /// Downward impact speed `v1` (m/s, a positive number).
     Velocity {
-        /// `v1` (m/s). The TL Stream design speed is 12 (section 1.10; NOTES.md note 5).
+        /// `v1` (m/s). The TL Stream design speed is 12 (section 1.10; docs/model.md, 'Impact speed, mass and initial height').
         speed_mps: f64,
     },
     /// Free fall from rest through `height_m` before touch-down: `v1 = sqrt(2·g·H)`.

@@ -2,7 +2,7 @@
 //! between any two sides, either way.
 //!
 //! Standard isentropic nozzle relations (e.g. Anderson, *Modern Compressible Flow*, §5.4),
-//! the corrected forms of the paper's Eqs. (3)–(5) given in NOTES.md notes 1–2:
+//! the corrected forms of the paper's Eqs. (3)–(5) given in docs/model.md, 'Orifice flow':
 //! - critical ratio `r* = (2/(γ+1))^(γ/(γ−1))` (0.528 for air, not the printed 0.582);
 //! - unchoked, `r = p_d/p_u > r*`:
 //!   `ṁ = c_D·A·p_u·sqrt( 2γ/((γ−1)·R·T_u) · (r^(2/γ) − r^((γ+1)/γ)) )`;

@@ -2,7 +2,7 @@
 //!
 //! `h` is the bag's current height (m), from the ground to the payload. Every shape keeps the
 //! length of its fabric section constant while it strokes (the constant-perimeter assumption of
-//! Do 2011, used by Alizadeh et al. 2014); see `../shared/paper/NOTES.md`, note 3, for why the
+//! Do 2011, used by Alizadeh et al. 2014); see docs/model.md, 'The shape function', for why the
 //! paper's printed Eq. (2) cannot be used as a volume law.
 //!
 //! The force a bag exerts on the payload is the virtual-work force `(p − p_atm)·dV/dh`, which
@@ -37,7 +37,7 @@ pub enum Shape {
     },
     /// A horizontal cylinder of diameter `diameter_m` (= initial height) and axial length
     /// `length_m`, squashed at constant perimeter: `V = π·L·h·(2D − h)/4`,
-    /// footprint `L·π·(D − h)/2` (NOTES.md note 3; Alizadeh et al. 2014).
+    /// footprint `L·π·(D − h)/2` (docs/model.md, 'Shape laws'; Alizadeh et al. 2014).
     HorizontalCylinder {
         /// Diameter, equal to the initial height (m). No default.
         diameter_m: f64,
@@ -46,7 +46,7 @@ pub enum Shape {
     },
     /// A semicylinder lying on its flat side, radius `radius_m` (= initial height), axial length
     /// `length_m`, constant perimeter: section `R·h·(1 + π/2) − h²`,
-    /// footprint `L·(R − h)·(1 + π/2)` (NOTES.md note 3). `dV/dh ≠` footprint: at `h = R` the
+    /// footprint `L·(R − h)·(1 + π/2)` (docs/model.md, 'Shape laws'). `dV/dh ≠` footprint: at `h = R` the
     /// footprint is 0 but `dV/dh = (π/2 − 1)·R·L`.
     Semicylinder {
         /// Radius, equal to the initial height (m). No default.

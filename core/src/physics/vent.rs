@@ -35,7 +35,7 @@ pub enum Vent {
     },
     /// A variable-area vent: a spring-loaded lid held shut by a membrane until the gauge
     /// pressure first reaches `p_A-open`; after that its open area follows the spring,
-    /// 0 at or below `p_A-min`, `A_Amax` at or above `p_A-max`, linear between (NOTES.md).
+    /// 0 at or below `p_A-min`, `A_Amax` at or above `p_A-max`, linear between (docs/model.md, 'Vents').
     Variable {
         /// A name, unique within the bag. Default "lid".
         #[serde(default = "default_lid_name")]
@@ -280,7 +280,7 @@ impl Vent {
     /// the orifice just uncovered (29.45° for a square flap) at `full_open_pressure_pa`
     /// ([`Flap::matching_stiffness`]), behind a membrane bursting at `open_pressure_pa`,
     /// damped at `damping_ratio` of critical, limited at 90°, dead stops, Perry's `c_D`. The
-    /// rule of the dynamic-lid presets (README, "Vents that move").
+    /// rule of the dynamic-lid presets (docs/validation.md, "Hinged lid").
     pub fn square_flap(
         name: &str,
         area_m2: f64,

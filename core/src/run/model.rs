@@ -1,4 +1,4 @@
-//! The payload-on-airbags system as an ODE (paper section 1.1, with NOTES.md's corrections).
+//! The payload-on-airbags system as an ODE (paper section 1.1, with the corrections of docs/model.md).
 //!
 //! State vector, SI units. The first `2 + n_bags` states feed back into the motion (the
 //! "core" a stiff solver linearises); the rest are quadratures that only accumulate:
@@ -13,7 +13,7 @@
 //! - per vent `j` (all bags, in order): `y[3+2·n_bags+j]`, mass vented through it (kg).
 //!
 //! Equations: `dh/dt = v`; `m·dv/dt = Σ_i (p_i − p_atm)·dV_i/dh − m·g` (virtual-work force,
-//! NOTES.md note 3); `dm_i/dt = −Σ ṁ_j` over the bag's open vents (orifice law between the bag
+//! docs/model.md, 'Shape laws'); `dm_i/dt = −Σ ṁ_j` over the bag's open vents (orifice law between the bag
 //! and the atmosphere, module [`crate::physics::orifice`]); `p_i = K_i·(m_i/V_i(h))^γ`
 //! (isentrope, [`crate::physics::gas`]) while that is at least ambient, else the bag is slack:
 //! `p_i = p_atm` in the gas's own volume `m_i/ρ_a,i`, no push and no vent flow

@@ -4,7 +4,7 @@ use crate::physics::orifice::FlowRegime;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 
-/// Why the stroke ended (NOTES.md note 7: the paper never defines "end"; this is our
+/// Why the stroke ended (docs/model.md, 'End of the stroke': the paper never defines "end"; this is our
 /// definition, reported with every result).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum EndReason {

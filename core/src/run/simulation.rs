@@ -1748,7 +1748,7 @@ impl<'a> Simulation<'a> {
 }
 
 /// The height at which the stroke counts as bottomed out (m): `solver.bottom_out_height_m`,
-/// but never below `BOTTOM_MARGIN·h0`. In the last thousandth of the height the bags' volume
+/// but never below `BOTTOM_MARGIN·h0`. In the last hundredth of the height the bags' volume
 /// vanishes and the one-degree-of-freedom model is singular (the vents cannot empty a bag of
 /// zero volume), so it is not simulated.
 pub fn bottom_out(design: &Design, h0: f64) -> f64 {
@@ -1953,7 +1953,7 @@ mod tests {
                 "{name}: {e:?}"
             );
             // A tilted landing's strips touch one by one, each a kink in the force that cuts
-            // the step; the gas books close to 5e-6 there (README, "Landing dynamics").
+            // the step; the gas books close to 5e-6 there (docs/validation.md, "Rigid-body landing").
             let gas_tol = if d.landing.is_some() { 1e-5 } else { 1e-6 };
             assert!(rel(e.work_j, e.gas_work_j) < gas_tol, "{name}: {e:?}");
         }
@@ -2047,7 +2047,7 @@ mod tests {
     fn early_exit_stops_a_failing_stroke_and_leaves_passing_ones_alone() {
         let mut sim = Simulator::new();
         sim.set_early_exit(true);
-        // Set 2509, the paper's recommended one, exceeds its 15 g limit (README, Table 2).
+        // Set 2509, the paper's recommended one, exceeds its 15 g limit (docs/validation.md, "TL Stream against Table 2").
         let d = preset("tl-stream-2509.ron").unwrap().unwrap();
         let full = simulate(&d).unwrap().summary;
         let early = sim.run(&d, RunOptions { trace: false }).unwrap().summary;

@@ -7,7 +7,7 @@
 //! unit, limit and the paper's figure. SI units inside (kg, m, m², m³, s, W, V, A); battery
 //! capacity is also given in ampere-hours because cells are sold that way.
 //!
-//! The paper's arithmetic, re-derived in `../shared/paper/NOTES.md` note 9: with ρ = 1.2 kg/m³,
+//! The paper's arithmetic, re-derived in docs/model.md, 'Inflation and weight arithmetic': with ρ = 1.2 kg/m³,
 //! D = 120 mm, P = 9631 W, T = 108 N, `v = P/T = 89 m/s` and `ṁ = ρ·S·v = 1.21 kg/s` (printed
 //! 1.1); 150 A for 60 s is 2.5 Ah; 18 cells of 60 g are 1.08 kg; one EDF unit is
 //! 0.7 + 1.08 + 0.15 = 1.93 kg (printed 1.95, from the rounded "less than 1.1 kg" pack), four
@@ -305,7 +305,7 @@ fn compute(d: &Design) -> BudgetReport {
             "Fabric",
             format!("fabric mass ({})", fab.name),
             "m_f = A·ρ_A·(1 + k_s)",
-            "section 1.13; ρ_A from NOTES.md note 9",
+            "section 1.13; ρ_A from docs/model.md, 'Inflation and weight arithmetic'",
             fabric_mass,
             "kg",
         )
@@ -417,7 +417,7 @@ fn compute(d: &Design) -> BudgetReport {
             )
             .input("P", "fan power", f.power_w, "W")
             .input("T", "fan thrust", f.thrust_n, "N")
-            .note("not printed by the paper; NOTES.md note 9: 89 m/s"),
+            .note("not printed by the paper; docs/model.md, 'Inflation and weight arithmetic': 89 m/s"),
         );
         items.push(
             Item::new(
@@ -433,7 +433,7 @@ fn compute(d: &Design) -> BudgetReport {
             .input("D", "inner diameter", f.inner_diameter_m, "m")
             .input("v", "flow speed", v, "m/s")
             .paper(1.1)
-            .note("printed 1.1 kg/s; ρ·S·v with ρ = 1.2 kg/m³ is 1.21 kg/s (NOTES.md note 9)"),
+            .note("printed 1.1 kg/s; ρ·S·v with ρ = 1.2 kg/m³ is 1.21 kg/s (docs/model.md, 'Inflation and weight arithmetic')"),
         );
         fans.push(FanFlow {
             fan: f.name.clone(),

@@ -74,7 +74,7 @@ pub fn sealed_box_stroke(d: &Design) -> f64 {
     0.5 * (lo + hi)
 }
 
-/// Rigid-body test problem (issue 11, validations c and d): a `mass_kg` body resting in
+/// Rigid-body test problem (docs/validation.md, 'Rigid-body landing', checks c and d): a `mass_kg` body resting in
 /// equilibrium on two sealed boxes of `length_m` (along `x`) × 1 m × 0.6 m centred at
 /// `x = ±arm_m`, their tops `depth_m` below the CG, with pitch inertia `iyy_kg_m2`; friction
 /// `mu`. The boxes start at the height `h_c = h0·(p_atm/(p_atm + W/ΣA))^(1/γ)` where the gas
@@ -133,7 +133,7 @@ pub fn resting_height(d: &Design) -> f64 {
 /// `ω² = (Σ k_i·x_i² − W·c)/I_yy`, `k_i = γ·p_i·A_i²/V_i` (the sealed box's gas spring at
 /// absolute pressure `p_i`, volume `V_i`), `c` the CG's height above the boxes' tops. A pitch
 /// `θ` moves box `i` by `x_i·θ` and tilts its push, whose line of action then passes `c·θ`
-/// from the CG: the `−W·c` term (derived in README, "Landing dynamics").
+/// from the CG: the `−W·c` term (derived in docs/validation.md, "Rigid-body landing").
 pub fn pitch_frequency(d: &Design) -> f64 {
     let Some(l) = d.landing.as_ref() else {
         return f64::NAN;
@@ -156,7 +156,7 @@ pub fn pitch_frequency(d: &Design) -> f64 {
     ((kx2 - w * c) / l.body.iyy_kg_m2).sqrt()
 }
 
-/// Rigid-body test problem (issue 11, validation e): a `0.8 m`-tall, `1 m`-wide box of 100 kg
+/// Rigid-body test problem (docs/validation.md, 'Rigid-body landing', check e): a `0.8 m`-tall, `1 m`-wide box of 100 kg
 /// resting on its four bottom corners (airframe points), set rotating about its left bottom
 /// edge at `ratio` times the critical rate of [`tipping_critical_rate`]; its one small bag
 /// hangs inside the box, 5 cm above the ground, and rises as the box tips. Stiff corner contacts (1e8 N/m) with friction 1.

@@ -158,7 +158,7 @@ pub struct ReferenceCase {
     #[serde(default)]
     pub known_discrepancy: Option<String>,
     /// Where the agreement and the differences are explained, in one line for people (the
-    /// workbench shows it under the published values), e.g. `README, 'Reference cases'`.
+    /// workbench shows it under the published values), e.g. `docs/validation.md, 'Validation box'`.
     #[serde(default)]
     pub discussion: String,
     /// The expected quantities.
