@@ -66,6 +66,7 @@ __all__ = [
     "evaluate",
     "landing_envelope",
     "load",
+    "outputs",
     "parameters",
     "preset",
     "presets",
@@ -104,6 +105,20 @@ def parameters() -> List[Dict[str, object]]:
     ``bags[B].vents[V].area_m2``; ``B``/``V`` an index, a name or ``*``), ``label``, ``unit``,
     the editor's ``min``/``max``, ``when`` (the variant it applies to) and ``description``."""
     return _native.parameters()
+
+
+def outputs() -> List[Dict[str, object]]:
+    """The output table: one dict per number a run reports, the keys ``Result.summary`` holds
+    and ``evaluate`` reads, with ``key`` (generic: ``bags[B].vents[V].burst_time_s``, ``B``/``V``
+    a bag's or vent's index or name, ``S`` a seat, ``K`` a criterion's key), ``label``,
+    ``symbol``, ``unit`` (SI; ``"–"`` for a pure number), ``resolution`` (the finest value worth
+    showing: smaller magnitudes are rounding noise of a zero), ``scope`` (``"run"``, ``"bag"``,
+    ``"vent"``, ``"seat"``, ``"check"``), ``needs`` (``"landing"``: rigid-body designs only,
+    ``"trace"``: computed from the trace, or ``None``), ``json`` (a top-level key of
+    ``airbag simulate --json``), ``description`` and ``source``. The same table as
+    ``airbag outputs`` and the repository's ``docs/outputs.md``, then the crew report's limits
+    and verdicts and the run's flags (``passes``, ``oscillating``, ``tipped_over``)."""
+    return _native.outputs()
 
 
 def _as_design(design: DesignLike) -> Design:

@@ -75,9 +75,16 @@ class Result:
     Attributes:
         name: the design's name.
         summary: every number of the run by key (floats; flags such as ``passes`` are 1.0/0.0,
-            a value that JSON would print as ``null`` is NaN). Equal to the numeric keys of
-            ``airbag simulate --json`` to the bit.
-        units: each summary key's unit (``""`` for ratios, counts and flags), read-only.
+            a value that JSON would print as ``null`` is NaN): the outputs of the output table
+            (``airbag.outputs()``) the run has, then the crew report's limits and verdicts and
+            the flags. Each equals the number ``airbag simulate --json`` prints under that key
+            to the bit (``end_speed_mps``, which the JSON leaves out, is
+            ``abs(end_velocity_mps)``).
+        units: each summary key's unit as the output table writes it (``"–"`` for ratios,
+            counts and flags, ``"°"`` for angles; a criterion's value and limit in the
+            criterion's unit), read-only.
+        labels: each summary key's label for people, with the bag, vent or seat it belongs
+            to (``"Peak pressure (main)"``), read-only.
         passed: every check passed.
         checks: the ``Check`` of each criterion.
         warnings: the model's warnings (e.g. a discharge fit used outside its range).
@@ -86,13 +93,14 @@ class Result:
         trace: the time series (``Trace``), or ``None`` unless simulated with ``trace=True``.
     """
 
-    __slots__ = ("name", "summary", "units", "passed", "checks", "warnings", "end_reason", "trace")
+    __slots__ = ("name", "summary", "units", "labels", "passed", "checks", "warnings", "end_reason", "trace")
 
     def __init__(self, raw: Tuple[Any, ...]) -> None:
-        name, summary, units, passed, checks, warnings, end_reason, trace = raw
+        name, summary, units, labels, passed, checks, warnings, end_reason, trace = raw
         self.name: str = name
         self.summary: Dict[str, float] = summary
         self.units: Mapping[str, str] = units
+        self.labels: Mapping[str, str] = labels
         self.passed: bool = passed
         self.checks: List[Check] = list(map(Check._make, checks))
         self.warnings: List[str] = warnings

@@ -57,6 +57,8 @@ class Sweep:
         outputs: key → array per point (``work_j``, ``work_ratio``, ``peak_g``,
             ``peak_pressure_pa``, ``end_height_m``, ``end_velocity_mps``,
             ``time_above_threshold_s``, ``objective``); NaN where the point did not run.
+        units: each output's unit, as the output table writes it (the objective's is the
+            unit of the output it ranks by).
         status: per point ``"ran"``, ``"invalid"`` (the design failed validation) or
             ``"failed"`` (the run failed); ``errors`` maps a point's index to the reason.
         valid, passes, oscillating: boolean arrays (valid: passed every criterion and, with
@@ -70,6 +72,7 @@ class Sweep:
         self.paths: List[str] = raw["paths"]
         self.values: np.ndarray = raw["values"]
         self.outputs: Dict[str, np.ndarray] = raw["outputs"]
+        self.units: Dict[str, str] = raw["units"]
         self.status: np.ndarray = np.array(raw["status"], dtype=object)
         self.valid: np.ndarray = raw["valid"]
         self.passes: np.ndarray = raw["passes"]

@@ -4,7 +4,7 @@
 
 use crate::design::{PyDesign, parse_path, selects_nothing};
 use crate::errors::{Error, Result, guard, panic_message};
-use crate::outputs::{needs_trace, outputs};
+use crate::outputs::{self, Key, needs_trace};
 use airbag_core::Design;
 use airbag_core::document::param::{ParamPath, Split, set};
 use airbag_core::document::validate::fmt_value;
@@ -45,7 +45,7 @@ fn row(
     base: &Design,
     paths: &[(String, ParamPath)],
     x: &[f64],
-    keys: &[String],
+    keys: &[(String, Key)],
 ) -> Row {
     let nan = |why: String| Row {
         values: vec![f64::NAN; keys.len()],
@@ -60,7 +60,7 @@ fn row(
         }
         set(&mut d, p, *v, Split::Each);
     }
-    let trace = needs_trace(&d, keys);
+    let trace = needs_trace(&d, keys.iter().map(|(_, k)| k));
     let run = match sim.run(&d, RunOptions { trace }) {
         Ok(mut run) => {
             if d.criteria.max_dri.is_some() {
@@ -74,17 +74,15 @@ fn row(
         }
         Err(e) => return nan(e.to_string()),
     };
-    let out = outputs(&d, &run);
     let mut found = vec![true; keys.len()];
     let values = keys
         .iter()
         .zip(&mut found)
-        .map(|(k, f)| match out.iter().find(|o| &o.key == k) {
-            Some(o) => o.value,
-            None => {
+        .map(|((_, k), f)| {
+            k.value(&d, &run).unwrap_or_else(|| {
                 *f = false;
                 f64::NAN
-            }
+            })
         })
         .collect();
     if found.iter().all(|f| *f) {
@@ -99,13 +97,18 @@ fn row(
         .iter()
         .zip(&found)
         .filter(|(_, f)| !**f)
-        .map(|(k, _)| k.as_str())
+        .map(|((k, _), _)| k.as_str())
         .collect();
     Row {
         values,
         error: Some(format!("this run does not report {}", missing.join(", "))),
         found,
-        known: Some(out.into_iter().map(|o| o.key).collect()),
+        known: Some(
+            outputs::outputs(&d, &run)
+                .into_iter()
+                .map(|o| o.key)
+                .collect(),
+        ),
     }
 }
 
@@ -116,7 +119,7 @@ pub fn evaluate_rows(
     base: &Design,
     paths: &[(String, ParamPath)],
     x: &[f64],
-    keys: &[String],
+    keys: &[(String, Key)],
 ) -> Batch {
     let width = paths.len().max(1);
     let rows: Vec<Row> = x
@@ -169,8 +172,8 @@ pub fn check_paths(base: &Design, paths: &[String]) -> Result<Vec<(String, Param
         .collect()
 }
 
-/// Runs the batch and checks the output keys: a key that no row that ran reports is an
-/// [`Error::Output`] naming the keys there are.
+/// Runs the batch and checks the output keys: a key that names no output, or that no row that
+/// ran reports, is an [`Error::Output`] naming the keys there are.
 pub fn evaluate_checked(
     base: &Design,
     paths: &[String],
@@ -191,7 +194,11 @@ pub fn evaluate_checked(
         if keys.is_empty() {
             return Err(Error::Value("outputs names no key".into()));
         }
-        let go = || evaluate_rows(base, &parsed, x, keys);
+        let keys: Vec<(String, Key)> = keys
+            .iter()
+            .map(|k| Ok((k.clone(), outputs::parse(k).map_err(Error::Output)?)))
+            .collect::<Result<_>>()?;
+        let go = || evaluate_rows(base, &parsed, x, &keys);
         let batch = match threads {
             Some(n) => rayon::ThreadPoolBuilder::new()
                 .num_threads(n)
@@ -201,10 +208,10 @@ pub fn evaluate_checked(
             None => go(),
         };
         if !batch.known.is_empty()
-            && let Some((k, _)) = keys.iter().zip(&batch.found).find(|(_, f)| !**f)
+            && let Some(((k, _), _)) = keys.iter().zip(&batch.found).find(|(_, f)| !**f)
         {
             return Err(Error::Output(format!(
-                "output `{k}` is not a key of this design's summary; known: {}",
+                "output `{k}` has no value in any run of this design; its runs report: {}",
                 batch.known.join(", ")
             )));
         }

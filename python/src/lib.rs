@@ -33,6 +33,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(design::load, m)?)?;
     m.add_function(wrap_pyfunction!(design::preset_texts, m)?)?;
     m.add_function(wrap_pyfunction!(design::parameters, m)?)?;
+    m.add_function(wrap_pyfunction!(outputs::table_for_python, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(evaluate::evaluate, m)?)?;
     m.add_function(wrap_pyfunction!(studies::sweep, m)?)?;

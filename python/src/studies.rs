@@ -135,6 +135,12 @@ pub fn sweep<'py>(
         }
     }
     out.set_item("outputs", columns)?;
+    let units = PyDict::new(py);
+    for o in airbag_core::study::sweep::OUTPUTS {
+        units.set_item(o.key, o.unit)?;
+    }
+    units.set_item("objective", spec.objective.output().0.unit)?;
+    out.set_item("units", units)?;
     let flags = |f: fn(&airbag_core::study::sweep::Metrics) -> bool| -> Vec<bool> {
         metrics.iter().map(|m| m.is_some_and(f)).collect()
     };

@@ -17,6 +17,8 @@ def test_every_preset_summary_equals_the_cli_json_to_the_bit(cli, name):
     result = airbag.simulate(airbag.load(PRESETS / name))
     printed = cli_json(cli, "simulate", str(PRESETS / name), "--json")
     flat = flatten(printed)
+    # The JSON leaves out the end speed, the magnitude of the end velocity it prints.
+    flat["end_speed_mps"] = abs(flat["end_velocity_mps"])
     for key, value in result.summary.items():
         assert key in flat, f"{key} is not in simulate --json"
         assert bits(value) == bits(flat[key]), key
@@ -37,8 +39,11 @@ def test_the_summary_carries_units_and_reads_like_a_dict():
     assert r.units["peak_pressure_pa"] == "Pa"
     assert r.units["end_velocity_mps"] == "m/s"
     assert r.units["checks[max_g].limit"] == "g"
-    assert r.units["work_ratio"] == ""
-    assert set(r.units) == set(r.summary)
+    assert r.units["work_ratio"] == "–"
+    assert r.units["passes"] == "–"
+    assert set(r.units) == set(r.summary) == set(r.labels)
+    assert r.labels["peak_g"] == "Peak deceleration n_max"
+    assert r.labels["bags[0].peak_pressure_pa"] == "Peak pressure (main)"
     assert all(isinstance(v, float) for v in r.summary.values())
     assert r["peak_g"] == r.summary["peak_g"]
     assert r.summary["passes"] == (1.0 if r.passed else 0.0)
@@ -110,4 +115,25 @@ def test_rigid_body_summary_has_the_landing_keys():
     r = airbag.simulate(airbag.preset("tl-stream-drift"))
     for key in ("max_pitch_deg", "seat_peak_g", "slide_m", "tipped_over", "seats[0].peak_g"):
         assert key in r.summary, key
-    assert r.units["max_pitch_deg"] == "deg"
+    assert r.units["max_pitch_deg"] == "°"
+
+
+def test_the_output_table_names_every_summary_key():
+    table = airbag.outputs()
+    generic = {row["key"]: row for row in table}
+    assert generic["peak_g"]["unit"] == "g" and generic["peak_g"]["json"]
+    assert generic["bags[B].vents[V].burst_time_s"]["scope"] == "vent"
+    assert generic["dri"]["needs"] == "trace" and generic["max_pitch_deg"]["needs"] == "landing"
+    assert all(row["label"] and row["description"] for row in table)
+    import re
+
+    for name in ("tl-stream", "tl-stream-drift"):
+        r = airbag.simulate(airbag.preset(name))
+        for key in r.summary:
+            g = re.sub(r"^bags\[\d+\]", "bags[B]", key)
+            g = re.sub(r"vents\[\d+\]", "vents[V]", g)
+            g = re.sub(r"^seats\[\d+\]", "seats[S]", g)
+            g = re.sub(r"^checks\[[a-z_]+\]", "checks[K]", g)
+            assert g in generic, key
+            if generic[g]["scope"] != "check":
+                assert r.units[key] == generic[g]["unit"], key

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from csv import DictReader
 
 import numpy as np
 import pytest
@@ -70,14 +71,25 @@ def test_sweep_equals_the_cli_sweep(cli, tmp_path):
     assert list(s.values[1]) == [9000.0, 0.3]  # the last parameter varies fastest
     csv = tmp_path / "sweep.csv"
     run_cli(cli, "sweep", str(spec), "--csv", str(csv))
-    rows = [line.split(",") for line in csv.read_text().splitlines()[1:]]
+    with csv.open(newline="") as f:
+        rows = list(DictReader(f))
+    # The columns: index, the paths, status, objective, each kept output as `key [unit]` of
+    # the output table, the flags and the error.
+    outputs = {k: f"{k} [{u}]" for k, u in s.units.items() if k != "objective"}
+    assert list(rows[0])[: 3 + len(s.paths) + len(outputs)] == ["index", *s.paths, "status", "objective", *outputs.values()]
+    assert list(s.outputs) == [*outputs, "objective"]
+    assert len(rows) == len(s)
     for i, row in enumerate(rows):
-        assert row[2] == s.status[i]
-        if row[2] == "ran":
-            assert bits(float(row[3])) == bits(s.outputs["work_j"][i])
-            assert bits(float(row[5])) == bits(s.outputs["peak_g"][i])
-            assert (row[11] == "true") == bool(s.valid[i])
-    assert s.valid_count == sum(1 for r in rows if r[11] == "true")
+        assert int(row["index"]) == i
+        assert [float(row[p]) for p in s.paths] == list(s.values[i])
+        assert row["status"] == s.status[i]
+        if row["status"] == "ran":
+            for key, column in [*outputs.items(), ("objective", "objective")]:
+                assert bits(float(row[column])) == bits(s.outputs[key][i]), key
+            for flag in ("valid", "passes", "oscillating"):
+                assert (row[flag] == "true") == bool(getattr(s, flag)[i]), flag
+    assert s.valid_count == sum(1 for r in rows if r["valid"] == "true")
+    assert s.units["peak_g"] == "g" and s.units["objective"] == "J"
     assert json.dumps(printed)  # the CLI's JSON parses
     if s.best:
         assert s.valid[s.best].all()
