@@ -384,12 +384,20 @@ fn view_ui(ui: &mut Ui, design: &Design, run: &Run, t: f64, view: View) {
 /// The side and front views of `run` at `t` (s), one above the other, with a line of the
 /// bags' strokes. Nothing for a vertical run.
 pub fn draw(ui: &mut Ui, design: &Design, run: &Run, t: f64) {
-    let Some(l) = run.trace.landing.as_ref() else {
+    let Some(line) = stroke_readout(run, t) else {
         return;
     };
     view_ui(ui, design, run, t, View::Side);
     ui.add_space(2.0);
     view_ui(ui, design, run, t, View::Front);
+    ui.label(egui::RichText::new(line).small().monospace());
+}
+
+/// The read-out under the views: the time and each bag's mean stroke at `t` (s), in the
+/// units' format (a stroke below the resolution of a metre, rounding noise of a zero, shows
+/// as 0). `None` for a vertical run.
+fn stroke_readout(run: &Run, t: f64) -> Option<String> {
+    let l = run.trace.landing.as_ref()?;
     let ts = &run.trace.time_s;
     let strokes: Vec<String> = l
         .bag_stroke_m
@@ -402,15 +410,11 @@ pub fn draw(ui: &mut Ui, design: &Design, run: &Run, t: f64) {
             )
         })
         .collect();
-    ui.label(
-        egui::RichText::new(format!(
-            "t {} ms · stroke {}",
-            format_sig(t * 1e3, 4),
-            strokes.join(" · ")
-        ))
-        .small()
-        .monospace(),
-    );
+    Some(format!(
+        "t {} ms · stroke {}",
+        format_sig(t * 1e3, 4),
+        strokes.join(" · ")
+    ))
 }
 
 #[cfg(test)]
@@ -441,6 +445,34 @@ mod tests {
         // part of it small.
         assert!(unit[1] > 0.9, "{unit:?}");
         assert!((unit[0].hypot(unit[1]) - 1.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_stroke_read_out_shows_rounding_noise_as_zero() {
+        let d = airbag_core::document::presets::preset("tl-stream-drift.ron")
+            .unwrap()
+            .unwrap();
+        let mut run = airbag_core::simulate(&d).unwrap();
+        let l = run.trace.landing.as_mut().unwrap();
+        // What the window showed at touch-down: "stroke main 2.220e-16 m".
+        l.bag_stroke_m[0].values[0] = 2.220e-16;
+        let first = l.bag_stroke_m[0].name.clone();
+        let line = stroke_readout(&run, 0.0).unwrap();
+        assert!(
+            line.starts_with(&format!("t 0 ms · stroke {first} 0 m")),
+            "{line}"
+        );
+        assert!(!line.contains("e-"), "{line}");
+        // Later in the stroke a real stroke shows with its digits.
+        let t = run.summary.peak_g_time_s;
+        let line = stroke_readout(&run, t).unwrap();
+        assert!(
+            line.contains(" m") && !line.contains(&format!("{first} 0 m")),
+            "{line}"
+        );
+        // A vertical run has no read-out.
+        let vertical = airbag_core::simulate(&airbag_core::Design::default()).unwrap();
+        assert!(stroke_readout(&vertical, 0.0).is_none());
     }
 
     #[test]
