@@ -15,13 +15,13 @@
 use crate::document::landing_section::{REST_RATE, REST_SPEED, REST_TIME};
 use crate::physics::rigid_body::{convex_hull_of_sorted, euler, hull_order, support_margin, tilt};
 use crate::physics::spine::{SpineModel, dri_response};
-use crate::run::landing::{BodyModel, Loads, Pose};
 use crate::run::model::Model;
+use crate::run::model::body::{BodyModel, Loads, Pose};
+use crate::run::peak::Peak;
 use crate::run::results::{
     CanopySummary, LandingEnergy, LandingSummary, LandingTrace, NamedSeries, SeatSummary, Strike,
     Trace,
 };
-use crate::run::simulation::Peak;
 use nalgebra::Vector2;
 
 /// The rigid body's bookkeeping during a run.

@@ -4,11 +4,10 @@
 //!
 //! Uses [`crate::document`], [`crate::solver`] and [`crate::physics`].
 
-pub mod landing;
-pub mod landing_jacobian;
 pub mod landing_watch;
 pub mod model;
 pub mod outputs;
+pub(crate) mod peak;
 pub mod results;
 pub mod simulation;
 pub mod symmetry;

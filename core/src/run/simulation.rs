@@ -18,7 +18,8 @@ use crate::document::design::Design;
 use crate::document::validate::Problems;
 use crate::physics::discharge::{DischargeModel, EQ10_MAX_RATIO, EQ10_MIN_RATIO};
 use crate::physics::hinged_lid::LidMode;
-use crate::run::model::{H, Model, V};
+use crate::run::model::{BOTTOM_MARGIN, H, Model, V};
+use crate::run::peak::{Peak, locate, peak_max};
 use crate::run::results::{
     BagSummary, BagTrace, Check, EndReason, EnergyBalance, Event, EventKind, Run, SolverStats,
     Summary, Trace, VentSummary, VentTrace,
@@ -203,210 +204,6 @@ fn repeat_last(from: &BagTrace, to: &mut BagTrace) {
 
 /// Relative margin within which two bags' peak pressures count as the same peak.
 const PEAK_TIE: f64 = 1e-9;
-
-/// A running maximum of one quantity, refined between steps.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Peak {
-    pub(crate) best: f64,
-    pub(crate) t_best: f64,
-    /// The two latest samples `(t, q)`.
-    a: (f64, f64),
-    b: (f64, f64),
-    samples: u8,
-    /// Relative spread (of the value) within which three samples count as one flat value,
-    /// not a maximum to refine (0: every local maximum is refined).
-    flat: f64,
-}
-
-impl Peak {
-    pub(crate) fn new(t: f64, q: f64) -> Self {
-        Self {
-            best: q,
-            t_best: t,
-            a: (t, q),
-            b: (t, q),
-            samples: 1,
-            flat: 0.0,
-        }
-    }
-
-    /// [`Self::new`] for a quantity whose rounding noise is not worth refining: a sample that
-    /// exceeds its neighbours by no more than [`FLAT`] of itself (a level landing's pitch,
-    /// roll and support margin, which move by rounding only) is kept as it is.
-    pub(crate) fn resolved(t: f64, q: f64) -> Self {
-        Self {
-            flat: FLAT,
-            ..Self::new(t, q)
-        }
-    }
-
-    /// Adds a sample; returns true when the previous sample was a new best local maximum that
-    /// should be refined over the two segments around it.
-    fn push(&mut self, t: f64, q: f64) -> bool {
-        let (a, b) = (self.a.1, self.b.1);
-        let noise = self.flat * b.abs();
-        let refine = self.samples >= 2
-            && b >= a
-            && b >= q
-            && self.t_best == self.b.0
-            && (self.flat == 0.0 || b - a > noise || b - q > noise);
-        if q > self.best {
-            self.best = q;
-            self.t_best = t;
-        }
-        self.a = self.b;
-        self.b = (t, q);
-        self.samples = self.samples.saturating_add(1);
-        refine
-    }
-
-    fn offer(&mut self, t: f64, q: f64) {
-        if q > self.best {
-            self.best = q;
-            self.t_best = t;
-        }
-    }
-}
-
-/// Relative spread within which the samples of a [`Peak::resolved`] are one flat value (–):
-/// a thousand times the rounding of a step's state.
-const FLAT: f64 = 1e-12;
-
-/// Relative width (of the searched segment) to which [`peak_max`] locates a maximum (–). The
-/// value there is then exact to ~1e-12 of its curvature term, far below the integration error.
-const PEAK_XTOL: f64 = 1e-6;
-
-/// Brent's method (parabolic interpolation safeguarded by golden section; Brent 1973,
-/// *Algorithms for Minimization without Derivatives*, ch. 5, as `fmin`) for the maximum of
-/// `f(y(t))` on `[a, b]` of one dense step, to [`PEAK_XTOL`] of `b − a`: about as many
-/// evaluations as the 18 fixed golden-section reductions it replaces (which left the time of
-/// the peak uncertain to 1.7e-4 of the step), for a time a hundred times sharper.
-fn peak_max(
-    dense: &DenseStep,
-    a: f64,
-    b: f64,
-    buf: &mut [f64],
-    f: &impl Fn(&[f64]) -> f64,
-) -> (f64, f64) {
-    const CGOLD: f64 = 0.381_966_011_250_105_1;
-    // Minimise g = −f.
-    let mut g = |t: f64| {
-        dense.eval(t, buf);
-        -f(buf)
-    };
-    let (mut lo, mut hi) = (a.min(b), a.max(b));
-    let tol = PEAK_XTOL * (hi - lo) + 4.0 * f64::EPSILON * hi.abs();
-    let mut x = lo + CGOLD * (hi - lo);
-    let (mut w, mut v) = (x, x);
-    let mut fx = g(x);
-    let (mut fw, mut fv) = (fx, fx);
-    let (mut d, mut e) = (0.0f64, 0.0f64);
-    for _ in 0..100 {
-        let m = 0.5 * (lo + hi);
-        if (x - m).abs() <= 2.0 * tol - 0.5 * (hi - lo) {
-            break;
-        }
-        let mut golden = true;
-        if e.abs() > tol {
-            // Parabola through (v, fv), (w, fw), (x, fx).
-            let r = (x - w) * (fx - fv);
-            let mut q = (x - v) * (fx - fw);
-            let mut p = (x - v) * q - (x - w) * r;
-            q = 2.0 * (q - r);
-            if q > 0.0 {
-                p = -p;
-            } else {
-                q = -q;
-            }
-            if p.abs() < (0.5 * q * e).abs() && p > q * (lo - x) && p < q * (hi - x) {
-                e = d;
-                d = p / q;
-                let u = x + d;
-                if u - lo < 2.0 * tol || hi - u < 2.0 * tol {
-                    d = if x < m { tol } else { -tol };
-                }
-                golden = false;
-            }
-        }
-        if golden {
-            e = if x < m { hi - x } else { lo - x };
-            d = CGOLD * e;
-        }
-        let u = if d.abs() >= tol {
-            x + d
-        } else if d > 0.0 {
-            x + tol
-        } else {
-            x - tol
-        };
-        let fu = g(u);
-        if fu <= fx {
-            if u < x {
-                hi = x;
-            } else {
-                lo = x;
-            }
-            (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
-        } else {
-            if u < x {
-                lo = u;
-            } else {
-                hi = u;
-            }
-            if fu <= fw || w == x {
-                (v, fv, w, fw) = (w, fw, u, fu);
-            } else if fu <= fv || v == x || v == w {
-                (v, fv) = (u, fu);
-            }
-        }
-    }
-    (x, -fx)
-}
-
-/// Illinois false position for the crossing of `g(y(t))` on `[a, b]` of one dense step, where
-/// `ga < 0 ≤ gb` (or the reverse). Returns the time at the side of `b`, within 1e-12 s.
-fn locate(
-    dense: &DenseStep,
-    (mut a, mut ga): (f64, f64),
-    (mut b, mut gb): (f64, f64),
-    buf: &mut [f64],
-    g: &impl Fn(&[f64]) -> f64,
-) -> f64 {
-    let mut side = 0i8;
-    for _ in 0..80 {
-        if (b - a).abs() <= 1e-12 * (1.0 + b.abs()) {
-            break;
-        }
-        let t = if gb != ga {
-            (a * gb - b * ga) / (gb - ga)
-        } else {
-            0.5 * (a + b)
-        };
-        let t = if t > a.min(b) && t < a.max(b) {
-            t
-        } else {
-            0.5 * (a + b)
-        };
-        dense.eval(t, buf);
-        let gt = g(buf);
-        if (gt >= 0.0) == (gb >= 0.0) {
-            b = t;
-            gb = gt;
-            if side == 1 {
-                ga *= 0.5;
-            }
-            side = 1;
-        } else {
-            a = t;
-            ga = gt;
-            if side == -1 {
-                gb *= 0.5;
-            }
-            side = -1;
-        }
-    }
-    b
-}
 
 /// Per variable vent: is the lid above `p_A-min`, and has it ever been.
 #[derive(Clone, Copy, Debug, Default)]
@@ -1032,7 +829,7 @@ impl<'a> Simulation<'a> {
         let stroke = self.phase == Phase::Stroke;
         let prev = self.prev_valid.then_some((&self.prev_dense, self.prev_end));
         let mut refine = |peak: &mut Peak, q1: f64, f: &dyn Fn(&[f64]) -> f64| {
-            let (ta, tb) = (peak.b.0, t1);
+            let (ta, tb) = (peak.last_time(), t1);
             if peak.push(t1, q1) {
                 let f = |y: &[f64]| f(y);
                 if let Some((pd, pd_end)) = prev
@@ -1388,8 +1185,7 @@ impl<'a> Simulation<'a> {
         let buf = &mut self.buf;
         let g_of = |y: &[f64]| model.acceleration(y) / model.g;
         let mut last = |peak: &mut Peak, f: &dyn Fn(&[f64]) -> f64| {
-            let (ta, tb) = (peak.a.0, peak.b.0);
-            if peak.samples >= 2 && peak.t_best == tb && tb > ta {
+            if let Some((ta, tb)) = peak.open_at_end() {
                 let (t, q) = peak_max(dense, ta, tb, buf, &|y: &[f64]| f(y));
                 peak.offer(t, q);
             }
@@ -1413,8 +1209,9 @@ impl<'a> Simulation<'a> {
         let dense = self.integ.dense();
         let buf = &mut self.buf;
         let mut last = |peak: &mut Peak, f: &dyn Fn(&[f64]) -> f64| {
-            let (ta, tb) = (peak.a.0, peak.b.0);
-            if peak.samples >= 2 && peak.t_best == tb && tb > ta && ta >= dense.t0 {
+            if let Some((ta, tb)) = peak.open_at_end()
+                && ta >= dense.t0
+            {
                 let (t, q) = peak_max(dense, ta, tb, buf, &|y: &[f64]| f(y));
                 peak.offer(t, q);
             }
@@ -1480,7 +1277,7 @@ impl<'a> Simulation<'a> {
         tr.force_n.push(model.mass * (acc + model.g));
         for i in 0..tr.bags.len() {
             // A copy of an earlier bag with the same strip heights, gas mass and burst vents
-            // has the copy's point to the bit ([`crate::run::landing::copies`]).
+            // has the copy's point to the bit ([`crate::run::model::landing::copies`]).
             if let (Some(body), Some((pose, _))) = (&model.body, &body_at)
                 && body.share_copies
                 && let Some(j) = body.copies[i]
@@ -1778,9 +1575,6 @@ pub const BURST_TOLERANCE: f64 = 1e-9;
 pub fn burst_reached(gauge: f64, p_open: f64, p_atm: f64) -> bool {
     gauge >= p_open - BURST_TOLERANCE * (p_open + p_atm).abs()
 }
-
-/// Fraction of the initial height treated as the ground (–); see [`bottom_out`].
-pub const BOTTOM_MARGIN: f64 = 1e-2;
 
 /// The summary against the design's criteria, one check per criterion that is set.
 pub fn checks(design: &Design, s: &Summary) -> Vec<Check> {
@@ -2161,7 +1955,7 @@ mod tests {
         }
     }
 
-    /// Copies share their gas states and vent flows ([`crate::run::landing::copies`]) only
+    /// Copies share their gas states and vent flows ([`crate::run::model::landing::copies`]) only
     /// where it changes nothing: every rigid-body preset's run, summary and trace, is the same
     /// to the bit with each bag computed on its own. The TL Stream's wing bags are copies;
     /// in the level and the drifting landings they share from touch-down, in the banked

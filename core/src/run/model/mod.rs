@@ -30,11 +30,22 @@ use crate::physics::orifice::{FlowRegime, Orifice, Stagnation};
 use crate::physics::shape::Shape;
 use crate::physics::vent::Vent;
 use crate::solver::integrator::OdeSystem;
+use body::{BodyModel, Pose, with_bag_states};
+
+pub mod body;
+pub mod landing;
 
 /// Index of the height in the state vector.
 pub const H: usize = 0;
 /// Index of the velocity in the state vector.
 pub const V: usize = 1;
+
+/// Fraction of the initial height treated as the ground (–). In the last hundredth of the
+/// height a bag's volume vanishes and its gas law is singular (the vents cannot empty a bag of
+/// zero volume), so the model goes no lower: the vertical stroke bottoms out there at the
+/// latest (`run::simulation::bottom_out`), and a rigid-body strip below it lies flat
+/// ([`body::BodyModel::h_flat`]).
+pub const BOTTOM_MARGIN: f64 = 1e-2;
 
 /// One bag, compiled for fast evaluation.
 #[derive(Clone, Debug)]
@@ -368,7 +379,7 @@ pub struct Model {
     /// Whether each vent (global index) has burst open.
     pub open: Vec<bool>,
     /// The rigid body of a landing design (module `landing`); `None`: the vertical model.
-    pub body: Option<Box<crate::run::landing::BodyModel>>,
+    pub body: Option<Box<BodyModel>>,
     /// The hinged lids, in vent order: `(bag, global vent index)`.
     pub hinges: Vec<(usize, usize)>,
     /// Where each hinged lid is (same order as [`Self::hinges`]).
@@ -475,7 +486,7 @@ impl Model {
         self.body = d
             .landing
             .as_ref()
-            .map(|l| Box::new(crate::run::landing::BodyModel::new(d, l, self.h0)));
+            .map(|l| Box::new(BodyModel::new(d, l, self.h0)));
         // Hinged lids' states follow the gas masses and the rigid body's.
         self.hinges.clear();
         let mut next = 2 + self.bags.len() + self.body_extra();
@@ -675,12 +686,7 @@ impl Model {
 
     /// [`Self::bag_state`] with a rigid body's pose at `y` at hand (`None`: computed).
     #[inline]
-    pub fn bag_state_at(
-        &self,
-        i: usize,
-        y: &[f64],
-        pose: Option<&crate::run::landing::Pose>,
-    ) -> (f64, f64, f64, f64) {
+    pub fn bag_state_at(&self, i: usize, y: &[f64], pose: Option<&Pose>) -> (f64, f64, f64, f64) {
         match &self.body {
             None => self.bag_pressure(i, y[H], y[self.mass_index(i)]),
             Some(body) => {
@@ -697,7 +703,7 @@ impl Model {
     /// positive), from the state alone (no vent flows needed).
     pub fn pressures_and_accel(&self, y: &[f64], out: &mut [f64]) -> f64 {
         if let Some(body) = &self.body {
-            return crate::run::landing::with_bag_states(self.bags.len(), |st| {
+            return with_bag_states(self.bags.len(), |st| {
                 let l = self.body_loads(body, y, st);
                 for (o, (g, _)) in out.iter_mut().zip(st.iter()) {
                     *o = *g;
@@ -778,7 +784,7 @@ impl Model {
         &self,
         i: usize,
         y: &[f64],
-        pose: Option<&crate::run::landing::Pose>,
+        pose: Option<&Pose>,
         mut each_vent: impl FnMut(usize, VentPoint),
     ) -> BagPoint {
         let m = y[self.mass_index(i)];
@@ -817,6 +823,41 @@ impl Model {
         let f = b.orifice.flow_with(bag, self.ambient, q);
         debug_assert!(f.flux >= 0.0, "bag {i} below ambient: {p} Pa");
         (f.flux, f.regime)
+    }
+
+    /// Bag `i`'s vents at pressure `p` (Pa) and gas density `rho` (kg/m³), the outflow of
+    /// both models' right-hand sides: each vent's mass flow [`Self::vent_point`] into `vents`
+    /// (kg/s, zero while closed), and the total outflow (kg/s) and the vented enthalpy rate
+    /// `c_p·T·ṁ = γ/(γ − 1)·(p/ρ)·ṁ` (W). The flux per unit area is computed once per bag
+    /// ([`Self::flux`]) and only when a vent is open.
+    #[inline]
+    pub(crate) fn bag_outflow(
+        &self,
+        i: usize,
+        p: f64,
+        rho: f64,
+        y: &[f64],
+        vents: &mut [f64],
+    ) -> (f64, f64) {
+        let b = &self.bags[i];
+        let first = b.first_vent;
+        let mut out = 0.0;
+        if self.open[first..first + vents.len()].iter().any(|&o| o) {
+            let flux = self.flux(i, p, rho);
+            for (j, v) in vents.iter_mut().enumerate() {
+                let mdot = self.vent_point(i, j, p, flux, y).mass_flow_kgps;
+                *v = mdot;
+                out += mdot;
+            }
+        } else {
+            vents.fill(0.0);
+        }
+        let enthalpy = if rho > 0.0 {
+            b.cp_over_r * (p / rho) * out
+        } else {
+            0.0
+        };
+        (out, enthalpy)
     }
 
     /// Payload acceleration (m/s², up positive) at state `y`.
@@ -862,7 +903,7 @@ impl OdeSystem for Model {
         e..e + self.body_extra()
     }
 
-    /// The rigid-body model's closed-form Jacobian ([`crate::run::landing_jacobian`]); the
+    /// The rigid-body model's closed-form Jacobian ([`landing::jacobian`]); the
     /// vertical model and hinged lids keep forward differences.
     fn jacobian(
         &self,
@@ -901,43 +942,10 @@ impl OdeSystem for Model {
             let gauge = p - p_atm;
             force += gauge * dvdh;
             let nv = b.vents.len();
-            let open = &self.open[b.first_vent..b.first_vent + nv];
             let dm = &mut dy[3 + 2 * nb + x + b.first_vent..][..nv];
-            let mut out = 0.0;
-            if open.iter().any(|&o| o) {
-                let (flux, regime) = self.flux(i, p, rho);
-                let ratio = p_atm / p.max(1e-300);
-                for ((vent, &is_open), d) in b.vents.iter().zip(open).zip(dm.iter_mut()) {
-                    let area = if is_open {
-                        vent.open_area(gauge, y)
-                    } else {
-                        0.0
-                    };
-                    let mdot = if area <= 0.0 {
-                        0.0
-                    } else {
-                        let cd = if regime == FlowRegime::NoFlow {
-                            0.0
-                        } else {
-                            vent.discharge
-                                .coefficient(ratio, b.orifice.critical_ratio)
-                                .0
-                        };
-                        cd * area * flux
-                    };
-                    *d = mdot;
-                    out += mdot;
-                }
-            } else {
-                dm.fill(0.0);
-            }
+            let (out, enthalpy) = self.bag_outflow(i, p, rho, y, dm);
             dy[2 + i] = -out;
-            // c_p·T = γ/(γ − 1)·p/ρ.
-            dy[3 + nb + x + i] = if rho > 0.0 {
-                b.cp_over_r * (p / rho) * out
-            } else {
-                0.0
-            };
+            dy[3 + nb + x + i] = enthalpy;
             if x > 0 {
                 self.lid_rhs(i, gauge, y, dy);
             }

@@ -7,7 +7,7 @@
 //!
 //! - **Strips as moments.** Along bag `i` every strip quantity is affine in the strip's
 //!   position `ξ`: height `h_s = H0 + ξ·H1`, vertical speed `v_s = W0 + ξ·W1`, slip
-//!   `s_s = S0 + ξ·S1`, lever `d_s = a + ξ·u` (module docs of [`crate::run::landing`]). The
+//!   `s_s = S0 + ξ·S1`, lever `d_s = a + ξ·u` (module docs of [`crate::run::model::landing`]). The
 //!   gradient of a sum over strips of `c(h_s, v_s, s_s, p_i)` is therefore
 //!   `Σ ∂c/∂h·(∇H0 + ξ·∇H1) + …`: the moments `Σ ∂c/∂h`, `Σ ξ·∂c/∂h`, `Σ ξ²·∂c/∂h` (the last for
 //!   torques) of scalar partials, times the gradients of the bag's handful of quantities. A
@@ -40,7 +40,8 @@
 //! with one over the step; the step after every such cut then failed repeatedly.
 
 use crate::physics::rigid_body::{NOISE_SPEED, friction_derivatives};
-use crate::run::landing::{BodyModel, EXTRA};
+use crate::run::model::body::BodyModel;
+use crate::run::model::landing::EXTRA;
 use crate::run::model::{H, Model, V};
 use nalgebra::{Matrix2, Matrix3, SVector, Vector2, Vector3};
 
