@@ -261,20 +261,72 @@ impl GroundLine {
         }
     }
 
-    /// Adds the bag's friction `Σ f` (N) and its moment along the line `Σ ξ·f` (N·m), both
-    /// horizontal, to `l`: the force, and the torque `g₀ × Σ f + g₁ × Σ ξ·f` about the CG.
+    /// The slip at the ground point below the strip at `ξ`: `s₀ + ξ·s₁` (m/s), horizontal.
     #[inline(always)]
-    fn add(
-        g0: &Vector3<f64>,
-        g1: &Vector3<f64>,
-        f0: Vector2<f64>,
-        f1: Vector2<f64>,
-        l: &mut Loads,
-    ) {
+    fn slip_at(&self, xi: f64) -> Vector2<f64> {
+        Vector2::new(self.s0.x + xi * self.s1.x, self.s0.y + xi * self.s1.y)
+    }
+
+    /// Adds the bag's friction `fr` to `l`: the force `Σ f`, and the torque
+    /// `g₀ × Σ f + g₁ × Σ ξ·f` about the CG.
+    #[inline(always)]
+    fn add(&self, fr: &LineFriction, l: &mut Loads) {
+        let (f0, f1) = (fr.sum, fr.moment);
         let (f0, f1) = (Vector3::new(f0.x, f0.y, 0.0), Vector3::new(f1.x, f1.y, 0.0));
         l.force += f0;
-        l.torque += g0.cross(&f0) + g1.cross(&f1);
+        l.torque += self.g0.cross(&f0) + self.g1.cross(&f1);
     }
+}
+
+/// A bag's friction on the ground ([`crate::physics::rigid_body::friction`]), summed along its
+/// ground line: the force `Σ f` (N) and its moment along the line `Σ ξ·f` (N·m), both
+/// horizontal. Its power `Σ f·s` (W) goes to the loads as each part is added.
+struct LineFriction {
+    /// `Σ f` (N).
+    sum: Vector2<f64>,
+    /// `Σ ξ·f` (N·m).
+    moment: Vector2<f64>,
+}
+
+impl LineFriction {
+    /// No friction yet.
+    #[inline(always)]
+    fn none() -> Self {
+        Self {
+            sum: Vector2::zeros(),
+            moment: Vector2::zeros(),
+        }
+    }
+
+    /// One slip `slip` (m/s) under every strip, with the strips' normal forces summing to
+    /// `n0` (N) and their moments along the line to `n1` (N·m): friction is linear in the
+    /// normal force, so `Σ f(N_s) = f(Σ N_s)` and `Σ ξ·f = f(Σ ξ·N_s)`. Adds its power to `l`.
+    #[inline(always)]
+    fn one_slip(body: &BodyModel, n0: f64, n1: f64, slip: Vector2<f64>, l: &mut Loads) -> Self {
+        let sum = friction(body.mu, n0, slip, body.v_eps);
+        let moment = friction(body.mu, n1, slip, body.v_eps);
+        l.friction_power += sum.dot(&slip);
+        Self { sum, moment }
+    }
+
+    /// Adds the friction of the strip at `ξ` (m) on `line` with normal force `normal` (N), and
+    /// its power to `l`.
+    #[inline(always)]
+    fn add_strip(
+        &mut self,
+        body: &BodyModel,
+        line: &GroundLine,
+        xi: f64,
+        normal: f64,
+        l: &mut Loads,
+    ) {
+        let slip = line.slip_at(xi);
+        let f = friction(body.mu, normal, slip, body.v_eps);
+        self.sum += f;
+        self.moment += f * xi;
+        l.friction_power += f.dot(&slip);
+    }
+
 }
 
 /// A tilted bag's strips in three runs of consecutive strips and its volume sums over them
@@ -567,9 +619,9 @@ impl Model {
             let va = v.z + w.cross(&a).z;
             let vu = w.cross(&u).z;
             // Slip at the ground point below the strip at ξ: s0 + ξ·s1.
-            let GroundLine { g0, g1, s0, s1 } = GroundLine::of(pose, &a, &u);
+            let line = GroundLine::of(pose, &a, &u);
             let (mut sf, mut sfx, mut sn, mut snx) = (0.0, 0.0, 0.0, 0.0);
-            let (mut f0, mut f1) = (Vector2::zeros(), Vector2::zeros());
+            let mut fr = LineFriction::none();
             for (k, &xi) in xis.iter().enumerate() {
                 let (hs, dv) = if cached {
                     (hs_buf[k], dv_buf[k])
@@ -597,11 +649,7 @@ impl Model {
                     }
                 }
                 if friction_on && normal > 0.0 {
-                    let slip = Vector2::new(s0.x + xi * s1.x, s0.y + xi * s1.y);
-                    let f = friction(body.mu, normal, slip, body.v_eps);
-                    f0 += f;
-                    f1 += f * xi;
-                    l.friction_power += f.dot(&slip);
+                    fr.add_strip(body, &line, xi, normal, &mut l);
                 }
             }
             let (fz, fzx) = (sf + sn, sfx + snx);
@@ -610,7 +658,7 @@ impl Model {
                 a.cross(&Vector3::new(0.0, 0.0, fz)) + u.cross(&Vector3::new(0.0, 0.0, fzx));
             l.gas_power += sf * va + sfx * vu;
             if friction_on {
-                GroundLine::add(&g0, &g1, f0, f1, &mut l);
+                line.add(&fr, &mut l);
             }
         }
         for (_, r) in &body.points {
@@ -767,27 +815,22 @@ impl Model {
         l.gas_power += fz * va;
         l.contact_power += power;
         if friction_on && n_lo > 0.0 {
-            let GroundLine { g0, g1, s0, s1 } = GroundLine::of(pose, a, u);
-            let (mut f0, mut f1) = (Vector2::zeros(), Vector2::zeros());
-            if s1.x.hypot(s1.y) * half <= NOISE_SPEED {
-                // Friction is linear in the normal force: Σ f(N_s) = f(Σ N_s), Σ ξ·f = f(Σ ξ·N_s).
+            let line = GroundLine::of(pose, a, u);
+            let (s0, s1) = (line.s0, line.s1);
+            let fr = if s1.x.hypot(s1.y) * half <= NOISE_SPEED {
                 let slip = Vector2::new(s0.x, s0.y);
-                f0 = friction(body.mu, normal_gas + sn, slip, body.v_eps);
-                f1 = friction(body.mu, snx, slip, body.v_eps);
-                l.friction_power += f0.dot(&slip);
+                LineFriction::one_slip(body, normal_gas + sn, snx, slip, l)
             } else {
                 let inv_n = body.inv_n[i];
                 let n0 = (normal_gas + sn) * inv_n;
                 let n1 = -depth.max(0.0) * body.lambda * vu * inv_n;
+                let mut fr = LineFriction::none();
                 for &xi in &body.xi[i] {
-                    let slip = Vector2::new(s0.x + xi * s1.x, s0.y + xi * s1.y);
-                    let f = friction(body.mu, n0 + xi * n1, slip, body.v_eps);
-                    f0 += f;
-                    f1 += f * xi;
-                    l.friction_power += f.dot(&slip);
+                    fr.add_strip(body, &line, xi, n0 + xi * n1, l);
                 }
-            }
-            GroundLine::add(&g0, &g1, f0, f1, l);
+                fr
+            };
+            line.add(&fr, l);
         }
         true
     }
@@ -925,10 +968,11 @@ impl Model {
         l.gas_power += sf * va + sfx * vu;
         l.contact_power += power;
         if body.mu > 0.0 {
-            let GroundLine { g0, g1, s0, s1 } = GroundLine::of(pose, a, u);
+            let line = GroundLine::of(pose, a, u);
+            let (s0, s1) = (line.s0, line.s1);
             // The gas bears on the ground under the shaped strips only at a gauge pressure.
             let gas_bears = gauge > 0.0;
-            let (mut f0, mut f1) = (Vector2::zeros(), Vector2::zeros());
+            let mut fr = LineFriction::none();
             let slip = Vector2::new(s0.x, s0.y);
             let sigma = (slip.norm_squared() + body.v_eps * body.v_eps).sqrt();
             if s1.x.hypot(s1.y) * body.half_span[i] <= ONE_SLIP * sigma {
@@ -939,19 +983,13 @@ impl Model {
                     (sn, snx)
                 };
                 if n0 != 0.0 || n1 != 0.0 {
-                    f0 = friction(body.mu, n0, slip, body.v_eps);
-                    f1 = friction(body.mu, n1, slip, body.v_eps);
-                    l.friction_power += f0.dot(&slip);
+                    fr = LineFriction::one_slip(body, n0, n1, slip, l);
                 }
             } else {
                 let (c1, c2) = runs.poly;
                 let mut strip = |xi: f64, normal: f64| {
                     if normal > 0.0 {
-                        let slip = Vector2::new(s0.x + xi * s1.x, s0.y + xi * s1.y);
-                        let f = friction(body.mu, normal, slip, body.v_eps);
-                        f0 += f;
-                        f1 += f * xi;
-                        l.friction_power += f.dot(&slip);
+                        fr.add_strip(body, &line, xi, normal, l);
                     }
                 };
                 for &xi in &xis[runs.flat.clone()] {
@@ -964,7 +1002,7 @@ impl Model {
                     }
                 }
             }
-            GroundLine::add(&g0, &g1, f0, f1, l);
+            line.add(&fr, l);
         }
         true
     }
