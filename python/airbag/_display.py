@@ -4,12 +4,37 @@ from __future__ import annotations
 
 import html
 import math
-from typing import TYPE_CHECKING, List, Sequence, Tuple
+from typing import Any, List, Mapping, Optional, Protocol, Sequence, Tuple
 
 import numpy as np
 
-if TYPE_CHECKING:
-    from ._result import Result
+
+class Shown(Protocol):
+    """What the display reads of a run's result (``Result`` is one)."""
+
+    @property
+    def name(self) -> str: ...
+
+    @property
+    def summary(self) -> Mapping[str, float]: ...
+
+    @property
+    def units(self) -> Mapping[str, str]: ...
+
+    @property
+    def passed(self) -> bool: ...
+
+    @property
+    def checks(self) -> Sequence[Any]: ...
+
+    @property
+    def warnings(self) -> Sequence[str]: ...
+
+    @property
+    def end_reason(self) -> str: ...
+
+    @property
+    def trace(self) -> Optional[Any]: ...
 
 # The summary rows shown first; every other key is in the collapsed table below them.
 HEADLINE = (
@@ -38,7 +63,7 @@ def _number(v: float) -> str:
     return f"{v:.3e}"
 
 
-def _rows(result: "Result", keys: Sequence[str]) -> str:
+def _rows(result: Shown, keys: Sequence[str]) -> str:
     out = []
     for k in keys:
         v = result.summary[k]
@@ -124,7 +149,7 @@ def svg_plot(
     return "".join(parts)
 
 
-def result_html(result: "Result") -> str:
+def result_html(result: Shown) -> str:
     """The HTML of a result: verdict, checks, headline numbers, every number (collapsed) and,
     with a trace, the deceleration and pressure curves."""
     ok = result.passed

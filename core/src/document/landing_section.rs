@@ -83,7 +83,7 @@ impl Default for Landing {
 }
 
 /// The rescue canopy after touch-down: still inflated in the wind, it drags the aircraft by
-/// its risers until it collapses or a riser release cuts it away. `run::landing` applies it
+/// its risers until it collapses or a riser release cuts it away. `run::model::landing` applies it
 /// as the quasi-steady drag of the wind relative to the riser attachment, horizontal only,
 /// `F = ½·ρ·(C_D·S)·φ·|w − v_p|·(w − v_p)`, with the canopy's share of its drag area
 /// `φ = exp(−t/τ)` after touch-down (0 after a release).

@@ -326,7 +326,6 @@ impl LineFriction {
         self.moment += f * xi;
         l.friction_power += f.dot(&slip);
     }
-
 }
 
 /// A tilted bag's strips in three runs of consecutive strips and its volume sums over them
