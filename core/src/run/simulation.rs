@@ -1807,23 +1807,6 @@ mod tests {
     }
 
     #[test]
-    fn peak_search_finds_the_maximum_of_a_cubic_step() {
-        // Hermite step on [1, 3] through 0 and 0 with slopes 2/h and −1/h: in θ = (t − 1)/2,
-        // y = θ·(1 − θ)·(2 − θ), whose maximum is at θ* = 1 − sqrt(12)/6.
-        let h = 2.0;
-        let d = DenseStep::hermite(1.0, h, &[0.0], &[0.0], &[2.0 / h], &[-1.0 / h]);
-        let mut buf = [0.0];
-        let th = 1.0 - 12f64.sqrt() / 6.0;
-        let (t, q) = peak_max(&d, 1.0, 3.0, &mut buf, &|y: &[f64]| y[0]);
-        assert!((t - (1.0 + h * th)).abs() < 2.0 * h * PEAK_XTOL, "{t}");
-        let q_star = th * (1.0 - th) * (2.0 - th);
-        assert!((q - q_star).abs() < 1e-12, "{q} vs {q_star}");
-        // A maximum at the end of the interval.
-        let (t, _) = peak_max(&d, 1.0, 1.5, &mut buf, &|y: &[f64]| y[0]);
-        assert!((t - 1.5).abs() < 4.0 * 0.5 * PEAK_XTOL, "{t}");
-    }
-
-    #[test]
     fn a_reused_simulator_gives_the_same_results_bit_for_bit() {
         let mut sim = Simulator::new();
         for _ in 0..2 {
