@@ -44,6 +44,42 @@ pub const BUILTIN: &[(&str, &str)] = &[
         include_str!("../../../reference/lee-1991-box.ron"),
     ),
     (
+        "lee-1988-test-38.ron",
+        include_str!("../../../reference/lee-1988-test-38.ron"),
+    ),
+    (
+        "lee-1988-test-39.ron",
+        include_str!("../../../reference/lee-1988-test-39.ron"),
+    ),
+    (
+        "lee-1988-test-40.ron",
+        include_str!("../../../reference/lee-1988-test-40.ron"),
+    ),
+    (
+        "lee-1988-test-41.ron",
+        include_str!("../../../reference/lee-1988-test-41.ron"),
+    ),
+    (
+        "lee-1988-test-42.ron",
+        include_str!("../../../reference/lee-1988-test-42.ron"),
+    ),
+    (
+        "lee-1988-test-43.ron",
+        include_str!("../../../reference/lee-1988-test-43.ron"),
+    ),
+    (
+        "lee-1988-test-31.ron",
+        include_str!("../../../reference/lee-1988-test-31.ron"),
+    ),
+    (
+        "lee-1988-test-32.ron",
+        include_str!("../../../reference/lee-1988-test-32.ron"),
+    ),
+    (
+        "lee-1988-test-37.ron",
+        include_str!("../../../reference/lee-1988-test-37.ron"),
+    ),
+    (
         "drop-rig-fixed-vent.ron",
         include_str!("../../../reference/drop-rig-fixed-vent.ron"),
     ),
