@@ -14,6 +14,10 @@ Assumptions (stated in the reference cases and docs/validation.md):
    frustum under the chord).
 3. The gas is at one pressure (no choke), so the free intermediate platform settles where the
    two parts' dV/dh are equal: the bag takes the split h = h_b + h_s of largest total volume.
+   (The no-choke drops had no intermediate platform; their joint is taken as a ring at the
+   printed radii, the same law.)
+4. The knots are the flat bag (0, 0), then every 0.02 m from 0.04 m up to the inflated height
+   (the arcs' tangency solve is not used below 0.04 m, where the stroke ends anyway).
 The inflated (unloaded) height is where the total volume is largest (dV/dh = 0).
 Prints the (h, V) knots of the `Table` shape of the reference cases `lee-1988-*.ron`
 (run: python3 lee-1988-volume-law.py; plain Python 3, a minute or two).

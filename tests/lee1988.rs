@@ -47,15 +47,30 @@ fn reports() -> Vec<CaseReport> {
 
 fn peak_g(reports: &[CaseReport], file: &str) -> f64 {
     let c = reports.iter().find(|c| c.file == file).unwrap();
-    c.rows.iter().find(|r| r.key == "peak_g").unwrap().computed.unwrap()
+    c.rows
+        .iter()
+        .find(|r| r.key == "peak_g")
+        .unwrap()
+        .computed
+        .unwrap()
 }
 
 #[test]
 fn lee_1988_drops_disagree_by_the_documented_figures() {
     let reports = reports();
-    assert_eq!(reports.len(), 9, "six single-chamber and three choked drops");
+    assert_eq!(
+        reports.len(),
+        9,
+        "six single-chamber and three choked drops"
+    );
     for c in &reports {
-        assert_eq!(c.status, CaseStatus::KnownDiscrepancy, "{}: {:?}", c.file, c.error);
+        assert_eq!(
+            c.status,
+            CaseStatus::KnownDiscrepancy,
+            "{}: {:?}",
+            c.file,
+            c.error
+        );
         for r in &c.rows {
             let (_, _, documented) = DOCUMENTED
                 .iter()
