@@ -21,7 +21,7 @@ const DOCUMENTED: &[(&str, &str, f64)] = &[
     ("lee-1988-test-38.ron", "peak_g", 0.342),
     ("lee-1988-test-39.ron", "peak_g", 0.282),
     ("lee-1988-test-40.ron", "peak_g", -0.261),
-    ("lee-1988-test-41.ron", "peak_g", 0.318),
+    ("lee-1988-test-41.ron", "peak_g", 0.317),
     ("lee-1988-test-42.ron", "peak_g", 0.143),
     ("lee-1988-test-42.ron", "peak_g_time_s", -0.246),
     ("lee-1988-test-42.ron", "peak_pressure_pa", 0.348),
