@@ -6,7 +6,9 @@
 //! - README.md is a guide of at most [`README_MAX_LINES`] lines;
 //! - every relative link (and its `#anchor`) in the guides resolves;
 //! - every section a comment, description or guide cites as `docs/model.md, 'Shape laws'`
-//!   (or `README, "Architecture"`) is a heading of that file.
+//!   (or `README, "Architecture"`) is a heading of that file;
+//! - every `core/src/…` path a guide names exists (`{a,b}` alternatives each);
+//! - `docs/drafts/` holds no file: a draft is folded into the docs it is for, then deleted.
 //!
 //! The forbidden words are assembled at run time so that this file does not match itself.
 
@@ -425,4 +427,105 @@ fn every_cited_section_exists() {
         "only {checked} citations found: is the finder broken?"
     );
     assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+/// Every `core/src/…` path named in `text`: `(offset, path)`, a path running over letters,
+/// digits and `_./-` (a trailing `.` is the sentence's), and `dir/{a,b}.rs` giving `dir/a.rs`
+/// and `dir/b.rs`.
+fn core_paths(text: &str) -> Vec<(usize, String)> {
+    let is_path = |c: char| c.is_ascii_alphanumeric() || "_./-".contains(c);
+    let mut out = Vec::new();
+    for (at, _) in text.match_indices("core/src/") {
+        if at > 0
+            && text[..at]
+                .chars()
+                .next_back()
+                .is_some_and(|c| is_path(c) && c != '.')
+        {
+            continue;
+        }
+        let rest = &text[at..];
+        let head_len = rest.find(|c: char| !is_path(c)).unwrap_or(rest.len());
+        let head = &rest[..head_len];
+        let after = &rest[head_len..];
+        let mut paths = Vec::new();
+        if let Some(inner) = after.strip_prefix('{')
+            && let Some(close) = inner.find('}')
+            && !inner[..close].contains(char::is_whitespace)
+        {
+            let tail = &inner[close + 1..];
+            let tail = &tail[..tail.find(|c: char| !is_path(c)).unwrap_or(tail.len())];
+            for alt in inner[..close].split(',') {
+                paths.push(format!("{head}{alt}{tail}"));
+            }
+        } else {
+            paths.push(head.to_owned());
+        }
+        for p in paths {
+            out.push((at, p.trim_end_matches('.').to_owned()));
+        }
+    }
+    out
+}
+
+#[test]
+fn the_path_finder_reads_braces_and_sentences() {
+    let found: Vec<String> = core_paths(
+        "see `core/src/run/model/{mod,body}.rs` and core/src/run/peak.rs. Also \
+         (core/src/physics/), not xcore/src/no.rs",
+    )
+    .into_iter()
+    .map(|(_, p)| p)
+    .collect();
+    assert_eq!(
+        found,
+        [
+            "core/src/run/model/mod.rs",
+            "core/src/run/model/body.rs",
+            "core/src/run/peak.rs",
+            "core/src/physics/",
+        ]
+    );
+}
+
+#[test]
+fn every_named_core_path_exists() {
+    let root = root();
+    let mut problems = Vec::new();
+    let mut checked = 0;
+    for guide in guides() {
+        let text = fs::read_to_string(&guide).unwrap();
+        let rel = guide.strip_prefix(&root).unwrap().display().to_string();
+        for (at, path) in core_paths(&text) {
+            checked += 1;
+            if !root.join(&path).exists() {
+                problems.push(format!(
+                    "{rel}:{}: `{path}` does not exist",
+                    line_of(&text, at)
+                ));
+            }
+        }
+    }
+    assert!(
+        checked > 20,
+        "only {checked} core paths found: is the finder broken?"
+    );
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+#[test]
+fn no_drafts_are_left() {
+    let drafts = root().join("docs").join("drafts");
+    let left: Vec<String> = fs::read_dir(&drafts)
+        .map(|entries| {
+            entries
+                .flatten()
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default();
+    assert!(
+        left.is_empty(),
+        "docs/drafts/ holds {left:?}: fold each draft into the docs it is for and delete it"
+    );
 }
