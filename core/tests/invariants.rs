@@ -265,6 +265,7 @@ fn bag() -> impl Strategy<Value = Bag> {
             gas,
             vents,
             fabric,
+            inner: None,
         })
 }
 

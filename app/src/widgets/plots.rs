@@ -857,7 +857,7 @@ impl Plots {
                         if markers {
                             for e in events {
                                 let (color, style) = match e.kind {
-                                    EventKind::VentOpened => (
+                                    EventKind::VentOpened | EventKind::LinkOpened => (
                                         Color32::from_rgb(0xff, 0xd8, 0x4a),
                                         LineStyle::dotted_dense(),
                                     ),

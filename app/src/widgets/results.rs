@@ -482,6 +482,12 @@ pub fn ui(ui: &mut Ui, input: &ResultsInput<'_>, baselines: &mut [Baseline]) -> 
                 };
                 let what = match &e.kind {
                     EventKind::VentOpened => format!("{who} opened"),
+                    EventKind::LinkOpened => format!(
+                        "link {} opened",
+                        e.vent
+                            .and_then(|k| design.links.get(k))
+                            .map_or("", |l| l.name.as_str())
+                    ),
                     EventKind::LidClosed => format!("{who} lid shut"),
                     EventKind::LidReopened => format!("{who} lid reopened"),
                     EventKind::EndOfStroke(r) => format!("end of stroke: {}", r.describe()),

@@ -13,6 +13,7 @@ use crate::document::design::{Criteria, Design};
 use crate::document::landing_section::{BodyPoint, Landing, Mount};
 use crate::physics::atmosphere::Ambient;
 use crate::physics::bag::Bag;
+use crate::physics::chamber::Link;
 use crate::physics::discharge::DischargeModel;
 use crate::physics::impact::Impact;
 use crate::physics::shape::Shape;
@@ -38,6 +39,9 @@ pub enum Scope {
     /// Once per airframe point of a rigid-body design: `landing.points[P].FIELD`, `P` the
     /// point's index, its name or `*`.
     Point,
+    /// Once per link between chambers: `links[L].FIELD`, `L` the link's index, its name or
+    /// `*`.
+    Link,
 }
 
 /// How the editor's slider moves over the range.
@@ -109,6 +113,8 @@ pub enum Access {
     Seat(for<'a> fn(&'a mut BodyPoint) -> Option<Slot<'a>>),
     /// A field of an airframe point.
     Point(for<'a> fn(&'a mut BodyPoint) -> Option<Slot<'a>>),
+    /// A field of a link between chambers.
+    Link(for<'a> fn(&'a mut Link) -> Option<Slot<'a>>),
 }
 
 impl std::fmt::Debug for Access {
@@ -122,6 +128,7 @@ impl std::fmt::Debug for Access {
             Access::Mount(_) => "Mount(..)",
             Access::Seat(_) => "Seat(..)",
             Access::Point(_) => "Point(..)",
+            Access::Link(_) => "Link(..)",
         })
     }
 }
@@ -217,6 +224,7 @@ impl Entry {
             Access::Mount(_) => Scope::Mount,
             Access::Seat(_) => Scope::Seat,
             Access::Point(_) => Scope::Point,
+            Access::Link(_) => Scope::Link,
         }
     }
 
@@ -242,7 +250,8 @@ impl Entry {
             | Access::Vent(_)
             | Access::Mount(_)
             | Access::Seat(_)
-            | Access::Point(_) => None,
+            | Access::Point(_)
+            | Access::Link(_) => None,
         }
     }
 
@@ -278,6 +287,14 @@ impl Entry {
         }
     }
 
+    /// The field of a link entry in `l`.
+    pub fn link_slot<'a>(&self, l: &'a mut Link) -> Option<Slot<'a>> {
+        match self.access {
+            Access::Link(f) => f(l),
+            _ => None,
+        }
+    }
+
     /// The field of a seat or airframe-point entry in `p`.
     pub fn point_slot<'a>(&self, p: &'a mut BodyPoint) -> Option<Slot<'a>> {
         match self.access {
@@ -305,8 +322,21 @@ impl Entry {
             Scope::Mount => self.path_in("landing.mounts[B]"),
             Scope::Seat => self.path_in("landing.seats[S]"),
             Scope::Point => self.path_in("landing.points[P]"),
+            Scope::Link => self.path_in("links[L]"),
         }
     }
+}
+
+/// An [`Access`] to a number of a bag's inner bag, `None` without one: `$slot` reaches it
+/// in the inner bag `$n`.
+macro_rules! inner {
+    (|$n:ident| $slot:expr) => {
+        Access::Bag(|b| {
+            b.inner
+                .as_mut()
+                .and_then(|$n: &mut crate::physics::chamber::InnerBag| $slot)
+        })
+    };
 }
 
 /// An [`Access`] to a number that exists in some variants of an enum: `$place` is the enum in
@@ -491,6 +521,37 @@ entries! {
     FABRIC_POISSON "fabric.poisson" => Access::Bag(|b| b.fabric.as_mut().map(|f| Slot::Value(&mut f.poisson)));
     /// A compliant fabric's membrane radius (off: the shape's).
     FABRIC_RADIUS "fabric.radius_m" => Access::Bag(|b| b.fabric.as_mut().map(|f| Slot::Optional(&mut f.radius_m)));
+    /// An inner bag's footprint length (box) or axial length (horizontal cylinder,
+    /// semicylinder).
+    INNER_LENGTH "inner.shape.length_m" => inner!(|n| match &mut n.shape {
+        Shape::Box { length_m, .. } | Shape::HorizontalCylinder { length_m, .. } | Shape::Semicylinder { length_m, .. } => Some(Slot::Value(length_m)),
+        _ => None,
+    });
+    /// An inner box's footprint width.
+    INNER_WIDTH "inner.shape.width_m" => inner!(|n| match &mut n.shape {
+        Shape::Box { width_m, .. } => Some(Slot::Value(width_m)),
+        _ => None,
+    });
+    /// An inner cylinder's or pillow's diameter.
+    INNER_DIAMETER "inner.shape.diameter_m" => inner!(|n| match &mut n.shape {
+        Shape::VerticalCylinder { diameter_m, .. } | Shape::HorizontalCylinder { diameter_m, .. } | Shape::Pillow { diameter_m, .. } => Some(Slot::Value(diameter_m)),
+        _ => None,
+    });
+    /// An inner semicylinder's radius, its height.
+    INNER_RADIUS "inner.shape.radius_m" => inner!(|n| match &mut n.shape {
+        Shape::Semicylinder { radius_m, .. } => Some(Slot::Value(radius_m)),
+        _ => None,
+    });
+    /// The inflated height of an inner box, vertical cylinder or pillow: where the stroke
+    /// reaches it.
+    INNER_HEIGHT "inner.shape.height_m" => inner!(|n| match &mut n.shape {
+        Shape::Box { height_m, .. } | Shape::VerticalCylinder { height_m, .. } | Shape::Pillow { height_m, .. } => Some(Slot::Value(height_m)),
+        _ => None,
+    });
+    /// An inner bag's gauge pressure at touch-down.
+    INNER_GAUGE "inner.gas.initial_gauge_pressure_pa" => inner!(|n| Some(Slot::Value(&mut n.gas.initial_gauge_pressure_pa)));
+    /// An inner bag's gas temperature at touch-down.
+    INNER_TEMPERATURE "inner.gas.initial_temperature_k" => inner!(|n| Some(Slot::Optional(&mut n.gas.initial_temperature_k)));
     /// A fixed vent's area.
     FIXED_AREA "area_m2" => variant!(Vent, |v| v, Vent::Fixed { area_m2, .. } => area_m2);
     /// A fixed vent's burst pressure.
@@ -523,6 +584,15 @@ entries! {
     HINGE_RESTITUTION "restitution" => variant!(Vent, |v| v, Vent::Hinged { restitution, .. } => restitution);
     /// A vent's constant discharge coefficient.
     DISCHARGE "discharge" => Access::Vent(constant_discharge);
+    /// A link's open area.
+    LINK_AREA "area_m2" => Access::Link(|l| Some(Slot::Value(&mut l.area_m2)));
+    /// A link's diaphragm burst pressure difference (off: open from the start).
+    LINK_BURST "burst_pressure_pa" => Access::Link(|l| Some(Slot::Optional(&mut l.burst_pressure_pa)));
+    /// A link's constant discharge coefficient.
+    LINK_DISCHARGE "discharge" => Access::Link(|l| match &mut l.discharge {
+        DischargeModel::Constant(c) => Some(Slot::Value(c)),
+        _ => None,
+    });
     /// A crew seat's forward position.
     SEAT_X "x_m" => Access::Seat(|p| Some(Slot::Value(&mut p.x_m)));
     /// A crew seat's leftward position.
@@ -668,6 +738,18 @@ mod tests {
                 b
             })
             .collect();
+        for (b, (_, shape)) in d.bags.iter_mut().zip(Shape::kinds()) {
+            b.inner = Some(crate::physics::chamber::InnerBag {
+                shape,
+                vents: vec![Vent::fixed("r", 0.01, 2e4)],
+                ..Default::default()
+            });
+        }
+        d.links = vec![Link {
+            discharge: DischargeModel::Constant(0.6),
+            burst_pressure_pa: Some(1e3),
+            ..Default::default()
+        }];
         let mut landing = Landing::for_design(&d);
         landing.mounts.iter_mut().for_each(|m| m.x_m = 0.1);
         landing.canopy = Some(Default::default());
@@ -706,6 +788,7 @@ mod tests {
                 Scope::Mount => "landing.mounts[*]",
                 Scope::Seat => "landing.seats[*]",
                 Scope::Point => "landing.points[*]",
+                Scope::Link => "links[*]",
             };
             let path = ParamPath::parse(&e.path_in(prefix))
                 .unwrap_or_else(|err| panic!("{}: {err}", e.field));
@@ -754,6 +837,7 @@ mod tests {
                         .iter_mut()
                         .flat_map(|l| l.points.iter_mut())
                         .any(|p| e.point_slot(p).is_some()),
+                    Scope::Link => d.links.iter_mut().any(|l| e.link_slot(l).is_some()),
                 }
             });
             assert!(own, "{}'s accessor reaches nothing", e.key);

@@ -6,6 +6,7 @@ use crate::document::problem::Problem;
 use crate::document::rescue_section::{Rescue, validate_rescue};
 use crate::physics::atmosphere::{Ambient, STANDARD_GRAVITY};
 use crate::physics::bag::Bag;
+use crate::physics::chamber::Link;
 use crate::physics::impact::{Impact, Payload};
 use serde::{Deserialize, Serialize};
 
@@ -43,6 +44,10 @@ pub struct Design {
     /// points). Default `None`: the vertical model, a payload falling straight down.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub landing: Option<Landing>,
+    /// Orifices between chambers (two bags, or a bag and an inner bag), flowing either way
+    /// (module [`crate::physics::chamber`]). Default none.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub links: Vec<Link>,
 }
 
 impl Default for Design {
@@ -60,6 +65,7 @@ impl Default for Design {
             budget: Budget::default(),
             rescue: Rescue::default(),
             landing: None,
+            links: Vec::new(),
         }
     }
 }
@@ -233,6 +239,11 @@ impl Design {
     /// Impact speed `v1` (m/s, positive downward).
     pub fn impact_speed(&self) -> f64 {
         self.impact.speed(self.environment.gravity_mps2)
+    }
+
+    /// Whether any bag has an inner bag or the design has links: chambers beyond one per bag.
+    pub fn has_chambers(&self) -> bool {
+        !self.links.is_empty() || self.bags.iter().any(|b| b.inner.is_some())
     }
 
     /// Total inflated volume of all bags (m³).

@@ -6,6 +6,7 @@
 
 pub mod budget_section;
 pub mod catalog;
+pub mod chambers;
 pub mod design;
 pub mod io;
 pub mod landing_section;

@@ -88,6 +88,22 @@ pub enum ParamPath {
         /// The vent field.
         field: String,
     },
+    /// `bags[B].inner.vents[V].FIELD`: a vent of a bag's inner bag.
+    InnerVent {
+        /// Which bags (their inner bags' vents).
+        bag: Selector,
+        /// Which vents of those inner bags.
+        vent: Selector,
+        /// The vent field.
+        field: String,
+    },
+    /// `links[L].FIELD`: a link between chambers.
+    Link {
+        /// Which links (by index or name).
+        link: Selector,
+        /// The link field.
+        field: String,
+    },
     /// `landing.mounts[M].FIELD`: the mount of a bag in the landing section.
     Mount {
         /// Which mounts (by index in `landing.mounts` or by bag name).
@@ -135,6 +151,18 @@ impl ParamPath {
                         bag,
                         field: format!("{group}.{field}"),
                     },
+                    ["inner", group @ ("shape" | "gas"), field] => ParamPath::Bag {
+                        bag,
+                        field: format!("inner.{group}.{field}"),
+                    },
+                    ["inner", v, field] if v.starts_with("vents[") => {
+                        let (_, vs) = indexed(v).ok_or_else(|| err("expected vents[SELECTOR]"))?;
+                        ParamPath::InnerVent {
+                            bag,
+                            vent: Selector::parse(vs),
+                            field: (*field).to_owned(),
+                        }
+                    }
                     [v, field] if v.starts_with("vents[") => {
                         let (_, vs) = indexed(v).ok_or_else(|| err("expected vents[SELECTOR]"))?;
                         ParamPath::Vent {
@@ -145,9 +173,19 @@ impl ParamPath {
                     }
                     _ => {
                         return Err(err(
-                            "expected bags[B].shape.F, bags[B].gas.F, bags[B].fabric.F or bags[B].vents[V].F",
+                            "expected bags[B].shape.F, bags[B].gas.F, bags[B].fabric.F, bags[B].vents[V].F, bags[B].inner.shape.F, bags[B].inner.gas.F or bags[B].inner.vents[V].F",
                         ));
                     }
+                }
+            }
+            [first, rest @ ..] if first.starts_with("links[") => {
+                let (_, l) = indexed(first).ok_or_else(|| err("expected links[SELECTOR]"))?;
+                match rest {
+                    [field] => ParamPath::Link {
+                        link: Selector::parse(l),
+                        field: (*field).to_owned(),
+                    },
+                    _ => return Err(err("expected links[L].F")),
                 }
             }
             ["landing", m, rest @ ..] if m.starts_with("mounts[") => {
@@ -178,7 +216,8 @@ impl ParamPath {
         let known = catalog::fields(match &parsed {
             ParamPath::Global(_) => Scope::Global,
             ParamPath::Bag { .. } => Scope::Bag,
-            ParamPath::Vent { .. } => Scope::Vent,
+            ParamPath::Vent { .. } | ParamPath::InnerVent { .. } => Scope::Vent,
+            ParamPath::Link { .. } => Scope::Link,
             ParamPath::Mount { .. } => Scope::Mount,
             ParamPath::Seat { .. } => Scope::Seat,
             ParamPath::Point { .. } => Scope::Point,
@@ -187,6 +226,8 @@ impl ParamPath {
             ParamPath::Global(f)
             | ParamPath::Bag { field: f, .. }
             | ParamPath::Vent { field: f, .. }
+            | ParamPath::InnerVent { field: f, .. }
+            | ParamPath::Link { field: f, .. }
             | ParamPath::Mount { field: f, .. }
             | ParamPath::Seat { field: f, .. }
             | ParamPath::Point { field: f, .. } => f,
@@ -246,6 +287,29 @@ impl ParamPath {
                             first_reaching(Scope::Vent, field, v, |e, v| e.vent_slot(v))
                         })
                 })
+                .collect(),
+            ParamPath::InnerVent { bag, vent, field } => d
+                .bags
+                .iter_mut()
+                .enumerate()
+                .filter(|(i, b)| bag.matches(*i, &b.name))
+                .filter_map(|(_, b)| b.inner.as_mut())
+                .flat_map(|n| {
+                    n.vents
+                        .iter_mut()
+                        .enumerate()
+                        .filter(|(j, v)| vent.matches(*j, v.name()))
+                        .filter_map(|(_, v)| {
+                            first_reaching(Scope::Vent, field, v, |e, v| e.vent_slot(v))
+                        })
+                })
+                .collect(),
+            ParamPath::Link { link, field } => d
+                .links
+                .iter_mut()
+                .enumerate()
+                .filter(|(i, l)| link.matches(*i, &l.name))
+                .filter_map(|(_, l)| first_reaching(Scope::Link, field, l, |e, l| e.link_slot(l)))
                 .collect(),
             ParamPath::Mount { mount, field } => d
                 .landing
@@ -441,6 +505,46 @@ mod tests {
         assert!(ParamPath::parse("landing.mounts[0].colour").is_err());
         assert!(ParamPath::parse("landing.mounts[0]").is_err());
         assert!(ParamPath::parse("landing.touchdown.frobs").is_err());
+    }
+
+    #[test]
+    fn inner_bag_and_link_paths_reach_their_fields() {
+        use crate::physics::chamber::{ChamberRef, InnerBag, Link};
+        let mut d = preset("tl-stream.ron").unwrap().unwrap();
+        let plain = d.clone();
+        let h = ParamPath::parse("bags[*].inner.shape.height_m").unwrap();
+        assert_eq!(set(&mut d, &h, 0.2, Split::Each), 0, "no inner bags yet");
+        assert_eq!(d, plain);
+        d.bags[0].inner = Some(InnerBag {
+            vents: vec![crate::physics::vent::Vent::fixed("relief", 0.01, 3e4)],
+            ..InnerBag::default()
+        });
+        d.links.push(Link {
+            name: "choke".into(),
+            a: ChamberRef::main(&d.bags[0].name.clone()),
+            b: ChamberRef::inner(&d.bags[0].name.clone()),
+            ..Link::default()
+        });
+        assert_eq!(set(&mut d, &h, 0.2, Split::Each), 1);
+        assert_eq!(
+            d.bags[0].inner.as_ref().unwrap().shape.initial_height(),
+            0.2
+        );
+        let p0 = ParamPath::parse("bags[0].inner.gas.initial_gauge_pressure_pa").unwrap();
+        set(&mut d, &p0, 8000.0, Split::Each);
+        assert_eq!(p0.values(&d), vec![8000.0]);
+        let relief = ParamPath::parse("bags[0].inner.vents[relief].open_pressure_pa").unwrap();
+        assert_eq!(relief.values(&d), vec![3e4]);
+        let area = ParamPath::parse("links[choke].area_m2").unwrap();
+        set(&mut d, &area, 0.02, Split::Each);
+        assert_eq!(d.links[0].area_m2, 0.02);
+        let burst = ParamPath::parse("links[*].burst_pressure_pa").unwrap();
+        assert!(burst.values(&d).is_empty(), "off: open from the start");
+        set(&mut d, &burst, 500.0, Split::Each);
+        assert_eq!(d.links[0].burst_pressure_pa, Some(500.0));
+        d.validate().unwrap();
+        assert!(ParamPath::parse("links[0].colour").is_err());
+        assert!(ParamPath::parse("bags[0].inner.frobs.x").is_err());
     }
 
     #[test]

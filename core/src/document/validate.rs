@@ -14,7 +14,7 @@ pub use crate::document::problem::{Problem, Problems, fmt_value};
 /// Upper bound on any length (m): beyond it, inputs are typos, not airbags.
 const MAX_LENGTH_M: f64 = 1.0e3;
 /// Upper bound on any pressure (Pa).
-const MAX_PRESSURE_PA: f64 = 1.0e8;
+pub(crate) const MAX_PRESSURE_PA: f64 = 1.0e8;
 
 impl Design {
     /// Checks the design and returns every problem with its field path.
@@ -95,38 +95,11 @@ impl Design {
                 );
             }
             check_shape(&mut c, &format!("{p}.shape"), &bag.shape);
-            let gp = format!("{p}.gas");
-            c.range((&*gp, "gamma"), bag.gas.gamma, 1.0001, 3.0, "");
-            c.positive_max(
-                (&*gp, "gas_constant"),
-                bag.gas.gas_constant,
-                1e5,
-                "J/(kg·K)",
-            );
-            c.range(
-                (&*gp, "initial_gauge_pressure_pa"),
-                bag.gas.initial_gauge_pressure_pa,
-                -0.99 * self.ambient_pressure_or(1e5),
-                MAX_PRESSURE_PA,
-                "Pa",
-            );
-            if let Some(t) = bag.gas.initial_temperature_k {
-                c.positive_max((&*gp, "initial_temperature_k"), t, 5000.0, "K");
-            }
-            for (j, vent) in bag.vents.iter().enumerate() {
-                let vp = format!("{p}.vents[{j}]");
-                if vent.name().trim().is_empty() {
-                    c.push(format!("{vp}.name"), "must not be empty");
-                } else if bag.vents[..j].iter().any(|v| v.name() == vent.name()) {
-                    c.push(
-                        format!("{vp}.name"),
-                        format!(
-                            "\"{}\" is used by an earlier vent of this bag; names must be unique",
-                            vent.name()
-                        ),
-                    );
-                }
-                check_vent(&mut c, &vp, vent);
+            let min_gauge = -0.99 * self.ambient_pressure_or(1e5);
+            check_gas(&mut c, &format!("{p}.gas"), &bag.gas, min_gauge);
+            check_vents(&mut c, &p, &bag.vents);
+            if let Some(inner) = &bag.inner {
+                self.check_inner(&mut c, i, inner);
             }
             if let Some(f) = &bag.fabric {
                 let fp = format!("{p}.fabric");
@@ -213,6 +186,7 @@ impl Design {
                 "needs solver.run_past_stop = true to measure the rebound",
             );
         }
+        crate::document::chambers::validate_links(self, &mut c);
         self.validate_budget(&mut c.0);
         self.validate_rescue(&mut c.0);
         if let Some(l) = &self.landing {
@@ -256,11 +230,47 @@ impl Design {
     }
 }
 
+/// A bag's or an inner bag's gas at `p` (`….gas`): `γ`, `R`, the initial gauge pressure from
+/// `min_gauge` (Pa) up, the initial temperature.
+pub(crate) fn check_gas(c: &mut Checker, gp: &str, gas: &crate::physics::gas::Gas, min_gauge: f64) {
+    c.range((gp, "gamma"), gas.gamma, 1.0001, 3.0, "");
+    c.positive_max((gp, "gas_constant"), gas.gas_constant, 1e5, "J/(kg·K)");
+    c.range(
+        (gp, "initial_gauge_pressure_pa"),
+        gas.initial_gauge_pressure_pa,
+        min_gauge,
+        MAX_PRESSURE_PA,
+        "Pa",
+    );
+    if let Some(t) = gas.initial_temperature_k {
+        c.positive_max((gp, "initial_temperature_k"), t, 5000.0, "K");
+    }
+}
+
+/// The vents of the bag or inner bag at `p` (`….vents[j]`): names unique, each vent's fields.
+pub(crate) fn check_vents(c: &mut Checker, p: &str, vents: &[Vent]) {
+    for (j, vent) in vents.iter().enumerate() {
+        let vp = format!("{p}.vents[{j}]");
+        if vent.name().trim().is_empty() {
+            c.push(format!("{vp}.name"), "must not be empty");
+        } else if vents[..j].iter().any(|v| v.name() == vent.name()) {
+            c.push(
+                format!("{vp}.name"),
+                format!(
+                    "\"{}\" is used by an earlier vent of this bag; names must be unique",
+                    vent.name()
+                ),
+            );
+        }
+        check_vent(c, &vp, vent);
+    }
+}
+
 fn check_len(c: &mut Checker, path: impl PathLike, v: f64) -> bool {
     c.positive_max(path, v, MAX_LENGTH_M, "m")
 }
 
-fn check_shape(c: &mut Checker, p: &str, shape: &Shape) {
+pub(crate) fn check_shape(c: &mut Checker, p: &str, shape: &Shape) {
     match shape {
         Shape::Box {
             length_m,
@@ -391,7 +401,7 @@ fn check_shape(c: &mut Checker, p: &str, shape: &Shape) {
     }
 }
 
-fn check_cd(c: &mut Checker, path: String, m: &DischargeModel) {
+pub(crate) fn check_cd(c: &mut Checker, path: String, m: &DischargeModel) {
     if let DischargeModel::Constant(cd) = m {
         c.positive_max(&path, *cd, 1.0, "");
     }

@@ -1,5 +1,6 @@
 //! One airbag: a shape, its gas and its vents.
 
+use crate::physics::chamber::InnerBag;
 use crate::physics::fabric::Fabric;
 use crate::physics::gas::Gas;
 use crate::physics::shape::Shape;
@@ -26,6 +27,10 @@ pub struct Bag {
     /// [`crate::physics::fabric`]). Default `None`: inextensible, as in the paper.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fabric: Option<Fabric>,
+    /// An anti-bottoming bag inside this one, with its own gas and vents (module
+    /// [`crate::physics::chamber`]). Default `None`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub inner: Option<InnerBag>,
 }
 
 impl Bag {
@@ -63,6 +68,7 @@ impl Default for Bag {
             gas: Gas::default(),
             vents: Vec::new(),
             fabric: None,
+            inner: None,
         }
     }
 }

@@ -7,6 +7,7 @@
 
 pub mod atmosphere;
 pub mod bag;
+pub mod chamber;
 pub mod discharge;
 pub mod fabric;
 pub mod gas;

@@ -21,6 +21,15 @@
 //! enters, and each bag's `K_i` holds for the whole run (module [`crate::physics::gas`]).
 //! Which vents have burst open, and whether each hinged lid sits on its seat, swings or rests
 //! against its limit, is discrete state held here, changed by the simulation's events.
+//!
+//! Chambers (module [`crate::physics::chamber`], docs/model.md, 'Chambers and links'): the
+//! "bags" here are the design's chambers, each bag's main chamber first, then the inner bags
+//! in bag order. A bag's main chamber has the bag's volume law less its inner bag's volume;
+//! an inner bag has its own law (constant above its inflated height). A chamber joined to
+//! another by a link carries `σ = ln K`, the log of its isentrope's constant, as a state after
+//! the hinged lids' (`p = exp(σ)·ρ^γ`; gas flowing in at `T_in` moves it,
+//! `dσ/dt = γ·(ṁ_in/m)·(T_in/T − 1)`, the first law for the open chamber), and each link the
+//! mass that went through it from side `a` to side `b` as a quadrature after the vents'.
 
 use crate::document::design::Design;
 use crate::physics::discharge::DischargeModel;
@@ -72,6 +81,30 @@ pub struct BagModel {
     /// Fabric compliance `C` (m³/Pa): the stretch adds `C·(p − p_atm)` to the volume
     /// (module [`crate::physics::fabric`]); 0 for the paper's inextensible bag.
     pub compliance: f64,
+    /// The chamber index of the inner bag inside this bag, whose volume this chamber's
+    /// lacks; `None` without one.
+    pub inner: Option<usize>,
+    /// The state index of `σ = ln K` (K in Pa·(m³/kg)^γ) of a chamber joined by a link,
+    /// whose isentrope moves as gas of another temperature flows in; `None`: the gas stays on
+    /// its initial isentrope and its mass is its only state.
+    pub energy: Option<usize>,
+}
+
+/// A link between two chambers, compiled (module [`crate::physics::chamber`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LinkModel {
+    /// Chamber index of side `a`.
+    pub a: usize,
+    /// Chamber index of side `b`.
+    pub b: usize,
+    /// Open area `A` (m²).
+    pub area: f64,
+    /// Discharge model, read at the lower pressure over the higher.
+    pub discharge: DischargeModel,
+    /// Burst pressure difference (Pa); `None`: open from the start.
+    pub burst: Option<f64>,
+    /// Orifice constants of the (common) gas.
+    pub orifice: Orifice,
 }
 
 /// A bag's volume law `V(h)`, `dV/dh` with its constants precomputed, for `0 ≤ h < h0`; the
@@ -299,6 +332,30 @@ impl BagModel {
         (p, v, m.max(0.0) / v)
     }
 
+    /// Pressure (Pa), volume (m³) and density (kg/m³) of a linked chamber with gas mass `m`
+    /// (kg) and `σ = ln K` in geometric volume `vg` (m³): its isentrope of the moment,
+    /// `p = exp(σ + γ·ln ρ)` (the volume floored at [`Self::v_floor`]); below ambient the slack
+    /// chamber, the gas at ambient pressure at density `ρ_a = exp((ln p_atm − σ)/γ)` in its own
+    /// volume `m/ρ_a` (docs/model.md, 'Chambers and links'). Whether it is slack is the
+    /// fourth value.
+    #[inline]
+    pub fn mixed_state(&self, vg: f64, m: f64, sigma: f64, p_atm: f64) -> (f64, f64, f64, bool) {
+        let vol = vg.max(self.v_floor);
+        let m = m.max(0.0);
+        let rho = m / vol;
+        let gamma = self.gas.gamma;
+        let p = if rho > 0.0 {
+            (sigma + gamma * rho.ln()).exp()
+        } else {
+            0.0
+        };
+        if p < p_atm {
+            let rho_a = ((p_atm.ln() - sigma) / gamma).exp();
+            return (p_atm, m / rho_a, rho_a, true);
+        }
+        (p, vol, rho, false)
+    }
+
     /// Strain energy (J) stored in a compliant fabric at gauge pressure `gauge` (Pa):
     /// `½·C·max(gauge, 0)²`.
     pub fn fabric_energy(&self, gauge: f64) -> f64 {
@@ -373,6 +430,12 @@ pub struct Model {
     pub hinges: Vec<(usize, usize)>,
     /// Where each hinged lid is (same order as [`Self::hinges`]).
     pub lid_mode: Vec<LidMode>,
+    /// The links between chambers.
+    pub links: Vec<LinkModel>,
+    /// Whether each link is open (its diaphragm burst, or it has none).
+    pub link_open: Vec<bool>,
+    /// Number of chambers that carry their internal energy (those joined by a link).
+    pub n_energy: usize,
 }
 
 impl Model {
@@ -391,6 +454,9 @@ impl Model {
             body: None,
             hinges: Vec::new(),
             lid_mode: Vec::new(),
+            links: Vec::new(),
+            link_open: Vec::new(),
+            n_energy: 0,
         };
         m.assign(d);
         m
@@ -402,24 +468,53 @@ impl Model {
     pub fn assign(&mut self, d: &Design) {
         let (p_atm, t_atm) = d.environment.ambient.conditions();
         let mut first_vent = 0;
-        self.bags.truncate(d.bags.len());
-        for (i, b) in d.bags.iter().enumerate() {
-            let p0 = p_atm + b.gas.initial_gauge_pressure_pa;
-            let t0 = b.gas.initial_temperature_k.unwrap_or(t_atm);
-            let gas = Isentrope::through(b.gas.gamma, b.gas.gas_constant, p0, t0);
-            let v0 = b.shape.initial_volume();
+        let nb = d.bags.len();
+        self.bags.truncate(d.chamber_count());
+        // The chambers: each bag's main chamber, then the inner bags in bag order.
+        let inner_of: Vec<Option<usize>> = {
+            let mut next = nb;
+            d.bags
+                .iter()
+                .map(|b| {
+                    b.inner.as_ref().map(|_| {
+                        next += 1;
+                        next - 1
+                    })
+                })
+                .collect()
+        };
+        let chambers = d
+            .bags
+            .iter()
+            .map(|b| (&b.name, &b.shape, &b.gas, &b.vents, b.compliance()))
+            .chain(d.bags.iter().filter_map(|b| {
+                b.inner
+                    .as_ref()
+                    .map(|n| (&n.name, &n.shape, &n.gas, &n.vents, 0.0))
+            }));
+        for (i, (name, shape, gas_in, vents, compliance)) in chambers.enumerate() {
+            let p0 = p_atm + gas_in.initial_gauge_pressure_pa;
+            let t0 = gas_in.initial_temperature_k.unwrap_or(t_atm);
+            let gas = Isentrope::through(gas_in.gamma, gas_in.gas_constant, p0, t0);
+            let v0 = shape.initial_volume();
+            // A bag's main chamber lacks its inner bag's volume.
+            let inner = inner_of.get(i).copied().flatten();
+            let v_net = match inner.and_then(|_| d.bags[i].inner.as_ref()) {
+                Some(n) => v0 - n.shape.initial_volume(),
+                None => v0,
+            };
             let fill = |bm: &mut BagModel| {
-                bm.name.clone_from(&b.name);
-                bm.shape.clone_from(&b.shape);
-                bm.h0 = b.shape.initial_height();
+                bm.name.clone_from(name);
+                bm.shape.clone_from(shape);
+                bm.h0 = shape.initial_height();
                 bm.v0 = v0;
-                bm.m0 = p0 / (b.gas.gas_constant * t0) * v0;
+                bm.m0 = p0 / (gas_in.gas_constant * t0) * v_net;
                 bm.gas = gas;
-                bm.orifice = Orifice::new(b.gas.gamma);
+                bm.orifice = Orifice::new(gas_in.gamma);
                 bm.vents.clear();
-                bm.vents.extend(b.vents.iter().map(VentModel::of));
-                bm.vent_names.truncate(b.vents.len());
-                for (j, v) in b.vents.iter().enumerate() {
+                bm.vents.extend(vents.iter().map(VentModel::of));
+                bm.vent_names.truncate(vents.len());
+                for (j, v) in vents.iter().enumerate() {
                     match bm.vent_names.get_mut(j) {
                         Some(name) => {
                             name.clear();
@@ -429,23 +524,25 @@ impl Model {
                     }
                 }
                 bm.first_vent = first_vent;
-                bm.cp_over_r = b.gas.gamma / (b.gas.gamma - 1.0);
-                bm.root_coeff = (p_atm / gas.k).powf(1.0 / b.gas.gamma);
-                bm.kernel = Kernel::of(&b.shape);
+                bm.cp_over_r = gas_in.gamma / (gas_in.gamma - 1.0);
+                bm.root_coeff = (p_atm / gas.k).powf(1.0 / gas_in.gamma);
+                bm.kernel = Kernel::of(shape);
                 bm.v_floor = 1e-6 * v0;
-                bm.compliance = b.compliance();
+                bm.compliance = compliance;
+                bm.inner = inner;
+                bm.energy = None;
             };
             if i < self.bags.len() {
                 fill(&mut self.bags[i]);
             } else {
                 let mut bm = BagModel {
                     name: String::new(),
-                    shape: b.shape.clone(),
+                    shape: shape.clone(),
                     h0: 0.0,
                     v0: 0.0,
                     m0: 0.0,
                     gas,
-                    orifice: Orifice::new(b.gas.gamma),
+                    orifice: Orifice::new(gas_in.gamma),
                     vents: Vec::new(),
                     vent_names: Vec::new(),
                     first_vent: 0,
@@ -454,11 +551,13 @@ impl Model {
                     kernel: Kernel::General,
                     v_floor: 0.0,
                     compliance: 0.0,
+                    inner: None,
+                    energy: None,
                 };
                 fill(&mut bm);
                 self.bags.push(bm);
             }
-            first_vent += b.vents.len();
+            first_vent += vents.len();
         }
         self.mass = d.payload.mass_kg;
         self.g = d.environment.gravity_mps2;
@@ -490,6 +589,73 @@ impl Model {
         }
         self.lid_mode.clear();
         self.lid_mode.resize(self.hinges.len(), LidMode::Seated);
+        self.assign_links(d, next);
+    }
+
+    /// Compiles the design's links and gives each linked chamber its `σ = ln K` state, from
+    /// state index `next` on (after the hinged lids').
+    fn assign_links(&mut self, d: &Design, mut next: usize) {
+        self.links.clear();
+        self.link_open.clear();
+        self.n_energy = 0;
+        if d.links.is_empty() {
+            return;
+        }
+        for l in &d.links {
+            let (Some(a), Some(b)) = (d.chamber_index(&l.a), d.chamber_index(&l.b)) else {
+                continue;
+            };
+            self.links.push(LinkModel {
+                a,
+                b,
+                area: l.area_m2,
+                discharge: l.discharge.clone(),
+                burst: l.burst_pressure_pa,
+                orifice: self.bags[a].orifice,
+            });
+            self.link_open.push(l.burst_pressure_pa.is_none());
+        }
+        for i in 0..self.bags.len() {
+            if self.links.iter().any(|l| l.a == i || l.b == i) {
+                self.bags[i].energy = Some(next);
+                next += 1;
+                self.n_energy += 1;
+            }
+        }
+    }
+
+    /// Chamber `i`'s geometric volume (m³) and `dV/dh` (m²) at payload height `h` (m): its
+    /// law ([`BagModel::volume`]) less its inner bag's.
+    #[inline]
+    pub fn chamber_volume(&self, i: usize, h: f64) -> (f64, f64) {
+        let b = &self.bags[i];
+        let (vol, dvdh) = b.volume(h);
+        match b.inner {
+            None => (vol, dvdh),
+            Some(k) => {
+                let (vi, di) = self.bags[k].volume(h);
+                (vol - vi, dvdh - di)
+            }
+        }
+    }
+
+    /// Chamber `i`'s pressure (Pa), volume (m³), `dV/dh` (m²), density (kg/m³) and whether it
+    /// is slack, in the vertical model at state `y`.
+    #[inline]
+    pub fn chamber_state(&self, i: usize, y: &[f64]) -> (f64, f64, f64, f64, bool) {
+        let b = &self.bags[i];
+        let (vg, dvdh) = self.chamber_volume(i, y[H]);
+        let m = y[self.mass_index(i)];
+        match b.energy {
+            None => {
+                let (p, vol, rho) = b.gas_state(vg, m, self.p_atm);
+                (p, vol, dvdh, rho, p <= self.p_atm)
+            }
+            Some(e) => {
+                let (p, vol, rho, slack) = b.mixed_state(vg, m, y[e], self.p_atm);
+                (p, vol, dvdh, rho, slack)
+            }
+        }
     }
 
     /// Number of rigid-body states after the gas masses: 0 for the vertical model.
@@ -498,11 +664,11 @@ impl Model {
         self.body.as_ref().map_or(0, |b| b.extra())
     }
 
-    /// Number of states between the gas masses and the quadratures: the rigid body's and
-    /// two per hinged lid.
+    /// Number of states between the gas masses and the quadratures: the rigid body's, two
+    /// per hinged lid and the linked chambers' internal energies.
     #[inline]
     pub(crate) fn extra(&self) -> usize {
-        self.body_extra() + 2 * self.hinges.len()
+        self.body_extra() + 2 * self.hinges.len() + self.n_energy
     }
 
     /// The flap of hinged lid `l` (in [`Self::hinges`] order) and the index of its angle.
@@ -538,7 +704,12 @@ impl Model {
 
     /// Length of the state vector.
     pub fn dim_total(&self) -> usize {
-        let vertical = 3 + 2 * self.bags.len() + self.open.len() + 2 * self.hinges.len();
+        let vertical = 3
+            + 2 * self.bags.len()
+            + self.open.len()
+            + 2 * self.hinges.len()
+            + self.n_energy
+            + self.links.len();
         match &self.body {
             // The body's states, then x, y, contact work, friction (and canopy work).
             Some(b) => vertical + b.extra() + 4 + usize::from(b.canopy.is_some()),
@@ -571,6 +742,12 @@ impl Model {
         3 + 2 * self.bags.len() + self.extra() + j
     }
 
+    /// Index of link `k`'s transferred mass (from side `a` to side `b`, kg) in the state
+    /// vector (vertical model).
+    pub fn link_mass_index(&self, k: usize) -> usize {
+        3 + 2 * self.bags.len() + self.extra() + self.open.len() + k
+    }
+
     /// The state at touch-down.
     pub fn initial_state(&self) -> Vec<f64> {
         let mut y = Vec::new();
@@ -586,6 +763,9 @@ impl Model {
         y[V] = -self.v1;
         for (i, b) in self.bags.iter().enumerate() {
             y[self.mass_index(i)] = b.m0;
+            if let Some(e) = b.energy {
+                y[e] = b.gas.k.ln();
+            }
         }
         if let Some(body) = &self.body {
             let e = self.body_index();
@@ -625,6 +805,14 @@ impl Model {
             for j in 0..b.vents.len() {
                 s[self.vent_mass_index(b.first_vent + j)] = b.m0.max(1e-12);
             }
+            if let Some(e) = b.energy {
+                // σ's change is the relative change of K.
+                s[e] = 1.0;
+            }
+        }
+        for (k, l) in self.links.iter().enumerate() {
+            let m = self.bags[l.a].m0.max(self.bags[l.b].m0);
+            s[self.link_mass_index(k)] = m.max(1e-12);
         }
         for l in 0..self.hinges.len() {
             let (f, k) = self.flap(l);
@@ -659,9 +847,11 @@ impl Model {
     /// Above its inflated height the bag keeps its inflated volume and pushes nothing; its
     /// volume is floored at a millionth of the inflated one so the pressure stays finite.
     #[inline]
+    /// A chamber with an energy state (one joined by a link) needs the whole state:
+    /// [`Self::chamber_state`].
     pub fn bag_pressure(&self, i: usize, h: f64, m: f64) -> (f64, f64, f64, f64) {
         let b = &self.bags[i];
-        let (vol, dvdh) = b.volume(h);
+        let (vol, dvdh) = self.chamber_volume(i, h);
         let (p, vol, rho) = b.gas_state(vol, m, self.p_atm);
         (p, vol, dvdh, rho)
     }
@@ -682,7 +872,10 @@ impl Model {
         pose: Option<&crate::run::landing::Pose>,
     ) -> (f64, f64, f64, f64) {
         match &self.body {
-            None => self.bag_pressure(i, y[H], y[self.mass_index(i)]),
+            None => {
+                let (p, vol, dvdh, rho, _) = self.chamber_state(i, y);
+                (p, vol, dvdh, rho)
+            }
             Some(body) => {
                 let b = &self.bags[i];
                 let pose = pose.copied().unwrap_or_else(|| self.pose(body, y));
@@ -707,7 +900,7 @@ impl Model {
         }
         let mut force = 0.0;
         for i in 0..self.bags.len() {
-            let (p, _, dvdh, _) = self.bag_pressure(i, y[H], y[self.mass_index(i)]);
+            let (p, _, dvdh, _, _) = self.chamber_state(i, y);
             out[i] = p - self.p_atm;
             force += (p - self.p_atm) * dvdh;
         }
@@ -809,12 +1002,17 @@ impl Model {
     #[inline]
     pub(crate) fn flux(&self, i: usize, p: f64, rho: f64) -> (f64, FlowRegime) {
         let b = &self.bags[i];
-        let q = if rho > 0.0 { b.root_coeff / rho } else { 1.0 };
         let bag = Stagnation {
             pressure_pa: p,
             density_kg_m3: rho,
         };
-        let f = b.orifice.flow_with(bag, self.ambient, q);
+        // A linked chamber leaves its initial isentrope: the root from the pressures.
+        let f = if b.energy.is_some() {
+            b.orifice.flow(bag, self.ambient)
+        } else {
+            let q = if rho > 0.0 { b.root_coeff / rho } else { 1.0 };
+            b.orifice.flow_with(bag, self.ambient, q)
+        };
         debug_assert!(f.flux >= 0.0, "bag {i} below ambient: {p} Pa");
         (f.flux, f.regime)
     }
@@ -827,10 +1025,80 @@ impl Model {
         }
         let mut force = 0.0;
         for i in 0..self.bags.len() {
-            let (p, _, dvdh, _) = self.bag_pressure(i, y[H], y[self.mass_index(i)]);
+            let (p, _, dvdh, _, _) = self.chamber_state(i, y);
             force += (p - self.p_atm) * dvdh;
         }
         force / self.mass - self.g
+    }
+}
+
+impl Model {
+    /// Link `k`'s mass flow from side `a` to side `b` (kg/s, negative the other way), with the
+    /// upstream side's `c_p·T` (J/kg) and the flow's regime, at state `y` (vertical model):
+    /// the orifice law between the two chambers ([`Orifice::flow`]), `c_D` at the lower
+    /// pressure over the higher. Zero while the link is shut.
+    pub fn link_flow(&self, k: usize, y: &[f64]) -> (f64, f64, FlowRegime) {
+        if !self.link_open[k] {
+            return (0.0, 0.0, FlowRegime::Closed);
+        }
+        let l = &self.links[k];
+        let (pa, _, _, ra, _) = self.chamber_state(l.a, y);
+        let (pb, _, _, rb, _) = self.chamber_state(l.b, y);
+        let f = l.orifice.flow(
+            Stagnation {
+                pressure_pa: pa,
+                density_kg_m3: ra,
+            },
+            Stagnation {
+                pressure_pa: pb,
+                density_kg_m3: rb,
+            },
+        );
+        if f.regime == FlowRegime::NoFlow {
+            return (0.0, 0.0, f.regime);
+        }
+        let cd = l.discharge.coefficient(f.ratio, l.orifice.critical_ratio).0;
+        let (up, p_up, r_up) = if f.from_a() {
+            (l.a, pa, ra)
+        } else {
+            (l.b, pb, rb)
+        };
+        // c_p·T of the upstream gas, γ/(γ − 1)·p/ρ.
+        let h_up = self.bags[up].cp_over_r * (p_up / r_up.max(1e-300));
+        (cd * l.area * f.flux, h_up, f.regime)
+    }
+
+    /// The links' terms of the equations into `dy`: each moves mass `ṁ` from its upstream
+    /// chamber to the other, carrying `c_p·T_up`. The upstream chamber keeps its isentrope
+    /// (gas leaving carries its own enthalpy); the downstream one's moves by the first law
+    /// for an open adiabatic chamber, `dU = −p·dV + c_p·T_in·dm_in` with `U = p·V/(γ − 1)`,
+    /// which for `σ = ln(p/ρ^γ)` reads `dσ/dt = γ·(ṁ_in/m)·(T_in/T − 1)`, the same at ambient
+    /// pressure in a slack chamber (docs/model.md, 'Chambers and links'). Each link's
+    /// transferred mass accumulates.
+    fn link_rhs(&self, y: &[f64], dy: &mut [f64]) {
+        for k in 0..self.links.len() {
+            let (mdot, h_up, _) = self.link_flow(k, y);
+            let l = &self.links[k];
+            dy[self.link_mass_index(k)] = mdot;
+            if mdot == 0.0 {
+                continue;
+            }
+            dy[2 + l.a] -= mdot;
+            dy[2 + l.b] += mdot;
+            let (down, inflow) = if mdot > 0.0 {
+                (l.b, mdot)
+            } else {
+                (l.a, -mdot)
+            };
+            let b = &self.bags[down];
+            if let Some(e) = b.energy {
+                let (p, _, _, rho, _) = self.chamber_state(down, y);
+                let m = y[self.mass_index(down)].max(1e-300);
+                // c_p·T of the chamber's own gas.
+                let h_own = b.cp_over_r * (p / rho.max(1e-300));
+                dy[e] += b.gas.gamma * (inflow / m) * (h_up / h_own - 1.0);
+            }
+        }
     }
 }
 
@@ -854,7 +1122,11 @@ impl OdeSystem for Model {
     /// The vertical model's count: a level rigid-body landing, whose extra states stay at
     /// rest, takes exactly the vertical model's steps.
     fn norm_dim(&self) -> usize {
-        3 + 2 * self.bags.len() + self.open.len() + 2 * self.hinges.len()
+        3 + 2 * self.bags.len()
+            + self.open.len()
+            + 2 * self.hinges.len()
+            + self.n_energy
+            + self.links.len()
     }
 
     fn first_step_skip(&self) -> std::ops::Range<usize> {
@@ -887,17 +1159,34 @@ impl OdeSystem for Model {
             return;
         }
         let nb = self.bags.len();
-        // Hinged lids' states sit between the gas masses and the quadratures.
-        let x = 2 * self.hinges.len();
-        let n = 3 + 2 * nb + self.open.len() + x;
+        // Hinged lids' and linked chambers' states sit between the gas masses and the
+        // quadratures.
+        let x = 2 * self.hinges.len() + self.n_energy;
+        let n = 3 + 2 * nb + self.open.len() + x + self.links.len();
         let (y, dy) = (&y[..n], &mut dy[..n]);
         let (h, v) = (y[H], y[V]);
         let p_atm = self.p_atm;
         let mut force = 0.0;
         for (i, b) in self.bags.iter().enumerate() {
             let m = y[2 + i];
-            let (vol, dvdh) = b.volume(h);
-            let (p, _, rho) = b.gas_state(vol, m, p_atm);
+            let (mut vol, mut dvdh) = b.volume(h);
+            if let Some(k) = b.inner {
+                let (vi, di) = self.bags[k].volume(h);
+                vol -= vi;
+                dvdh -= di;
+            }
+            let (p, rho) = match b.energy {
+                None => {
+                    let (p, _, rho) = b.gas_state(vol, m, p_atm);
+                    (p, rho)
+                }
+                Some(e) => {
+                    let (p, _, rho, _) = b.mixed_state(vol, m, y[e], p_atm);
+                    // Compression and outflow keep the isentrope; inflow moves it (the links).
+                    dy[e] = 0.0;
+                    (p, rho)
+                }
+            };
             let gauge = p - p_atm;
             force += gauge * dvdh;
             let nv = b.vents.len();
@@ -938,9 +1227,12 @@ impl OdeSystem for Model {
             } else {
                 0.0
             };
-            if x > 0 {
+            if !self.hinges.is_empty() {
                 self.lid_rhs(i, gauge, y, dy);
             }
+        }
+        if !self.links.is_empty() {
+            self.link_rhs(y, dy);
         }
         dy[H] = v;
         dy[V] = force / self.mass - self.g;

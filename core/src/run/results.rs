@@ -45,6 +45,8 @@ impl EndReason {
 pub enum EventKind {
     /// A vent burst open (fixed vent at `p_fix-open`, lid membrane at `p_A-open`).
     VentOpened,
+    /// A link's diaphragm burst (the link's index in `links` is the event's `vent`).
+    LinkOpened,
     /// A lid shut: the gauge pressure fell to `p_A-min`.
     LidClosed,
     /// A shut lid reopened: the gauge pressure rose past `p_A-min` again.
@@ -381,6 +383,21 @@ pub struct BagSummary {
     pub vents: Vec<VentSummary>,
 }
 
+/// What one link between chambers did during the stroke.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LinkSummary {
+    /// Link name.
+    pub name: String,
+    /// When its diaphragm burst (s); 0 for a link open from the start, `None` if it never
+    /// opened.
+    pub open_time_s: Option<f64>,
+    /// Net gas mass that went through it from side `a` to side `b` by the end of the run
+    /// (kg; negative: from `b` to `a`).
+    pub transferred_mass_kg: f64,
+    /// Largest mass flow through it either way (kg/s), over the recorded points.
+    pub peak_mass_flow_kgps: f64,
+}
+
 /// One pass/fail check against a design criterion.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Check {
@@ -466,8 +483,11 @@ pub struct Summary {
     pub lid_reopenings: u32,
     /// True when a lid closed and reopened while the bag still stroked (section 1.12 filter).
     pub oscillating: bool,
-    /// Per bag.
+    /// Per chamber: each bag's main chamber, then the inner bags in bag order.
     pub bags: Vec<BagSummary>,
+    /// Per link between chambers, in design order; empty without links.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub links: Vec<LinkSummary>,
     /// Energy bookkeeping.
     pub energy: EnergyBalance,
     /// Model warnings (e.g. a discharge fit used outside its valid range).

@@ -20,8 +20,8 @@ use crate::physics::discharge::{DischargeModel, EQ10_MAX_RATIO, EQ10_MIN_RATIO};
 use crate::physics::hinged_lid::LidMode;
 use crate::run::model::{H, Model, V};
 use crate::run::results::{
-    BagSummary, BagTrace, Check, EndReason, EnergyBalance, Event, EventKind, Run, SolverStats,
-    Summary, Trace, VentSummary, VentTrace,
+    BagSummary, BagTrace, Check, EndReason, EnergyBalance, Event, EventKind, LinkSummary, Run,
+    SolverStats, Summary, Trace, VentSummary, VentTrace,
 };
 use crate::solver::integrator::{DenseStep, IntegratorError, OdeSystem};
 use crate::solver::stepper::Stepper;
@@ -169,6 +169,8 @@ enum Cut {
         bag: usize,
         vent: usize,
     },
+    /// Link `k`'s diaphragm bursts.
+    LinkBurst(usize),
     Stop,
     Bottom,
     Apex,
@@ -469,6 +471,10 @@ struct Simulation<'a> {
     landing: Option<Box<crate::run::landing_watch::Watch>>,
     /// Each hinged lid's largest angle (rad), refined between steps.
     lid_peaks: Vec<Peak>,
+    /// When each link opened (s).
+    link_time: Vec<Option<f64>>,
+    /// Each link's largest mass flow either way at the steps' ends (kg/s).
+    link_peak: Vec<f64>,
 }
 
 impl<'a> Simulation<'a> {
@@ -505,7 +511,8 @@ impl<'a> Simulation<'a> {
         if let Some(finest) = design
             .bags
             .iter()
-            .filter_map(|b| b.shape.finest_segment())
+            .flat_map(|b| std::iter::once(&b.shape).chain(b.inner.as_ref().map(|n| &n.shape)))
+            .filter_map(|s| s.finest_segment())
             .reduce(f64::min)
         {
             let v_top = (model.v1 * model.v1 + 2.0 * model.g * model.h0).sqrt();
@@ -524,7 +531,7 @@ impl<'a> Simulation<'a> {
         let uses_eq10 = design
             .bags
             .iter()
-            .flat_map(|b| &b.vents)
+            .flat_map(|b| b.vents.iter().chain(b.inner.iter().flat_map(|n| &n.vents)))
             .any(|v| *v.discharge() == DischargeModel::PaperEq10);
         events.clear();
         burst_time.clear();
@@ -570,6 +577,12 @@ impl<'a> Simulation<'a> {
             failed_early: None,
             landing: None,
             lid_peaks: vec![Peak::new(0.0, 0.0); model.hinges.len()],
+            link_time: model
+                .links
+                .iter()
+                .map(|l| l.burst.is_none().then_some(0.0))
+                .collect(),
+            link_peak: vec![0.0; model.links.len()],
             model,
         }
         .with_landing()
@@ -667,11 +680,19 @@ impl<'a> Simulation<'a> {
                 y1.copy_from_slice(self.integ.y());
             }
             self.observe_segment(t0, t1, &y1);
+            for k in 0..self.link_peak.len() {
+                let f = self.model.link_flow(k, &y1).0.abs();
+                self.link_peak[k] = self.link_peak[k].max(f);
+            }
             let mut done = false;
             match cut {
                 Some(Cut::Burst { bag, vent }) => {
                     self.open_vent(bag, vent, t1, &y1);
                     // Other vents whose opening pressure was reached at the same instant.
+                    self.open_reached_vents(t1, &y1);
+                }
+                Some(Cut::LinkBurst(k)) => {
+                    self.open_link(k, t1);
                     self.open_reached_vents(t1, &y1);
                 }
                 Some(Cut::Stop) if self.landing.is_some() => {
@@ -851,6 +872,22 @@ impl<'a> Simulation<'a> {
                     Cut::Burst { bag: i, vent: j },
                 );
             }
+        }
+        // The payload reaching an inner bag's top (or leaving it): its push starts there, a
+        // kink in the force that the step must not smear.
+        for k in model.bags.iter().filter_map(|b| b.inner) {
+            let level = model.bags[k].h0;
+            let down = |y: &[f64]| level - y[H];
+            let up = |y: &[f64]| y[H] - level;
+            consider(&mut best, down(y0), down(y1), &down, Cut::Strip);
+            consider(&mut best, up(y0), up(y1), &up, Cut::Strip);
+        }
+        for (k, l) in model.links.iter().enumerate() {
+            let Some(p_burst) = l.burst.filter(|_| !model.link_open[k]) else {
+                continue;
+            };
+            let g = |y: &[f64]| (model.gauge(l.a, y) - model.gauge(l.b, y)).abs() - p_burst;
+            consider(&mut best, g(y0), g(y1), &g, Cut::LinkBurst(k));
         }
         if self.phase != Phase::Landing {
             consider(
@@ -1208,7 +1245,7 @@ impl<'a> Simulation<'a> {
     /// too, and a vent that opens at 0 is open from the start whatever the rounding of its
     /// bag's pressure). Returns whether one opened.
     fn open_reached_vents(&mut self, t: f64, y: &[f64]) -> bool {
-        let mut opened = false;
+        let mut opened = self.open_reached_links(t, y);
         for i in 0..self.model.bags.len() {
             let b = &self.model.bags[i];
             if self.model.open[b.first_vent..b.first_vent + b.vents.len()]
@@ -1233,7 +1270,7 @@ impl<'a> Simulation<'a> {
     /// [`Self::open_reached_vents`] at the end `(t, y)` of a step that no event cut, with the
     /// gauge pressures the cut search took there (`gend`).
     fn open_reached_at_step_end(&mut self, t: f64, y: &[f64]) -> bool {
-        let mut opened = false;
+        let mut opened = self.open_reached_links(t, y);
         for i in 0..self.model.bags.len() {
             let gauge = self.gend[i];
             if gauge.is_nan() {
@@ -1249,6 +1286,31 @@ impl<'a> Simulation<'a> {
             }
         }
         opened
+    }
+
+    /// Opens every shut link whose burst pressure difference is reached at `(t, y)` (to
+    /// within rounding, [`burst_reached`]). Returns whether one opened.
+    fn open_reached_links(&mut self, t: f64, y: &[f64]) -> bool {
+        let mut opened = false;
+        for k in 0..self.model.links.len() {
+            let l = &self.model.links[k];
+            let Some(p_burst) = l.burst.filter(|_| !self.model.link_open[k]) else {
+                continue;
+            };
+            let dp = (self.model.gauge(l.a, y) - self.model.gauge(l.b, y)).abs();
+            if burst_reached(dp, p_burst, self.model.p_atm) {
+                self.open_link(k, t);
+                opened = true;
+            }
+        }
+        opened
+    }
+
+    /// Opens link `k` at time `t` (s).
+    fn open_link(&mut self, k: usize, t: f64) {
+        self.model.link_open[k] = true;
+        self.link_time[k] = Some(t);
+        self.push_event(t, EventKind::LinkOpened, None, Some(k));
     }
 
     fn open_vent(&mut self, i: usize, j: usize, t: f64, y: &[f64]) {
@@ -1536,6 +1598,8 @@ impl<'a> Simulation<'a> {
             end_y,
             last_y,
             lid_peaks,
+            link_time,
+            link_peak,
             ..
         } = self;
         let (design, peak_g, min_g, peak_up, g_threshold, time_above, eq10_range) = (
@@ -1568,11 +1632,9 @@ impl<'a> Simulation<'a> {
         let mut bags = Vec::with_capacity(model.bags.len());
         // A rigid-body design may start with its bags already pressed in.
         let y_init = model.body.as_ref().map(|_| model.initial_state());
+        let y_start = model.initial_state();
         for (i, b) in model.bags.iter().enumerate() {
-            let (p0, vol0, _, _) = match &y_init {
-                Some(y0) => model.bag_state(i, y0),
-                None => model.bag_pressure(i, model.h0, b.m0),
-            };
+            let (p0, vol0, _, _) = model.bag_state(i, y_init.as_deref().unwrap_or(&y_start));
             let (p1, vol1, _, _) = model.bag_state(i, y_end);
             gas_work += b.gas.internal_energy(p1, vol1) - b.gas.internal_energy(p0, vol0)
                 + y_end[model.enthalpy_index(i)]
@@ -1613,10 +1675,41 @@ impl<'a> Simulation<'a> {
                 peak_pressure_pa: peak_p[i].best,
                 peak_pressure_time_s: peak_p[i].t_best,
                 initial_gas_mass_kg: b.m0,
-                vented_mass_kg: b.m0 - y_last[model.mass_index(i)],
+                vented_mass_kg: if model.links.is_empty() {
+                    b.m0 - y_last[model.mass_index(i)]
+                } else {
+                    // Through the vents only: less what the links brought in.
+                    let inflow: f64 = model
+                        .links
+                        .iter()
+                        .enumerate()
+                        .map(|(k, l)| {
+                            let m = y_last[model.link_mass_index(k)];
+                            if l.b == i {
+                                m
+                            } else if l.a == i {
+                                -m
+                            } else {
+                                0.0
+                            }
+                        })
+                        .sum();
+                    b.m0 + inflow - y_last[model.mass_index(i)]
+                },
                 vents,
             });
         }
+        let links = design
+            .links
+            .iter()
+            .enumerate()
+            .map(|(k, l)| LinkSummary {
+                name: l.name.clone(),
+                open_time_s: link_time[k],
+                transferred_mass_kg: y_last[model.link_mass_index(k)],
+                peak_mass_flow_kgps: link_peak[k],
+            })
+            .collect();
         // The highest bag peak; bags that reach it to within PEAK_TIE (a plateau at a vent's
         // opening pressure that several bags touch) give the earliest of them, so rounding
         // does not pick among equal peaks.
@@ -1682,6 +1775,7 @@ impl<'a> Simulation<'a> {
             lid_reopenings: stroke_reopenings,
             oscillating: stroke_reopenings > 0,
             bags,
+            links,
             energy: EnergyBalance {
                 work_j: work,
                 payload_energy_lost_j: match (&model.body, &y_init) {

@@ -196,6 +196,10 @@ pub fn reduce(d: &Design) -> Option<Reduction> {
     if d.landing.is_some() {
         return None;
     }
+    // Inner bags and links tie chambers to each other: none stands for another.
+    if d.has_chambers() {
+        return None;
+    }
     let mut groups: Vec<(usize, Vec<(usize, f64)>)> = Vec::new();
     'bags: for (i, b) in d.bags.iter().enumerate() {
         for (first, members) in groups.iter_mut() {
@@ -233,6 +237,7 @@ pub fn reduce(d: &Design) -> Option<Reduction> {
                 gas: a.gas.clone(),
                 // Same fabric and radius: the compliance scales with the volume, as it must.
                 fabric: a.fabric.clone(),
+                inner: None,
                 vents: a
                     .vents
                     .iter()

@@ -28,6 +28,7 @@ pub fn sealed_box(area_m2: f64, h0_m: f64, mass_kg: f64, speed_mps: f64) -> Desi
             gas: Gas::default(),
             vents: Vec::new(),
             fabric: None,
+            inner: None,
         }],
         ..Design::default()
     }
