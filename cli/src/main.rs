@@ -262,7 +262,12 @@ fn summary_json(design: &Design, run: &Run) -> String {
     let s = &run.summary;
     let mut v = serde_json::json!({
         "name": design.name,
-        "peak_pressure_bag": design.bags.get(s.peak_pressure_bag).map(|b| b.name.clone()),
+        // A bag, or an inner bag (the chambers after the bags).
+        "peak_pressure_bag": design
+            .bags
+            .get(s.peak_pressure_bag)
+            .map(|b| b.name.clone())
+            .or_else(|| s.bags.get(s.peak_pressure_bag).map(|b| b.name.clone())),
         "end_reason": s.end_reason.as_str(),
         "end_definition": "the stroke ends when the payload stops (v >= 0), reaches the bottom-out height, or the time limit",
         "oscillating": s.oscillating,
@@ -274,6 +279,9 @@ fn summary_json(design: &Design, run: &Run) -> String {
         "stats": s.stats,
     });
     if let Some(o) = v.as_object_mut() {
+        if !s.links.is_empty() {
+            o.insert("links".into(), serde_json::json!(s.links));
+        }
         o.extend(airbag_core::sizing::crew::simulate_json_fields(design, run));
         if let Some(l) = &s.landing {
             // The landing's keys at the top level (rigid-body designs only).
@@ -358,6 +366,18 @@ fn print_table(design: &Design, run: &Run) {
                 format!("{burst}, vented {:.3} kg{lid}", v.vented_mass_kg),
             );
         }
+    }
+    for l in &s.links {
+        let open = l
+            .open_time_s
+            .map_or("never opened".to_owned(), |t| format!("open from {t:.4} s"));
+        row(
+            &format!("link {}", l.name),
+            format!(
+                "{open}, {:.4} kg from a to b, peak flow {:.3} kg/s",
+                l.transferred_mass_kg, l.peak_mass_flow_kgps
+            ),
+        );
     }
     if let Some(l) = &s.landing {
         row(
