@@ -776,3 +776,93 @@ fn rest_is_one_threshold() {
         }
     }
 }
+
+/// The least airframe clearance of a rocking body follows from geometry: a sealed two-box body
+/// resting in equilibrium, given a small pitch rate `q0`, rocks at the linearised frequency
+/// `ω` (check c) with the amplitude `θ_a = q0/ω` about its resting CG height `z_c`, so a tail
+/// point at `(x_t, 0, z_t)` from the CG comes lowest at `z_c + z_t·cos θ_a − |x_t|·sin θ_a`.
+#[test]
+fn the_least_clearance_of_a_rocking_tail_follows_from_geometry() {
+    use airbag_core::document::landing_section::BodyPoint;
+    let mut d = resting_two_box_body(600.0, 1.0, 0.6, 0.3, 670.0, 0.0);
+    d.solver.max_time_s = 1.5;
+    d.solver.rtol = 1e-9;
+    let (x_t, z_t) = (-3.0, -0.1);
+    let l = d.landing.as_mut().unwrap();
+    let q0 = 1.0_f64;
+    l.touchdown.pitch_rate_dps = q0;
+    l.points = vec![BodyPoint {
+        name: "tail".into(),
+        x_m: x_t,
+        y_m: 0.0,
+        z_m: z_t,
+    }];
+    let z_c = l.touchdown.cg_height_m.unwrap();
+    let theta = q0.to_radians() / pitch_frequency(&d);
+    let expect = z_c + z_t * theta.cos() - x_t.abs() * theta.sin();
+    let r = simulate(&d).unwrap();
+    let l = r.summary.landing.as_ref().unwrap();
+    let c = l
+        .clearance
+        .as_ref()
+        .expect("a body with a point has a clearance");
+    assert_eq!(c.point, "tail");
+    assert!(l.strike.is_none());
+    // The tail's dip |x_t|·θ_a is 1.5 cm; the rocking's non-linearity and its coupling to
+    // heave move the least height by well under a tenth of a millimetre.
+    assert!(
+        (c.least_m - expect).abs() < 5e-5,
+        "least clearance {} m against the geometry's {expect} m (θ_a {theta} rad)",
+        c.least_m
+    );
+    assert!(c.least_m > 0.0);
+}
+
+/// The least clearance is positive when nothing strikes (the level TL Stream), zero or negative
+/// at a strike (the drifting TL Stream strikes its propeller: the point that struck first comes
+/// lowest, after the strike), and it is the dense output's: at most every point's height on a
+/// 0.1 ms trace and within 1e-6 m of their least.
+#[test]
+fn the_least_clearance_is_positive_without_a_strike_and_not_above_zero_at_one() {
+    let level = simulate(&load("tl-stream-level.ron")).unwrap();
+    let l = level.summary.landing.unwrap();
+    assert!(l.strike.is_none());
+    assert!(l.clearance.unwrap().least_m > 0.0);
+    let mut d = load("tl-stream-drift.ron");
+    let drift = simulate(&d).unwrap();
+    let l = drift.summary.landing.unwrap();
+    let strike = l.strike.expect("the drift preset strikes");
+    let c = l.clearance.unwrap();
+    assert!(c.least_m <= 0.0, "{c:?}");
+    assert_eq!(c.point, strike.point);
+    assert!(c.time_s >= strike.time_s);
+    for mut d in [load("tl-stream-level.ron"), {
+        d.solver.output_interval_s = None;
+        d
+    }] {
+        let located = simulate(&d)
+            .unwrap()
+            .summary
+            .landing
+            .unwrap()
+            .clearance
+            .unwrap()
+            .least_m;
+        d.solver.output_interval_s = Some(1e-4);
+        let r = simulate(&d).unwrap();
+        let least = r
+            .trace
+            .landing
+            .as_ref()
+            .unwrap()
+            .clearance_m
+            .iter()
+            .flat_map(|s| s.values.iter().copied())
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            located <= least + 1e-9 && located >= least - 1e-6,
+            "{}: {located} against the trace's {least}",
+            d.name
+        );
+    }
+}

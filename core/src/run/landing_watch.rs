@@ -1,8 +1,15 @@
 //! What a rigid-body run watches besides the stroke: attitude extremes, seat peaks, the first
-//! airframe strike, the support margin and the tip-over verdict, and the landing's trace
-//! columns. The simulation feeds it every accepted step, and locates the extremes (the
-//! largest pitch and roll, the seats' peaks, the least support margin) between the steps on
-//! the dense output, as it does the stroke's peak deceleration.
+//! airframe strike, the airframe's least clearance, the support margin and the tip-over
+//! verdict, and the landing's trace columns. The simulation feeds it every accepted step, and
+//! locates the extremes (the largest pitch and roll, the seats' peaks, each airframe point's
+//! lowest height, the least support margin) between the steps on the dense output, as it does
+//! the stroke's peak deceleration.
+//!
+//! **Clearance**: airframe point `k` at body offset `r_k` is at height
+//! `z_k = z_cg + (R·r_k)_z` above the ground (m). The least clearance is `min_k min_t z_k(t)`
+//! over the whole landing, each point's minimum located on the dense output. It is positive
+//! when nothing struck (the gap left), and zero or negative at a strike: the point's ground
+//! contact is a penalty spring, so `−z_k` is its deepest penetration.
 //!
 //! **Tip-over** (after Messuri & Klein 1985 and Papadopoulos & Rey 1996, the force-angle
 //! family of stability measures): the support polygon is the convex hull, on the ground, of
@@ -18,8 +25,8 @@ use crate::physics::spine::{SpineModel, dri_response};
 use crate::run::landing::{BodyModel, Loads, Pose};
 use crate::run::model::Model;
 use crate::run::results::{
-    CanopySummary, LandingEnergy, LandingSummary, LandingTrace, NamedSeries, SeatSummary, Strike,
-    Trace,
+    CanopySummary, Clearance, LandingEnergy, LandingSummary, LandingTrace, NamedSeries,
+    SeatSummary, Strike, Trace,
 };
 use crate::run::simulation::Peak;
 use nalgebra::Vector2;
@@ -39,6 +46,9 @@ pub(crate) struct Watch {
     pub(crate) roll_peak: Peak,
     /// The least support margin, as the largest of its negative (m), refined between steps.
     pub(crate) margin_peak: Peak,
+    /// Per airframe point, its lowest height above the ground as the largest of its negative
+    /// (m), refined between steps.
+    pub(crate) clearance_peaks: Vec<Peak>,
     /// `|pitch|` (rad) at the last observation.
     pub(crate) last_pitch: f64,
     /// `|roll|` (rad) at the last observation.
@@ -108,6 +118,13 @@ impl Watch {
             pitch_peak: Peak::new(0.0, 0.0),
             roll_peak: Peak::new(0.0, 0.0),
             margin_peak: Peak::new(0.0, f64::NEG_INFINITY),
+            clearance_peaks: {
+                let pose = model.pose(body, y0);
+                body.points
+                    .iter()
+                    .map(|(_, r)| Peak::resolved(0.0, -Model::point_height_in(&pose, r)))
+                    .collect()
+            },
             last_pitch: 0.0,
             last_roll: 0.0,
             last_margin: f64::INFINITY,
@@ -271,6 +288,21 @@ impl Support {
 }
 
 impl Watch {
+    /// The least clearance over the airframe points (the first point of the body's order on a
+    /// tie); `None` without points.
+    fn least_clearance(&self, body: &BodyModel) -> Option<Clearance> {
+        let (k, p) = self
+            .clearance_peaks
+            .iter()
+            .enumerate()
+            .reduce(|a, b| if b.1.best > a.1.best { b } else { a })?;
+        Some(Clearance {
+            least_m: -p.best,
+            point: body.points[k].0.clone(),
+            time_s: p.t_best,
+        })
+    }
+
     /// The landing's summary at the end of the run (state `y_end` at `t_end`).
     pub(crate) fn summary(
         &self,
@@ -313,6 +345,7 @@ impl Watch {
                 point: body.points[k].0.clone(),
                 time_s: t,
             }),
+            clearance: self.least_clearance(body),
             slide_m: pose.pos.xy().norm(),
             end_ground_speed_mps: pose.vel.xy().norm(),
             seat_peak_g,

@@ -703,6 +703,37 @@ pub const STRIKE_TIME: Output = row!(
     WORKBENCH
 );
 
+/// The least height of any airframe point above the ground over the landing.
+pub const LEAST_CLEARANCE: Output = Output {
+    json: true,
+    at: Some(&LEAST_CLEARANCE_TIME),
+    ..row!(
+        "least_clearance_m",
+        "Least airframe clearance",
+        "z_min",
+        "m",
+        res::M,
+        Read::Landing(|l| l.clearance.as_ref().map(|c| c.least_m)),
+        "The lowest any airframe point (propeller tip, tail, wing tip …) came to the ground over the landing, located on the dense output: positive, the gap left when nothing struck; zero or negative at a strike, minus the point's deepest penetration. Which point: the summary's landing.clearance.point. None for a body without airframe points.",
+        WORKBENCH
+    )
+};
+
+/// When the least airframe clearance happened.
+pub const LEAST_CLEARANCE_TIME: Output = Output {
+    json: true,
+    ..row!(
+        "least_clearance_time_s",
+        "Time of the least clearance",
+        "",
+        "s",
+        res::S,
+        Read::Landing(|l| l.clearance.as_ref().map(|c| c.time_s)),
+        "When an airframe point came lowest to the ground.",
+        WORKBENCH
+    )
+};
+
 /// The canopy's largest pull after touch-down.
 pub const CANOPY_PEAK_FORCE: Output = Output {
     at: Some(&CANOPY_PEAK_FORCE_TIME),
@@ -1053,6 +1084,8 @@ pub const TABLE: &[&Output] = &[
     &SEAT_PEAK_G,
     &LANDING_END_TIME,
     &STRIKE_TIME,
+    &LEAST_CLEARANCE,
+    &LEAST_CLEARANCE_TIME,
     &CANOPY_PEAK_FORCE,
     &CANOPY_PEAK_FORCE_TIME,
     &CANOPY_WORK,

@@ -493,6 +493,20 @@ pub struct Strike {
     pub time_s: f64,
 }
 
+/// The least clearance of the airframe points over the landing: the lowest any point came
+/// to the ground.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Clearance {
+    /// The least height above the ground of any airframe point (m): positive, the gap that
+    /// was left when nothing struck; zero or negative at a strike, minus the deepest
+    /// penetration of the point's ground contact.
+    pub least_m: f64,
+    /// The point that came lowest.
+    pub point: String,
+    /// When (s).
+    pub time_s: f64,
+}
+
 /// One seat's loads.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SeatSummary {
@@ -545,6 +559,10 @@ pub struct LandingSummary {
     pub tip_margin_m: f64,
     /// The first airframe point to strike the ground, and when; `None`: no strike.
     pub strike: Option<Strike>,
+    /// The least clearance of the airframe points, which and when; `None` for a body without
+    /// airframe points.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub clearance: Option<Clearance>,
     /// Horizontal CG travel from touch-down to the end of the landing (m).
     pub slide_m: f64,
     /// Horizontal speed of the CG at the end of the landing (m/s).

@@ -1078,6 +1078,11 @@ impl<'a> Simulation<'a> {
                     .borrow_mut()
                     .margin(body, &pose, cg_projection(body, &pose))
             });
+            // Each airframe point's lowest height, for the least clearance.
+            for (peak, (_, r)) in w.clearance_peaks.iter_mut().zip(&body.points) {
+                let q = -Model::point_height_in(pose, r);
+                refine(peak, q, &|y| -model.point_height(body, y, r));
+            }
         }
         for (l, peak) in self.lid_peaks.iter_mut().enumerate() {
             let (_, s) = model.flap(l);
@@ -1402,8 +1407,8 @@ impl<'a> Simulation<'a> {
     }
 
     /// [`Self::refine_last_segment`] for the landing's extremes, at the end of the run: the
-    /// seats' peaks, the largest pitch and roll, the least support margin, the canopy's
-    /// largest pull.
+    /// seats' peaks, the largest pitch and roll, the least support margin, each airframe
+    /// point's lowest height, the canopy's largest pull.
     fn refine_landing_tail(&mut self) {
         use crate::run::landing_watch::{cg_projection, pitch_of, roll_of};
         let (Some(w), Some(body)) = (&mut self.landing, &self.model.body) else {
@@ -1434,6 +1439,9 @@ impl<'a> Simulation<'a> {
                 .borrow_mut()
                 .margin(body, &pose, cg_projection(body, &pose))
         });
+        for (peak, (_, r)) in w.clearance_peaks.iter_mut().zip(&body.points) {
+            last(peak, &|y| -model.point_height(body, y, r));
+        }
     }
 
     fn push_event(&mut self, t: f64, kind: EventKind, bag: Option<usize>, vent: Option<usize>) {
