@@ -16,8 +16,8 @@ const CORE: &[(&str, u32)] = &[
     ("document", 1),
     ("run", 2),
     ("sizing", 3),
-    ("study", 3),
     ("validation", 3),
+    ("study", 4),
 ];
 
 /// The app's layers; the shell (`app.rs`, `menu.rs`, ... at the root) sits above them all.

@@ -6,6 +6,7 @@ use crate::input::read_base_design;
 use airbag_core::Design;
 use airbag_core::document::io::{self, Format};
 use airbag_core::run::outputs::{self, Output};
+use airbag_core::study::measure::{Constraint, ConstraintSyntax};
 use airbag_core::study::optimize::{OptimizeSettings, optimize};
 use airbag_core::study::sweep::{
     Objective, Outcome, SweepControl, SweepReport, SweepRow, SweepSpec, run_sweep,
@@ -36,6 +37,8 @@ pub struct SweepArgs {
     /// Rank by this objective instead of the spec's.
     #[arg(long, value_enum)]
     pub objective: Option<ObjectiveArg>,
+    #[command(flatten)]
+    pub search: SearchArgs,
     /// Print progress and ETA on stderr (on by default when stderr is a terminal).
     #[arg(long)]
     pub progress: bool,
@@ -93,10 +96,34 @@ pub struct OptimizeArgs {
     /// Optimise this objective instead of the spec's.
     #[arg(long, value_enum)]
     pub objective: Option<ObjectiveArg>,
+    #[command(flatten)]
+    pub search: SearchArgs,
 }
 
-/// Loads a sweep spec and its base design (relative to the spec's folder).
-fn load(file: &Path, objective: Option<ObjectiveArg>) -> Result<(SweepSpec, Design), Failure> {
+/// The objective on any measure and the constraints, shared by `sweep` and `optimize`.
+#[derive(clap::Args)]
+pub struct SearchArgs {
+    /// Rank by the largest value of this measure: an output key (`airbag outputs`, e.g.
+    /// least_clearance_m) or envelope.min_speed_mps, budget.mtow_fraction,
+    /// budget.total_mass_kg.
+    #[arg(long, value_name = "KEY", conflicts_with_all = ["objective", "minimize"])]
+    pub maximize: Option<String>,
+    /// Rank by the smallest value of this measure (as --maximize).
+    #[arg(long, value_name = "KEY", conflicts_with = "objective")]
+    pub minimize: Option<String>,
+    /// A bound every valid design keeps, KEY<=VALUE or KEY>=VALUE in SI units (repeatable;
+    /// added to the spec's constraints), e.g. --constraint 'seat_peak_g<=15'.
+    #[arg(long = "constraint", value_name = "KEY<=X")]
+    pub constraints: Vec<String>,
+}
+
+/// Loads a sweep spec and its base design (relative to the spec's folder), with the
+/// command line's objective and constraints.
+fn load(
+    file: &Path,
+    objective: Option<ObjectiveArg>,
+    search: &SearchArgs,
+) -> Result<(SweepSpec, Design), Failure> {
     let text = std::fs::read_to_string(file)
         .map_err(|e| Failure::usage(format!("cannot read {}: {e}", file.display())))?;
     let mut spec: SweepSpec = io::parse(
@@ -107,6 +134,18 @@ fn load(file: &Path, objective: Option<ObjectiveArg>) -> Result<(SweepSpec, Desi
     .map_err(|e| Failure::usage(e.to_string()))?;
     if let Some(o) = objective {
         spec.objective = o.into();
+    }
+    if let Some(k) = &search.maximize {
+        spec.objective = Objective::Maximize(k.clone());
+    }
+    if let Some(k) = &search.minimize {
+        spec.objective = Objective::Minimize(k.clone());
+    }
+    for c in &search.constraints {
+        let c: Constraint = c
+            .parse()
+            .map_err(|e: ConstraintSyntax| Failure::usage(e.to_string()))?;
+        spec.constraints.push(c);
     }
     let base = read_base_design(file, spec.design.as_deref(), "sweep")?;
     Ok((spec, base))
@@ -127,6 +166,9 @@ fn row_json(paths: &[String], r: &SweepRow) -> serde_json::Value {
                 }
                 obj.insert("oscillating".into(), m.oscillating.into());
                 obj.insert("valid".into(), m.valid.into());
+                if m.violation != 0.0 {
+                    obj.insert("violation".into(), serde_json::json!(m.violation));
+                }
             }
         }
         Outcome::Invalid(e) | Outcome::Failed(e) => {
@@ -138,7 +180,7 @@ fn row_json(paths: &[String], r: &SweepRow) -> serde_json::Value {
 
 /// `airbag sweep`.
 pub fn run_sweep_cmd(args: SweepArgs) -> Result<(), Failure> {
-    let (spec, base) = load(&args.file, args.objective)?;
+    let (spec, base) = load(&args.file, args.objective, &args.search)?;
     let pool = batch::pool(args.threads)?;
     let control = SweepControl::default();
     // The CSV streams to a temporary file beside the target, renamed at the end.
@@ -220,6 +262,7 @@ fn sweep_json(spec: &SweepSpec, report: &SweepReport, elapsed: f64) -> serde_jso
         "oscillating": report.oscillating,
         "cancelled": report.cancelled,
         "objective": format!("{:?}", spec.objective),
+        "constraints": spec.constraints.iter().map(ToString::to_string).collect::<Vec<_>>(),
         "best": best,
         "elapsed_s": elapsed,
     })
@@ -280,6 +323,14 @@ fn print_report(spec: &SweepSpec, r: &SweepReport, top: usize, elapsed: f64) {
         r.evaluated, r.total, elapsed, r.valid, r.invalid_designs, r.failed_runs, r.oscillating
     );
     println!("  best by {:?}:", spec.objective);
+    for c in &spec.constraints {
+        println!("  subject to {c}");
+    }
+    // A measure's objective is printed with each row (the built-in ones are columns already).
+    let measure = matches!(
+        spec.objective,
+        Objective::Maximize(_) | Objective::Minimize(_)
+    );
     for row in r.best.iter().take(top) {
         let Some(m) = row.metrics() else { continue };
         let vals: Vec<String> = r
@@ -289,8 +340,13 @@ fn print_report(spec: &SweepSpec, r: &SweepReport, top: usize, elapsed: f64) {
             .map(|(p, v)| format!("{}={v}", short(p)))
             .collect();
         let v = |o: &Output| m.value(o).unwrap_or(f64::NAN);
+        let objective = if measure {
+            format!("{} {:.6}  ", spec.objective.measure().0, m.objective)
+        } else {
+            String::new()
+        };
         println!(
-            "  #{:<5} W {:>8.0} J  n {:>6.2} g  p {:>6.0} Pa  s_end {:.3} m  v_end {:>6.2} m/s  {}",
+            "  #{:<5} {objective}W {:>8.0} J  n {:>6.2} g  p {:>6.0} Pa  s_end {:.3} m  v_end {:>6.2} m/s  {}",
             row.index,
             v(&outputs::WORK),
             v(&outputs::PEAK_G),
@@ -310,7 +366,7 @@ fn short(path: &str) -> String {
 
 /// `airbag optimize`.
 pub fn run_optimize_cmd(args: OptimizeArgs) -> Result<(), Failure> {
-    let (spec, base) = load(&args.file, args.objective)?;
+    let (spec, base) = load(&args.file, args.objective, &args.search)?;
     let pool = batch::pool(args.threads)?;
     let sweep = pool
         .install(|| run_sweep(&base, &spec, &SweepControl::default(), |_| {}))
@@ -347,6 +403,7 @@ pub fn run_optimize_cmd(args: OptimizeArgs) -> Result<(), Failure> {
             "optimizer_evaluations": r.evaluations,
             "iterations": r.iterations,
             "start": { "parameters": start, "objective": r.start_objective },
+            "constraints": spec.constraints.iter().map(ToString::to_string).collect::<Vec<_>>(),
             "best": [best],
             "gain": r.gain,
             "elapsed_s": elapsed,

@@ -1,25 +1,21 @@
 //! A design-space sweep on a worker thread: `airbag_core::study::sweep::run_sweep` (itself parallel on
 //! the rayon pool) streams its rows back over a channel while the window keeps painting.
 //!
-//! In the browser there are no threads: the sweep runs in slices of the grid at each poll (a
-//! few milliseconds per frame), the slices' reports merged as the shards of a cluster sweep are
-//! (`sweep_shard::merge_sweep_reports`, which gives exactly the whole sweep's report), with the
-//! same progress, rows and cancel.
+//! In the browser there are no threads: the sweep runs one simulation per slice at each poll
+//! (a few milliseconds per frame), each finished grid point counted into the report as the
+//! thread's chunks are (`SweepReport::tally`, which gives exactly the whole sweep's report),
+//! with the same progress, rows and cancel.
 
 use crate::state::job::Job;
 use airbag_core::Design;
+use airbag_core::run::simulation::Simulator;
 use airbag_core::study::sweep::{
-    SweepControl, SweepError, SweepReport, SweepRow, SweepSpec, run_sweep, run_sweep_range,
+    Grid, PointEvaluation, SweepControl, SweepError, SweepReport, SweepRow, SweepSpec, run_sweep,
 };
-use airbag_core::study::sweep_shard::merge_sweep_reports;
 use std::sync::atomic::Ordering;
 
 /// Most rows kept for the table; a bigger grid keeps only the report's best rows.
 pub const MAX_ROWS: usize = 100_000;
-
-/// Grid points per slice in the browser (a slice is repeated until
-/// [`SLICE_TIME`](crate::state::job::SLICE_TIME) is spent).
-const SLICE_POINTS: usize = 8;
 
 /// A sweep under way: its parts are the rows finished (empty when the rows are not kept),
 /// its end the report.
@@ -61,9 +57,10 @@ impl SweepJob {
         .map_err(|e| format!("cannot start the sweep thread: {e}"))
     }
 
-    /// Starts `spec` over `base` to run in slices of the grid at each [`Job::poll`] on the
-    /// caller's thread (the browser's way; the same rows and report as [`Self::start`]): the slices'
-    /// reports are merged as a cluster sweep's shards are.
+    /// Starts `spec` over `base` to run in slices at each [`Job::poll`] on the caller's thread
+    /// (the browser's way; the same rows and report as [`Self::start`]): one simulation per
+    /// slice, so that a grid point whose measures run the landing envelope (many simulations)
+    /// is spread over frames too, and cancel stops inside it.
     pub fn start_sliced(
         base: &Design,
         spec: &SweepSpec,
@@ -72,42 +69,65 @@ impl SweepJob {
     ) -> Self {
         let (base, spec) = (base.clone(), spec.clone());
         let keep_rows = keeps_rows(total);
-        let mut next = 0;
-        let mut report: Option<SweepReport> = None;
+        let mut state: Option<Sliced> = None;
         Self::sliced(total, ctx, move |control, parts| {
-            let so_far = match report.take() {
-                Some(r) => r,
-                // The empty range checks the grid and gives the report's frame.
-                None => match run_sweep_range(&base, &spec, 0..0, control, |_| {}) {
-                    Ok(r) => r,
+            let s = match &mut state {
+                Some(s) => s,
+                None => match Grid::new(&base, &spec) {
+                    Ok(grid) => state.insert(Sliced {
+                        sim: grid.simulator(),
+                        report: SweepReport {
+                            total: grid.len(),
+                            paths: spec.parameters.iter().map(|p| p.path.clone()).collect(),
+                            ..SweepReport::default()
+                        },
+                        grid,
+                        next: 0,
+                        point: None,
+                    }),
                     Err(e) => return Some(Err(e)),
                 },
             };
-            if control.cancel.load(Ordering::Relaxed) || next >= so_far.total {
-                let mut so_far = so_far;
-                so_far.cancelled |= next < so_far.total;
-                return Some(Ok(so_far));
+            let total = s.report.total;
+            if control.cancel.load(Ordering::Relaxed) || s.next >= total {
+                let mut report = std::mem::take(&mut s.report);
+                report.cancelled |= s.next < total;
+                return Some(Ok(report));
             }
-            let end = (next + SLICE_POINTS).min(so_far.total);
-            let mut rows = Vec::new();
-            let part = run_sweep_range(&base, &spec, next..end, &SweepControl::default(), |r| {
-                if keep_rows {
-                    rows.extend_from_slice(r);
-                }
+            let index = s.next;
+            let (values, point) = s.point.get_or_insert_with(|| {
+                let values = s.grid.point(index);
+                let point = s.grid.start(&values);
+                (values, point)
             });
-            let part = match part {
-                Ok(p) => p,
-                Err(e) => return Some(Err(e)),
-            };
-            if !rows.is_empty() {
-                parts.push(rows);
+            if let Some(outcome) = s.grid.step(&mut s.sim, point) {
+                let row = SweepRow {
+                    index,
+                    values: std::mem::take(values),
+                    outcome,
+                };
+                s.point = None;
+                s.report.tally(std::slice::from_ref(&row), spec.keep_best);
+                if keep_rows {
+                    parts.push(vec![row]);
+                }
+                s.next += 1;
+                control.done.store(s.next, Ordering::Relaxed);
             }
-            report = merge_sweep_reports(&[so_far, part], spec.keep_best);
-            next = end;
-            control.done.store(end, Ordering::Relaxed);
             None
         })
     }
+}
+
+/// A sliced sweep's state between slices.
+struct Sliced {
+    grid: Grid,
+    sim: Simulator,
+    report: SweepReport,
+    /// The next grid point to finish.
+    next: usize,
+    /// Its values and evaluation, once started.
+    point: Option<(Vec<f64>, PointEvaluation)>,
 }
 
 #[cfg(test)]

@@ -15,6 +15,10 @@ use airbag_core::Design;
 use airbag_core::document::catalog::{self, Entry, Scope};
 use airbag_core::document::io::{self, Format};
 use airbag_core::document::param::{ParamPath, Split, get};
+use airbag_core::run::outputs;
+use airbag_core::study::measure::{
+    BUDGET_MASS, BUDGET_MTOW_FRACTION, Constraint, ENVELOPE_MIN_SPEED,
+};
 use airbag_core::study::sweep::{
     Grid, OUTPUTS, Objective, Outcome, SweepParameter, SweepReport, SweepRow, SweepSpec, Values,
 };
@@ -138,23 +142,69 @@ fn status_text(row: &SweepRow) -> (String, Color32) {
     }
 }
 
-fn objective_name(o: Objective) -> &'static str {
+fn objective_name(o: &Objective) -> String {
     match o {
-        Objective::MaxWork => "max work W",
-        Objective::MaxWorkRatio => "max W / ideal",
-        Objective::MinPeakG => "min peak g",
-        Objective::MinPeakPressure => "min peak pressure",
-        Objective::MinTimeAboveThreshold => "min time above threshold",
+        Objective::MaxWork => "max work W".into(),
+        Objective::MaxWorkRatio => "max W / ideal".into(),
+        Objective::MinPeakG => "min peak g".into(),
+        Objective::MinPeakPressure => "min peak pressure".into(),
+        Objective::MinTimeAboveThreshold => "min time above threshold".into(),
+        Objective::Maximize(k) => format!("max {}", measure_name(k)),
+        Objective::Minimize(k) => format!("min {}", measure_name(k)),
     }
 }
 
-const OBJECTIVES: [Objective; 5] = [
-    Objective::MaxWork,
-    Objective::MaxWorkRatio,
-    Objective::MinPeakG,
-    Objective::MinPeakPressure,
-    Objective::MinTimeAboveThreshold,
-];
+/// A measure's name as the pickers show it: the output's label, or the study measure's.
+fn measure_name(key: &str) -> String {
+    match key {
+        ENVELOPE_MIN_SPEED => "envelope's least drift speed".into(),
+        BUDGET_MTOW_FRACTION => "budget share of MTOW".into(),
+        BUDGET_MASS => "airbag system mass".into(),
+        k => outputs::parse(k).map_or_else(|_| k.to_owned(), |q| q.output.label.to_lowercase()),
+    }
+}
+
+/// The objectives the picker offers: the paper's, then the landing's (rigid-body designs).
+fn objectives(landing: bool) -> Vec<Objective> {
+    let mut out = vec![
+        Objective::MaxWork,
+        Objective::MaxWorkRatio,
+        Objective::MinPeakG,
+        Objective::MinPeakPressure,
+        Objective::MinTimeAboveThreshold,
+        Objective::Minimize(BUDGET_MASS.into()),
+    ];
+    if landing {
+        out.extend([
+            Objective::Maximize(outputs::LEAST_CLEARANCE.key.into()),
+            Objective::Maximize(ENVELOPE_MIN_SPEED.into()),
+            Objective::Minimize(outputs::SEAT_PEAK_G.key.into()),
+            Objective::Maximize(outputs::TIP_MARGIN.key.into()),
+        ]);
+    }
+    out
+}
+
+/// The measures a constraint can bound in the picker (any other key can be typed in a
+/// spec file): `(key, unit)`.
+fn constraint_measures(landing: bool) -> Vec<(&'static str, &'static str)> {
+    let mut out = vec![
+        (outputs::PEAK_G.key, "g"),
+        (outputs::PEAK_PRESSURE.key, "Pa"),
+        (outputs::END_HEIGHT.key, "m"),
+        (BUDGET_MTOW_FRACTION, "–"),
+        (BUDGET_MASS, "kg"),
+    ];
+    if landing {
+        out.extend([
+            (outputs::SEAT_PEAK_G.key, "g"),
+            (outputs::LEAST_CLEARANCE.key, "m"),
+            (outputs::TIP_MARGIN.key, "m"),
+            (ENVELOPE_MIN_SPEED, "m/s"),
+        ]);
+    }
+    out
+}
 
 /// A name that a path selector can carry (else the position is used).
 fn selector(name: &str, index: usize) -> String {
@@ -1010,10 +1060,11 @@ impl SweepView {
         ui.horizontal_wrapped(|ui| {
             ui.label("Objective:");
             egui::ComboBox::from_id_salt("sweep_objective")
-                .selected_text(objective_name(self.spec.objective))
+                .selected_text(objective_name(&self.spec.objective))
                 .show_ui(ui, |ui| {
-                    for o in OBJECTIVES {
-                        ui.selectable_value(&mut self.spec.objective, o, objective_name(o));
+                    for o in objectives(design.landing.is_some()) {
+                        let name = objective_name(&o);
+                        ui.selectable_value(&mut self.spec.objective, o, name);
                     }
                 })
                 .response
@@ -1038,6 +1089,7 @@ impl SweepView {
                 .accessible_name("Keep best");
         });
         criteria_override_ui(ui, &mut self.spec, base);
+        constraints_ui(ui, &mut self.spec, base);
     }
 
     fn grid_points(&self) -> Option<usize> {
@@ -1369,6 +1421,79 @@ fn criteria_override_ui(ui: &mut Ui, spec: &mut SweepSpec, base: &Design) {
                 }
             }
         });
+}
+
+/// The spec's constraints: one row each (measure, bound, value, remove), and a button to add
+/// one. A design that breaks one is not valid; an envelope measure runs the landing envelope
+/// (the spec's `envelope` settings) on each design.
+fn constraints_ui(ui: &mut Ui, spec: &mut SweepSpec, base: &Design) {
+    let measures = constraint_measures(base.landing.is_some());
+    let mut remove = None;
+    egui::Grid::new("sweep_constraints")
+        .num_columns(4)
+        .spacing([8.0, 4.0])
+        .show(ui, |ui| {
+            for (k, c) in spec.constraints.iter_mut().enumerate() {
+                egui::ComboBox::from_id_salt(("sweep_constraint", k))
+                    .selected_text(measure_name(&c.measure))
+                    .show_ui(ui, |ui| {
+                        for (key, _) in &measures {
+                            ui.selectable_value(
+                                &mut c.measure,
+                                (*key).to_owned(),
+                                measure_name(key),
+                            );
+                        }
+                    })
+                    .response
+                    .accessible_name(format!("Constraint {}: measure", k + 1));
+                let upper = c.max.is_some() || c.min.is_none();
+                let mut at_most = upper;
+                egui::ComboBox::from_id_salt(("sweep_constraint_bound", k))
+                    .selected_text(if at_most { "≤" } else { "≥" })
+                    .show_ui(ui, |ui| {
+                        ui.selectable_value(&mut at_most, true, "≤");
+                        ui.selectable_value(&mut at_most, false, "≥");
+                    })
+                    .response
+                    .accessible_name(format!("Constraint {}: bound", k + 1));
+                let mut v = c.max.or(c.min).unwrap_or(0.0);
+                let unit = measures
+                    .iter()
+                    .find(|(key, _)| *key == c.measure)
+                    .map_or("", |(_, u)| *u);
+                ui.add(exact(&mut v).suffix(format!(" {unit}")))
+                    .accessible_name(format!("Constraint {}: value", k + 1));
+                (c.min, c.max) = if at_most {
+                    (None, Some(v))
+                } else {
+                    (Some(v), None)
+                };
+                if ui.small_button("🗑").on_hover_text("Remove").clicked() {
+                    remove = Some(k);
+                }
+                ui.end_row();
+            }
+        });
+    if let Some(k) = remove {
+        spec.constraints.remove(k);
+    }
+    if ui
+        .button("➕ Add constraint")
+        .on_hover_text("Bound a result every valid design must keep (e.g. seat g ≤ 15, clearance ≥ 5 cm, budget ≤ 10 % of MTOW)")
+        .clicked()
+    {
+        let (measure, max) = if base.landing.is_some() {
+            (outputs::SEAT_PEAK_G.key, 15.0)
+        } else {
+            (outputs::PEAK_G.key, 15.0)
+        };
+        spec.constraints.push(Constraint {
+            measure: measure.to_owned(),
+            min: None,
+            max: Some(max),
+        });
+    }
 }
 
 /// A number in the table: four significant digits.

@@ -140,7 +140,7 @@ pub enum LandingEnvelopeError {
 
 /// Checks the spec: directions finite and at most [`MAX_DIRECTIONS`], speeds positive, the
 /// tolerance below the scan step and at most 10⁴ steps.
-fn check_spec(spec: &LandingEnvelopeSpec) -> Result<(), LandingEnvelopeError> {
+pub(crate) fn check_spec(spec: &LandingEnvelopeSpec) -> Result<(), LandingEnvelopeError> {
     let bad = |s: String| Err(LandingEnvelopeError::Spec(s));
     if spec.directions_deg.is_empty() || spec.directions_deg.len() > MAX_DIRECTIONS {
         return bad(format!(

@@ -3,9 +3,13 @@
 //! The varied parameters of a [`SweepSpec`] (those with more than one value) are mapped to
 //! the unit cube of their `[min, max]` bounds; the search starts from the best grid point and
 //! honours the criteria by an extreme barrier (an invalid design, a failed run or a run that
-//! fails a criterion or oscillates costs `BARRIER`), the usual treatment of hard constraints in
-//! derivative-free search (Audet & Dennis 2006, *Mesh adaptive direct search*). Nelder & Mead
-//! (1965) with argmin's default coefficients. Deterministic.
+//! fails a criterion or oscillates costs `BARRIER` times [`MOST_VIOLATION`]), the usual
+//! treatment of hard constraints in derivative-free search (Audet & Dennis 2006, *Mesh
+//! adaptive direct search*). A design that passes but breaks the spec's constraints costs
+//! `BARRIER·(1 + v)`, `v` its summed relative violation ([`crate::study::measure::Constraint`]):
+//! every feasible design ranks above every infeasible one, and among infeasible ones the
+//! search is led towards feasibility (a progressive barrier, after Audet & Dennis 2009).
+//! Nelder & Mead (1965) with argmin's default coefficients. Deterministic.
 
 use crate::document::design::Design;
 use crate::study::sweep::{Grid, Outcome, SweepError, SweepReport, SweepSpec};
@@ -14,8 +18,24 @@ use argmin::solver::neldermead::NelderMead;
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// Cost of a point that is not a valid design.
+/// Cost of a point that is not a valid design, times `1 +` its violation.
 pub const BARRIER: f64 = 1e30;
+
+/// The violation a design that fails to run, fails a criterion or oscillates counts as (–):
+/// more than any constraint's (those are capped below it).
+pub const MOST_VIOLATION: f64 = 1e6;
+
+/// The cost the search minimises for an outcome: `−score` for a valid design, the barrier
+/// (see the module docs) for any other.
+pub fn cost(outcome: &Outcome) -> f64 {
+    match outcome {
+        Outcome::Ran(m) if m.valid => -m.score,
+        Outcome::Ran(m) if m.passes && m.violation > 0.0 => {
+            BARRIER * (1.0 + m.violation.min(MOST_VIOLATION - 2.0))
+        }
+        _ => BARRIER * MOST_VIOLATION,
+    }
+}
 
 /// Settings of the continuous search.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -108,12 +128,9 @@ impl CostFunction for Problem<'_> {
         self.evaluations.fetch_add(1, Ordering::Relaxed);
         // Leaving the box costs the barrier too, so the simplex stays inside.
         if u.iter().any(|x| !(0.0..=1.0).contains(x)) {
-            return Ok(BARRIER);
+            return Ok(BARRIER * MOST_VIOLATION);
         }
-        Ok(match self.grid.evaluate(&self.values(u)) {
-            Outcome::Ran(m) if m.valid => -m.score,
-            _ => BARRIER,
-        })
+        Ok(cost(&self.grid.evaluate(&self.values(u))))
     }
 }
 

@@ -14,6 +14,12 @@ use crate::document::validate::fmt_value;
 use crate::run::outputs::{self, Output};
 use crate::run::results::Summary;
 use crate::run::simulation::{RunOptions, SimError, Simulator};
+use crate::sizing::budget::weight_budget;
+use crate::study::landing_envelope::{
+    EnvelopeControl, LandingEnvelope, LandingEnvelopeError, LandingEnvelopeSpec,
+    LandingEnvelopeSteps, check_spec,
+};
+use crate::study::measure::{Constraint, Measure, MeasureError};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -91,7 +97,7 @@ pub struct SweepParameter {
 }
 
 /// What to rank the valid designs by.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Objective {
     /// Largest work done by the bags `W` (the paper's choice). Default.
     #[default]
@@ -104,30 +110,33 @@ pub enum Objective {
     MinPeakPressure,
     /// Shortest time above the g threshold.
     MinTimeAboveThreshold,
+    /// Largest value of a measure ([`crate::study::measure`]: any output of the run, e.g.
+    /// `least_clearance_m`, or `envelope.min_speed_mps`, `budget.mtow_fraction`).
+    Maximize(String),
+    /// Smallest value of a measure (as [`Objective::Maximize`]).
+    Minimize(String),
+}
+
+impl std::fmt::Display for Objective {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let (key, sign) = self.measure();
+        write!(f, "{} {key}", if sign > 0.0 { "max" } else { "min" })
+    }
 }
 
 impl Objective {
-    /// The output it ranks by, and the sign that makes larger better.
-    pub fn output(self) -> (&'static Output, f64) {
+    /// The key of the measure it ranks by ([`crate::study::measure`]), and the sign that
+    /// makes larger better.
+    pub fn measure(&self) -> (&str, f64) {
         match self {
-            Objective::MaxWork => (&outputs::WORK, 1.0),
-            Objective::MaxWorkRatio => (&outputs::WORK_RATIO, 1.0),
-            Objective::MinPeakG => (&outputs::PEAK_G, -1.0),
-            Objective::MinPeakPressure => (&outputs::PEAK_PRESSURE, -1.0),
-            Objective::MinTimeAboveThreshold => (&outputs::TIME_ABOVE_THRESHOLD, -1.0),
+            Objective::MaxWork => (outputs::WORK.key, 1.0),
+            Objective::MaxWorkRatio => (outputs::WORK_RATIO.key, 1.0),
+            Objective::MinPeakG => (outputs::PEAK_G.key, -1.0),
+            Objective::MinPeakPressure => (outputs::PEAK_PRESSURE.key, -1.0),
+            Objective::MinTimeAboveThreshold => (outputs::TIME_ABOVE_THRESHOLD.key, -1.0),
+            Objective::Maximize(k) => (k, 1.0),
+            Objective::Minimize(k) => (k, -1.0),
         }
-    }
-
-    /// A score where larger is better.
-    pub fn score(self, s: &Summary) -> f64 {
-        let (output, sign) = self.output();
-        let v = output.read(s).unwrap_or(f64::NAN);
-        if sign < 0.0 { -v } else { v }
-    }
-
-    /// The objective's value as people read it (W, ratio, g, Pa or s).
-    pub fn value(self, s: &Summary) -> f64 {
-        self.score(s).abs()
     }
 }
 
@@ -149,6 +158,15 @@ pub struct SweepSpec {
     pub oscillation_filter: bool,
     /// What ranks the valid designs. Default `MaxWork`.
     pub objective: Objective,
+    /// Bounds on measures ([`crate::study::measure`]) a valid design must also keep, e.g.
+    /// `(measure: "seat_peak_g", max: Some(15.0))`. Default none.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub constraints: Vec<Constraint>,
+    /// The landing envelope searched on each design when the objective or a constraint is
+    /// `envelope.min_speed_mps` (its directions, largest speed, scan step and tolerance).
+    /// Default `None`: the envelope's defaults.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub envelope: Option<LandingEnvelopeSpec>,
     /// Integrator tolerance for the sweep (replaces the design's). Default 1e-5: W within
     /// 3e-5 and peaks within 0.01 % of a converged run for the TL Stream (at 1e-4 the error
     /// in W, ~0.1 %, exceeds the spread of W between the best designs).
@@ -174,6 +192,8 @@ impl Default for SweepSpec {
             criteria: None,
             oscillation_filter: true,
             objective: Objective::MaxWork,
+            constraints: Vec::new(),
+            envelope: None,
             rtol: Some(1e-5),
             keep_best: 100,
             early_exit: false,
@@ -211,6 +231,17 @@ pub enum SweepError {
     /// No parameters, or too many grid points.
     #[error("{0}")]
     Grid(String),
+    /// The objective or a constraint names a measure the base design cannot have.
+    #[error("{field}: {source}")]
+    Measure {
+        /// `objective` or `constraints[K].measure`.
+        field: String,
+        /// Why.
+        source: MeasureError,
+    },
+    /// The envelope settings are unusable.
+    #[error("envelope: {0}")]
+    Envelope(String),
 }
 
 /// How one grid point came out.
@@ -251,6 +282,8 @@ pub struct Metrics {
     pub objective: f64,
     /// The objective as a score, larger is better.
     pub score: f64,
+    /// The constraints' summed [`Constraint::violation`] (–): 0 when every constraint holds.
+    pub violation: f64,
 }
 
 impl Metrics {
@@ -273,7 +306,7 @@ impl Metrics {
 }
 
 /// The field names of a saved [`Metrics`]: the outputs' keys, then the flags.
-const METRIC_FIELDS: [&str; OUTPUTS.len() + 5] = [
+const METRIC_FIELDS: [&str; OUTPUTS.len() + 6] = [
     OUTPUTS[0].key,
     OUTPUTS[1].key,
     OUTPUTS[2].key,
@@ -286,6 +319,7 @@ const METRIC_FIELDS: [&str; OUTPUTS.len() + 5] = [
     "valid",
     "objective",
     "score",
+    "violation",
 ];
 
 impl Serialize for Metrics {
@@ -300,6 +334,7 @@ impl Serialize for Metrics {
         st.serialize_field("valid", &self.valid)?;
         st.serialize_field("objective", &self.objective)?;
         st.serialize_field("score", &self.score)?;
+        st.serialize_field("violation", &self.violation)?;
         st.end()
     }
 }
@@ -319,7 +354,7 @@ impl<'de> Deserialize<'de> for Metrics {
                 use serde::de::Error;
                 let mut values = [None; OUTPUTS.len()];
                 let (mut oscillating, mut passes, mut valid) = (None, None, None);
-                let (mut objective, mut score) = (None, None);
+                let (mut objective, mut score, mut violation) = (None, None, None);
                 while let Some(key) = map.next_key::<String>()? {
                     match key.as_str() {
                         "oscillating" => oscillating = Some(map.next_value()?),
@@ -327,6 +362,7 @@ impl<'de> Deserialize<'de> for Metrics {
                         "valid" => valid = Some(map.next_value()?),
                         "objective" => objective = Some(map.next_value()?),
                         "score" => score = Some(map.next_value()?),
+                        "violation" => violation = Some(map.next_value()?),
                         k => match OUTPUTS.iter().position(|o| o.key == k) {
                             Some(i) => values[i] = Some(map.next_value()?),
                             None => {
@@ -347,6 +383,8 @@ impl<'de> Deserialize<'de> for Metrics {
                     valid: valid.ok_or_else(|| A::Error::missing_field("valid"))?,
                     objective: objective.ok_or_else(|| A::Error::missing_field("objective"))?,
                     score: score.ok_or_else(|| A::Error::missing_field("score"))?,
+                    // Rows saved before constraints existed had none to break.
+                    violation: violation.unwrap_or(0.0),
                 })
             }
         }
@@ -419,6 +457,14 @@ pub struct Grid {
     paths: Vec<(ParamPath, Split)>,
     values: Vec<Vec<f64>>,
     spec: SweepSpec,
+    /// The objective's measure and its sign (larger is better).
+    objective: (Measure, f64),
+    /// Each constraint's measure.
+    constraints: Vec<Measure>,
+    /// The envelope searched on each design, when a measure needs it.
+    envelope: Option<LandingEnvelopeSpec>,
+    /// True when a measure needs the weight budget.
+    budget: bool,
 }
 
 /// Most grid points a sweep accepts: 2^40 (on a 32-bit target such as the browser's wasm32,
@@ -491,11 +537,34 @@ impl Grid {
             paths.push((path, p.split));
             values.push(v);
         }
+        let measure = |field: String, key: &str| {
+            Measure::for_design(key, &base).map_err(|source| SweepError::Measure { field, source })
+        };
+        let (key, sign) = spec.objective.measure();
+        let objective = (measure("objective".into(), key)?, sign);
+        let constraints = spec
+            .constraints
+            .iter()
+            .enumerate()
+            .map(|(k, c)| measure(format!("constraints[{k}].measure"), &c.measure))
+            .collect::<Result<Vec<_>, _>>()?;
+        let all = || std::iter::once(&objective.0).chain(&constraints);
+        let envelope = all()
+            .any(Measure::needs_envelope)
+            .then(|| spec.envelope.clone().unwrap_or_default());
+        if let Some(e) = &envelope {
+            check_spec(e).map_err(|e| SweepError::Envelope(e.to_string()))?;
+        }
+        let budget = all().any(Measure::needs_budget);
         Ok(Self {
             base,
             paths,
             values,
             spec: spec.clone(),
+            objective,
+            constraints,
+            envelope,
+            budget,
         })
     }
 
@@ -543,28 +612,144 @@ impl Grid {
 
     /// [`Self::evaluate`] with a reused simulator (from [`Self::simulator`]).
     pub fn evaluate_with(&self, sim: &mut Simulator, values: &[f64]) -> Outcome {
-        let d = self.design(values);
-        match sim.run(&d, RunOptions { trace: false }) {
-            Ok(run) => Outcome::Ran(self.metrics(&run.summary)),
-            Err(SimError::Invalid(p)) => Outcome::Invalid(
-                p.0.first()
-                    .map(ToString::to_string)
-                    .unwrap_or_else(|| p.to_string()),
-            ),
-            Err(e) => Outcome::Failed(e.to_string()),
+        let mut point = self.start(values);
+        loop {
+            if let Some(outcome) = self.step(sim, &mut point) {
+                return outcome;
+            }
         }
     }
 
-    /// The metrics a sweep keeps from a summary.
+    /// [`Self::evaluate_with`] that reads `cancel` between the simulations of one point (a
+    /// point whose measures run the landing envelope takes many): `None` when cancelled.
+    pub fn evaluate_until(
+        &self,
+        sim: &mut Simulator,
+        values: &[f64],
+        cancel: &AtomicBool,
+    ) -> Option<Outcome> {
+        let mut point = self.start(values);
+        loop {
+            if let Some(outcome) = self.step(sim, &mut point) {
+                return Some(outcome);
+            }
+            if cancel.load(Ordering::Relaxed) {
+                return None;
+            }
+        }
+    }
+
+    /// True when each point runs the landing envelope search besides its own run.
+    pub fn runs_envelopes(&self) -> bool {
+        self.envelope.is_some()
+    }
+
+    /// The evaluation of one point, ready to [`Self::step`].
+    pub fn start(&self, values: &[f64]) -> PointEvaluation {
+        PointEvaluation {
+            design: self.design(values),
+            summary: None,
+            envelope: None,
+        }
+    }
+
+    /// Runs the next simulation of `point`'s evaluation: its own run first, then (when a
+    /// measure needs it) one run of the envelope search at a time. Gives the outcome once the
+    /// point is finished.
+    pub fn step(&self, sim: &mut Simulator, point: &mut PointEvaluation) -> Option<Outcome> {
+        if point.summary.is_none() {
+            let run = match sim.run(&point.design, RunOptions { trace: false }) {
+                Ok(run) => run,
+                Err(e) => return Some(failure(e)),
+            };
+            // A run that already fails the criteria (or oscillates) is not valid whatever
+            // its envelope: the envelope is searched only for a design that could rank.
+            let could_rank =
+                run.summary.passes && !(self.spec.oscillation_filter && run.summary.oscillating);
+            if let Some(spec) = self.envelope.as_ref().filter(|_| could_rank) {
+                match LandingEnvelopeSteps::new(&point.design, spec) {
+                    Ok(steps) => point.envelope = Some(steps),
+                    Err(LandingEnvelopeError::Design(e)) => return Some(failure(e)),
+                    Err(e) => return Some(Outcome::Invalid(e.to_string())),
+                }
+            }
+            point.summary = Some(run.summary);
+            return self.finish_if_done(point);
+        }
+        if let Some(steps) = &mut point.envelope {
+            steps.step(&EnvelopeControl::default());
+        }
+        self.finish_if_done(point)
+    }
+
+    /// The outcome of `point` once its envelope (if any) is finished.
+    fn finish_if_done(&self, point: &PointEvaluation) -> Option<Outcome> {
+        let s = point.summary.as_ref()?;
+        let envelope = match &point.envelope {
+            Some(steps) if !steps.finished() => return None,
+            Some(steps) => Some(steps.envelope()),
+            None => None,
+        };
+        let budget = if self.budget {
+            match weight_budget(&point.design) {
+                Ok(b) => Some((b.mtow_fraction_after, b.total_mass_kg)),
+                Err(p) => {
+                    return Some(Outcome::Invalid(
+                        p.0.first()
+                            .map(ToString::to_string)
+                            .unwrap_or_else(|| p.to_string()),
+                    ));
+                }
+            }
+        } else {
+            None
+        };
+        Some(Outcome::Ran(self.metrics_with(
+            s,
+            envelope.as_ref(),
+            budget,
+        )))
+    }
+
+    /// The metrics a sweep keeps from a summary (for a spec whose measures are all outputs of
+    /// the run; [`Self::step`] gives the others).
     pub fn metrics(&self, s: &Summary) -> Metrics {
-        let valid = s.passes && !(self.spec.oscillation_filter && s.oscillating);
+        self.metrics_with(s, None, None)
+    }
+
+    /// The metrics from a summary, the envelope and the budget's `(mtow_fraction,
+    /// total_mass_kg)`. A measure without a value makes the objective NaN or breaks its
+    /// constraint without bound; a design that does not pass or oscillates has no envelope
+    /// searched (its envelope measure is NaN: it cannot rank anyway).
+    pub fn metrics_with(
+        &self,
+        s: &Summary,
+        envelope: Option<&LandingEnvelope>,
+        budget: Option<(f64, f64)>,
+    ) -> Metrics {
+        let passing = s.passes && !(self.spec.oscillation_filter && s.oscillating);
+        let value = |m: &Measure| m.value(s, envelope, budget).unwrap_or(f64::NAN);
+        let violation: f64 = self
+            .constraints
+            .iter()
+            .zip(&self.spec.constraints)
+            .map(|(m, c)| c.violation(value(m)))
+            .sum();
+        let (measure, sign) = &self.objective;
+        let v = value(measure);
         Metrics {
             values: OUTPUTS.map(|o| o.read(s).unwrap_or(f64::NAN)),
             oscillating: s.oscillating,
             passes: s.passes,
-            valid,
-            objective: self.spec.objective.value(s),
-            score: self.spec.objective.score(s),
+            valid: passing && violation == 0.0 && !v.is_nan(),
+            // The built-in objectives read as magnitudes (W, ratio, g, Pa, s); a measure
+            // as its value.
+            objective: match self.spec.objective {
+                Objective::Maximize(_) | Objective::Minimize(_) => v,
+                _ => v.abs(),
+            },
+            score: if *sign < 0.0 { -v } else { v },
+            violation,
         }
     }
 
@@ -576,6 +761,50 @@ impl Grid {
     /// The base design (with the spec's criteria and tolerance).
     pub fn base(&self) -> &Design {
         &self.base
+    }
+}
+
+/// One grid point's evaluation under way ([`Grid::start`], [`Grid::step`]).
+pub struct PointEvaluation {
+    design: Design,
+    summary: Option<Summary>,
+    envelope: Option<LandingEnvelopeSteps>,
+}
+
+/// A run that did not finish, as an outcome.
+fn failure(e: SimError) -> Outcome {
+    match e {
+        SimError::Invalid(p) => Outcome::Invalid(
+            p.0.first()
+                .map(ToString::to_string)
+                .unwrap_or_else(|| p.to_string()),
+        ),
+        e => Outcome::Failed(e.to_string()),
+    }
+}
+
+impl SweepReport {
+    /// Counts finished `rows` in (evaluated, valid, invalid, failed, oscillating) and keeps the
+    /// best `keep` valid rows, best first.
+    pub fn tally(&mut self, rows: &[SweepRow], keep: usize) {
+        for r in rows {
+            match &r.outcome {
+                Outcome::Invalid(_) => self.invalid_designs += 1,
+                Outcome::Failed(_) => self.failed_runs += 1,
+                Outcome::Ran(m) => {
+                    if m.valid {
+                        self.valid += 1;
+                    } else if m.passes && m.oscillating {
+                        self.oscillating += 1;
+                    }
+                }
+            }
+        }
+        self.best
+            .extend(rows.iter().filter(|r| r.is_valid()).cloned());
+        self.best.sort_by(better);
+        self.best.truncate(keep.max(1));
+        self.evaluated += rows.len();
     }
 }
 
@@ -626,42 +855,32 @@ pub fn run_sweep_range(
             break;
         }
         let end = (start + CHUNK).min(stop);
-        let rows: Vec<SweepRow> = (start..end)
+        let rows: Vec<Option<SweepRow>> = (start..end)
             .into_par_iter()
             .map_init(
                 || grid.simulator(),
                 |sim, index| {
                     let values = grid.point(index);
-                    let outcome = grid.evaluate_with(sim, &values);
-                    SweepRow {
+                    let outcome = grid.evaluate_until(sim, &values, &control.cancel)?;
+                    control.done.fetch_add(1, Ordering::Relaxed);
+                    Some(SweepRow {
                         index,
                         values,
                         outcome,
-                    }
+                    })
                 },
             )
             .collect();
-        for r in &rows {
-            match &r.outcome {
-                Outcome::Invalid(_) => report.invalid_designs += 1,
-                Outcome::Failed(_) => report.failed_runs += 1,
-                Outcome::Ran(m) => {
-                    if m.valid {
-                        report.valid += 1;
-                    } else if m.passes && m.oscillating {
-                        report.oscillating += 1;
-                    }
-                }
-            }
-        }
-        report
-            .best
-            .extend(rows.iter().filter(|r| r.is_valid()).cloned());
-        report.best.sort_by(better);
-        report.best.truncate(keep);
-        report.evaluated += rows.len();
+        // A point cancelled inside its envelope search is dropped (not counted).
+        let finished = rows.iter().all(Option::is_some);
+        let rows: Vec<SweepRow> = rows.into_iter().flatten().collect();
+        report.tally(&rows, keep);
         control.done.store(report.evaluated, Ordering::Relaxed);
         on_rows(&rows);
+        if !finished {
+            report.cancelled = true;
+            break;
+        }
         start = end;
     }
     Ok(report)
@@ -735,6 +954,7 @@ mod tests {
             valid: true,
             objective: 49312.5,
             score: 49312.5,
+            violation: 0.0,
         };
         let json = serde_json::to_string(&m).unwrap();
         assert_eq!(
@@ -742,7 +962,7 @@ mod tests {
             "{\"work_j\":49312.5,\"work_ratio\":0.5,\"peak_g\":14.25,\"peak_pressure_pa\":12000.0,\
              \"end_height_m\":0.05,\"end_velocity_mps\":-1.5,\"time_above_threshold_s\":0.0,\
              \"oscillating\":false,\"passes\":true,\"valid\":true,\"objective\":49312.5,\
-             \"score\":49312.5}"
+             \"score\":49312.5,\"violation\":0.0}"
         );
         assert_eq!(serde_json::from_str::<Metrics>(&json).unwrap(), m);
         let ron = ron::to_string(&m).unwrap();
@@ -816,5 +1036,142 @@ mod tests {
         let r = run_sweep(&d, &spec, &SweepControl::default(), |_| {}).unwrap();
         assert_eq!(r.invalid_designs, 1);
         assert_eq!(r.valid, 0);
+    }
+
+    /// An envelope objective ranks by each design's envelope: every row's objective is the
+    /// smallest limiting drift speed of the envelope searched on its own (the same search), and
+    /// the rows come best first.
+    #[test]
+    fn the_envelope_minimum_is_an_objective() {
+        use crate::study::landing_envelope::{EnvelopeControl, run_landing_envelope};
+        use crate::study::measure::{ENVELOPE_MIN_SPEED, min_limiting_speed};
+        let d = preset("tl-stream-level.ron").unwrap().unwrap();
+        let envelope = LandingEnvelopeSpec {
+            directions_deg: vec![0.0, 90.0],
+            max_speed_mps: 2.0,
+            tolerance_mps: 0.25,
+            scan_step_mps: 1.0,
+        };
+        let spec = SweepSpec {
+            parameters: vec![SweepParameter {
+                path: "landing.touchdown.roll_deg".into(),
+                values: Values::List(vec![0.0, 4.0]),
+                split: Split::Each,
+            }],
+            objective: Objective::Maximize(ENVELOPE_MIN_SPEED.into()),
+            envelope: Some(envelope.clone()),
+            rtol: Some(1e-4),
+            ..SweepSpec::default()
+        };
+        let g = Grid::new(&d, &spec).unwrap();
+        assert!(g.runs_envelopes());
+        let r = run_sweep(&d, &spec, &SweepControl::default(), |_| {}).unwrap();
+        assert_eq!(r.evaluated, 2);
+        assert!(!r.best.is_empty(), "{r:?}");
+        for row in &r.best {
+            let e = run_landing_envelope(
+                &g.design(&row.values),
+                &envelope,
+                &EnvelopeControl::default(),
+                |_| {},
+            )
+            .unwrap();
+            let m = row.metrics().unwrap();
+            assert_eq!(m.objective, min_limiting_speed(&e), "{row:?}");
+            assert_eq!(m.score, m.objective);
+        }
+        for w in r.best.windows(2) {
+            assert!(w[0].metrics().unwrap().score >= w[1].metrics().unwrap().score);
+        }
+        // A cancelled envelope sweep stops inside its first points and counts none of them.
+        let control = SweepControl::default();
+        control.cancel.store(true, Ordering::Relaxed);
+        let c = run_sweep(&d, &spec, &control, |_| {}).unwrap();
+        assert!(c.cancelled);
+        assert_eq!(c.evaluated, 0);
+    }
+
+    /// Constraints make a design infeasible: a sweep keeps only the rows that hold them
+    /// (the others are not valid), and the optimiser's cost ranks every feasible design above
+    /// every infeasible one, the less infeasible first.
+    #[test]
+    fn infeasible_designs_rank_below_feasible_ones() {
+        use crate::study::optimize::{BARRIER, cost};
+        let d = preset("tl-stream.ron").unwrap().unwrap();
+        let free = run_sweep(&d, &small_spec(), &SweepControl::default(), |_| {}).unwrap();
+        let g = Grid::new(&d, &small_spec()).unwrap();
+        let peaks: Vec<f64> = (0..g.len())
+            .filter_map(|k| match g.evaluate(&g.point(k)) {
+                Outcome::Ran(m) if m.valid => m.value(&outputs::PEAK_G),
+                _ => None,
+            })
+            .collect();
+        assert!(peaks.len() >= 2, "{peaks:?}");
+        let mut sorted = peaks.clone();
+        sorted.sort_by(f64::total_cmp);
+        // A bound between the two lowest peaks: only the lowest-peak design holds it.
+        let bound = 0.5 * (sorted[0] + sorted[1]);
+        let mut spec = small_spec();
+        spec.constraints = vec![format!("peak_g<={bound}").parse().unwrap()];
+        let bounded = run_sweep(&d, &spec, &SweepControl::default(), |_| {}).unwrap();
+        let holding = peaks.iter().filter(|&&p| p <= bound).count();
+        assert!(holding >= 1 && holding < peaks.len());
+        assert_eq!(bounded.valid, holding, "{bounded:?}");
+        assert!(free.valid > bounded.valid);
+        let best = &bounded.best[0];
+        assert_eq!(
+            best.metrics().unwrap().value(&outputs::PEAK_G),
+            Some(sorted[0])
+        );
+        // Every point's cost under the constraint: feasible ones negative, the others at least
+        // the barrier and ordered by how far over the bound their peak is.
+        let g = Grid::new(&d, &spec).unwrap();
+        let mut infeasible: Vec<(f64, f64)> = Vec::new();
+        for k in 0..g.len() {
+            let o = g.evaluate(&g.point(k));
+            let c = cost(&o);
+            match &o {
+                Outcome::Ran(m) if m.valid => assert!(c < 0.0 && m.violation == 0.0),
+                Outcome::Ran(m) if m.passes => {
+                    assert!(m.violation > 0.0 && c > BARRIER);
+                    infeasible.push((m.value(&outputs::PEAK_G).unwrap(), c));
+                }
+                _ => assert!(c >= BARRIER),
+            }
+        }
+        infeasible.sort_by(|a, b| a.0.total_cmp(&b.0));
+        assert!(!infeasible.is_empty());
+        for w in infeasible.windows(2) {
+            assert!(w[0].1 <= w[1].1, "{infeasible:?}");
+        }
+    }
+
+    /// A constraint or objective on an output the base design cannot produce is refused with
+    /// its field: the clearance or the envelope of a vertical-only design.
+    #[test]
+    fn a_measure_the_design_cannot_have_is_refused_with_its_field() {
+        let d = preset("tl-stream.ron").unwrap().unwrap();
+        let mut spec = small_spec();
+        spec.constraints = vec!["least_clearance_m>=0.05".parse().unwrap()];
+        let e = Grid::new(&d, &spec).unwrap_err();
+        assert!(
+            matches!(&e, SweepError::Measure { field, source: MeasureError::NeedsLanding { .. } } if field == "constraints[0].measure"),
+            "{e}"
+        );
+        let mut spec = small_spec();
+        spec.objective = Objective::Maximize("envelope.min_speed_mps".into());
+        let e = Grid::new(&d, &spec).unwrap_err();
+        assert!(
+            matches!(&e, SweepError::Measure { field, .. } if field == "objective"),
+            "{e}"
+        );
+        // The budget is a measure of any design.
+        let mut spec = small_spec();
+        spec.constraints = vec!["budget.mtow_fraction<=0.10".parse().unwrap()];
+        let r = run_sweep(&d, &spec, &SweepControl::default(), |_| {}).unwrap();
+        let fraction = crate::sizing::budget::weight_budget(&d)
+            .unwrap()
+            .mtow_fraction_after;
+        assert_eq!(r.valid > 0, fraction <= 0.10, "{fraction}");
     }
 }

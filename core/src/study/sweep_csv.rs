@@ -96,6 +96,7 @@ mod tests {
                 valid: true,
                 objective: 1.0,
                 score: 1.0,
+                violation: 0.0,
             }),
         };
         let bad = SweepRow {
