@@ -331,3 +331,49 @@ fn the_parameter_picker_shows_labels_units_and_paths() {
         "{items:?}"
     );
 }
+
+/// With a rigid-body design, the sweep window offers the landing objectives: picking "max least
+/// airframe clearance" and then the envelope's least drift speed sets the spec's objective, and
+/// "Add constraint" adds a seat-g bound (a vertical design's picker has neither landing
+/// objective).
+#[test]
+fn the_landing_objectives_are_selectable_in_the_sweep_window() {
+    use airbag_core::document::presets::preset;
+    use airbag_core::study::sweep::Objective;
+    let mut h = harness(WorkbenchApp::with_design(
+        preset("tl-stream-level.ron").unwrap().unwrap(),
+    ));
+    open_sweep_window(&mut h);
+    h.get_by_label("Objective").click();
+    h.run();
+    h.get_by_label("max least airframe clearance").click();
+    h.run();
+    assert_eq!(
+        h.state_mut().sweep_view().spec().objective,
+        Objective::Maximize("least_clearance_m".into())
+    );
+    h.get_by_label("Objective").click();
+    h.run();
+    h.get_by_label("max envelope's least drift speed").click();
+    h.run();
+    assert_eq!(
+        h.state_mut().sweep_view().spec().objective,
+        Objective::Maximize("envelope.min_speed_mps".into())
+    );
+    h.get_by_label("➕ Add constraint").click();
+    h.run();
+    let c = h.state_mut().sweep_view().spec().constraints.clone();
+    assert_eq!(c.len(), 1);
+    assert_eq!(
+        (c[0].measure.as_str(), c[0].max),
+        ("seat_peak_g", Some(15.0))
+    );
+    assert!(h.query_by_label("Constraint 1: value").is_some());
+
+    let mut h = harness(WorkbenchApp::default());
+    open_sweep_window(&mut h);
+    h.get_by_label("Objective").click();
+    h.run();
+    assert!(h.query_by_label("max least airframe clearance").is_none());
+    assert!(h.query_by_label("max work W").is_some());
+}

@@ -70,3 +70,102 @@ fn a_vertical_design_is_refused_with_the_reason() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("no landing section"), "{err}");
 }
+
+/// `airbag sweep` and `airbag optimize` on landing results: the landing sweep spec ranks by the
+/// least airframe clearance under its constraints, `--maximize envelope.min_speed_mps` ranks
+/// by the envelope searched on each design, and a constraint on an output the design cannot
+/// have, or written wrongly, is refused with its field.
+#[test]
+fn sweeps_and_optimisers_search_on_landing_results() {
+    let spec = "presets/tl-stream-landing-sweep.ron";
+    let v = json(&airbag(&["sweep", spec, "--json"]));
+    assert_eq!(v["objective"], "Maximize(\"least_clearance_m\")");
+    assert_eq!(
+        v["constraints"],
+        serde_json::json!(["seat_peak_g <= 15", "budget.mtow_fraction <= 0.1"])
+    );
+    let best = v["best"].as_array().unwrap();
+    assert!(!best.is_empty() && best.len() <= 6, "{v}");
+    let objectives: Vec<f64> = best
+        .iter()
+        .map(|r| r["objective"].as_f64().unwrap())
+        .collect();
+    assert!(
+        objectives.windows(2).all(|w| w[0] >= w[1]),
+        "{objectives:?}"
+    );
+    assert!(
+        objectives.iter().all(|c| *c > 0.0),
+        "no strike: positive clearances"
+    );
+    // The best row's clearance is the one a run of that design gives.
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../presets/tl-stream-landing-sweep.ron"
+    ))
+    .unwrap();
+    let sweep: airbag_core::study::sweep::SweepSpec = ron::from_str(&text).unwrap();
+    let base = airbag_core::document::presets::preset("tl-stream-level.ron")
+        .unwrap()
+        .unwrap();
+    let grid = airbag_core::study::sweep::Grid::new(&base, &sweep).unwrap();
+    let values: Vec<f64> = sweep
+        .parameters
+        .iter()
+        .map(|p| best[0]["parameters"][&p.path].as_f64().unwrap())
+        .collect();
+    use airbag_core::run::simulation::{RunOptions, Simulator};
+    let run = Simulator::new()
+        .run(&grid.design(&values), RunOptions { trace: false })
+        .unwrap();
+    let clearance = run.summary.landing.unwrap().clearance.unwrap().least_m;
+    assert_eq!(clearance, objectives[0]);
+
+    let v = json(&airbag(&[
+        "sweep",
+        spec,
+        "--maximize",
+        "envelope.min_speed_mps",
+        "--constraint",
+        "least_clearance_m>=0.1",
+        "--json",
+    ]));
+    assert_eq!(v["objective"], "Maximize(\"envelope.min_speed_mps\")");
+    let speeds: Vec<f64> = v["best"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["objective"].as_f64().unwrap())
+        .collect();
+    assert!(!speeds.is_empty());
+    assert!(speeds.windows(2).all(|w| w[0] >= w[1]), "{speeds:?}");
+    assert!(speeds.iter().all(|s| (0.0..=3.0).contains(s)), "{speeds:?}");
+
+    let v = json(&airbag(&[
+        "optimize",
+        spec,
+        "--max-iters",
+        "4",
+        "--constraint",
+        "seat_peak_g<=14",
+        "--json",
+    ]));
+    assert_eq!(v["constraints"].as_array().unwrap().len(), 3);
+    assert!(v["best"][0]["valid"].as_bool().unwrap_or(false), "{v}");
+
+    let o = airbag(&[
+        "sweep",
+        "presets/tl-stream-sweep.ron",
+        "--constraint",
+        "least_clearance_m>=0",
+    ]);
+    assert!(!o.status.success());
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        e.contains("constraints[0].measure") && e.contains("no landing section"),
+        "{e}"
+    );
+    let o = airbag(&["sweep", spec, "--constraint", "peak_g=15"]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("KEY<=VALUE"));
+}
