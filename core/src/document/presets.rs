@@ -46,6 +46,10 @@ pub const PRESETS: &[(&str, &str)] = &[
         include_str!("../../../presets/tl-stream-canopy-drag.ron"),
     ),
     (
+        "tl-stream-drift-safe.ron",
+        include_str!("../../../presets/tl-stream-drift-safe.ron"),
+    ),
+    (
         "lee-1991-box.ron",
         include_str!("../../../presets/lee-1991-box.ron"),
     ),
@@ -64,11 +68,12 @@ pub const PRESETS: &[(&str, &str)] = &[
 ];
 
 /// The built-in presets with a rigid-body landing section, in [`PRESETS`] order.
-pub const RIGID_BODY_PRESETS: [&str; 4] = [
+pub const RIGID_BODY_PRESETS: [&str; 5] = [
     "tl-stream-level.ron",
     "tl-stream-drift.ron",
     "tl-stream-crosswind.ron",
     "tl-stream-canopy-drag.ron",
+    "tl-stream-drift-safe.ron",
 ];
 
 /// Parses a built-in preset by file name.
