@@ -31,7 +31,13 @@ fn every_direction_passes_5_mps_of_drift_at_the_attitude_corners() {
         tolerance_mps: 0.05,
         scan_step_mps: 1.0,
     };
-    for (pitch, roll) in [(5.0, 5.0), (5.0, -5.0), (-5.0, 5.0), (-5.0, -5.0), (0.0, 0.0)] {
+    for (pitch, roll) in [
+        (5.0, 5.0),
+        (5.0, -5.0),
+        (-5.0, 5.0),
+        (-5.0, -5.0),
+        (0.0, 0.0),
+    ] {
         let mut d = design();
         let l = d.landing.as_mut().expect("a rigid-body design");
         l.touchdown.pitch_deg = pitch;
@@ -57,7 +63,10 @@ fn every_direction_passes_5_mps_of_drift_at_the_attitude_corners() {
 fn its_budget_is_within_10_percent_of_mtow_on_its_own_fabric_area() {
     let d = design();
     let r = weight_budget(&d).expect("the preset has a budget");
-    assert!(!r.fabric_area_overridden, "the fabric area is the bags' own");
+    assert!(
+        !r.fabric_area_overridden,
+        "the fabric area is the bags' own"
+    );
     assert!(
         r.mtow_fraction_after <= 0.1,
         "rescue system and airbag {:.4} of MTOW",
