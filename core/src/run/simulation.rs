@@ -2177,6 +2177,16 @@ mod tests {
         let bits = |r: &Run| format!("{r:?}");
         for name in crate::document::presets::RIGID_BODY_PRESETS {
             let d = preset(name).unwrap().unwrap();
+            if d.bags.len() != 3 {
+                // Another layout (the drift-safe TL Stream's four bags): sharing still changes
+                // no bit; the copy patterns below are the three-bag TL Stream's.
+                assert_eq!(
+                    bits(&run_with(&d, true)),
+                    bits(&run_with(&d, false)),
+                    "{name}"
+                );
+                continue;
+            }
             let m = Model::new(&d);
             assert_eq!(
                 m.body.as_ref().unwrap().copies,
