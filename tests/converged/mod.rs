@@ -389,6 +389,15 @@ pub fn errors_of(case: &Case, fixture: &ConvergedFixture) -> ErrorCase {
         )
     });
     let (now, verdicts, stats) = measure(&case.design);
+    let unknown: Vec<&String> = now
+        .keys()
+        .filter(|k| is_posed(k, &now) && !conv.values.contains_key(*k))
+        .collect();
+    assert!(
+        unknown.is_empty(),
+        "{}: the run reports values the converged fixture lacks (regenerate it): {unknown:?}",
+        case.name
+    );
     let errors = conv
         .values
         .iter()
