@@ -1,20 +1,27 @@
 //! Physical and numerical invariants over random valid designs (proptest).
 //!
 //! Random designs span mass 1–5000 kg, impact 0.5–30 m/s, every shape kind, 0–4 vents of both
-//! kinds, one to four bags (sometimes scaled copies of the first, which the engine merges) and
-//! every `c_D` model. For each run that finishes:
+//! kinds (half of them opening at exactly 0, "open from the start"), one to four bags
+//! (sometimes scaled copies of the first, which the engine merges), bags filled above, at and
+//! below ambient (slack at touch-down) and every `c_D` model; half of them run past the stop
+//! through the rebound, where bags re-expand and go slack. For each run that finishes:
 //! - every summary number is finite, and the end reason is the one the events report;
+//! - a vent whose opening pressure its bag already holds at touch-down opens at t = 0;
+//! - no bag is ever below ambient pressure and no vent ever lets air in (slack fabric);
 //! - the work equals `ΔKE + ΔPE` within [`ENERGY_RTOL`] and `∫p dV` within [`GAS_ENERGY_RTOL`]
 //!   at `solver.rtol = 1e-9`, each relative to its side's energy scale (the strict 1e-6 of `W`
 //!   fails for some designs: the constants say where and by how much);
 //! - each bag's vented mass is the sum of its vents' and `m0` minus the trace's last gas mass;
 //! - two runs are bit-identical.
 //!
-//! The same invariants hold for random rigid-body designs (issue 11, validation f): a random
+//! The same invariants hold for random rigid-body designs (docs/validation.md, 'Rigid-body landing', check f): a random
 //! design above under a random body (inertia, mounts, touch-down attitude, rates, drift,
-//! friction, slope, strips); there the payload's books are the landing's (kinetic, rotational
-//! and potential energy, gas, contact and friction work against the touch-down energy) and the
-//! gas mass is checked at the end of the stroke (the run goes on past it).
+//! friction, slope, strips; one in four touching down exactly level, where a bag's volume
+//! summed over its strips rounds a hair off its own), followed 0.5 s past the stroke as it
+//! rebounds and rocks; there the payload's books are the landing's (kinetic, rotational
+//! and potential energy, gas, contact and friction work against the touch-down energy), the
+//! gas mass is checked at the end of the stroke (the run goes on past it), and the largest
+//! pitch, roll and seat accelerations are at least the trace's.
 //!
 //! And monotonicity: with a vent open from the start, a larger vent never raises the peak
 //! pressure of a box bag.
@@ -175,7 +182,7 @@ fn vent() -> impl Strategy<Value = Vent> {
                 max_pressure_pa: lo + span,
                 discharge: cd,
             }),
-        // Hinged lids with inertia (issue 15): from a variable vent's window, then the flap's
+        // Hinged lids with inertia: from a variable vent's window, then the flap's
         // own numbers.
         (
             (log_uniform(1e-4, 1.0), open_pressure(), 0.0f64..15_000.0),
@@ -222,9 +229,14 @@ fn vent() -> impl Strategy<Value = Vent> {
 
 fn gas() -> impl Strategy<Value = Gas> {
     prop_oneof![
-        3 => Just(Gas::default()),
-        1 => (1.1f64..1.67, 0.0f64..5_000.0).prop_map(|(gamma, p0)| Gas {
+        6 => Just(Gas::default()),
+        2 => (1.1f64..1.67, 0.0f64..5_000.0).prop_map(|(gamma, p0)| Gas {
             gamma,
+            initial_gauge_pressure_pa: p0,
+            ..Gas::default()
+        }),
+        // Under-filled: slack at touch-down.
+        1 => (-60_000.0f64..0.0).prop_map(|p0| Gas {
             initial_gauge_pressure_pa: p0,
             ..Gas::default()
         }),
@@ -236,7 +248,7 @@ fn bag() -> impl Strategy<Value = Bag> {
         shape(),
         gas(),
         prop::collection::vec(vent(), 0..=4),
-        // A compliant fabric in one bag of four (issue 15): from a stiff coated fabric to a
+        // A compliant fabric in one bag of four: from a stiff coated fabric to a
         // soft one, radius from the shape (tables get one).
         prop_oneof![
             3 => Just(None),
@@ -388,6 +400,62 @@ fn check_run(d: &Design, r: &Run) -> Result<(), String> {
         }
         if !(l.max_pitch_deg >= 0.0 && l.max_roll_deg >= 0.0 && l.tip_margin_m.is_finite()) {
             return Err(format!("landing summary: {l:?}"));
+        }
+    }
+    // A vent whose opening pressure its bag holds at touch-down (a slack bag holds ambient) is
+    // open from the start, whatever the rounding of that pressure. (A compliant bag's gas
+    // stretches the fabric and holds less than its filling pressure.)
+    for (i, (bag, bs)) in d.bags.iter().zip(&s.bags).enumerate() {
+        if bag.fabric.is_some() {
+            continue;
+        }
+        let held = bag.gas.initial_gauge_pressure_pa.max(0.0);
+        for (j, (v, vs)) in bag.vents.iter().zip(&bs.vents).enumerate() {
+            if v.open_pressure() <= held && vs.burst_time_s != Some(0.0) {
+                return Err(format!(
+                    "bag {i} vent {j} opens at {} Pa, the bag holds {held} Pa at touch-down, but it burst at {:?}",
+                    v.open_pressure(),
+                    vs.burst_time_s
+                ));
+            }
+        }
+    }
+    // No bag below ambient, no vent letting air in.
+    for (i, b) in r.trace.bags.iter().enumerate() {
+        if let Some(k) = b.gauge_pressure_pa.iter().position(|&g| g < 0.0) {
+            return Err(format!(
+                "bag {i} at {} Pa at {} s",
+                b.gauge_pressure_pa[k], r.trace.time_s[k]
+            ));
+        }
+        for v in &b.vents {
+            if let Some(k) = v.mass_flow_kgps.iter().position(|&f| f < 0.0) {
+                return Err(format!("air flows into bag {i} at {} s", r.trace.time_s[k]));
+            }
+        }
+    }
+    // The landing's extremes are located between the trace's points (at the step ends).
+    if let (Some(l), Some(tr)) = (&s.landing, &r.trace.landing) {
+        let top = |v: &[f64]| v.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+        let (pitch, roll) = (top(&tr.pitch_deg), top(&tr.roll_deg));
+        if l.max_pitch_deg < pitch * (1.0 - 1e-12) || l.max_roll_deg < roll * (1.0 - 1e-12) {
+            return Err(format!(
+                "largest pitch {} and roll {} below the trace's {pitch} and {roll}",
+                l.max_pitch_deg, l.max_roll_deg
+            ));
+        }
+        for (seat, series) in l.seats.iter().zip(&tr.seat_g) {
+            let most = series
+                .values
+                .iter()
+                .copied()
+                .fold(f64::NEG_INFINITY, f64::max);
+            if seat.peak_g < most - 1e-12 * most.abs() {
+                return Err(format!(
+                    "seat {} peak {} below {most}",
+                    seat.name, seat.peak_g
+                ));
+            }
         }
     }
     if e.payload > ENERGY_RTOL || e.gas > GAS_ENERGY_RTOL {
@@ -548,6 +616,9 @@ fn rigid_design() -> impl Strategy<Value = Design> {
             -15.0f64..15.0,
         ),
         (-40.0f64..40.0, -40.0f64..40.0, -40.0f64..40.0),
+        // One in four touches down exactly level, without rates (the strips' volume sums
+        // then round off the bag's own, the case of a vent opening at 0 left shut).
+        prop::bool::weighted(0.25),
         (
             0.0f64..1.0,
             prop_oneof![3 => Just(0.0), 1 => 0.0f64..10.0],
@@ -568,7 +639,7 @@ fn rigid_design() -> impl Strategy<Value = Design> {
         ],
     )
         .prop_map(
-            |(mut d, (kx, ky, kz), mounts, drift, rates, ground, canopy)| {
+            |(mut d, (kx, ky, kz), mounts, drift, rates, level, ground, canopy)| {
                 let mut l = airbag_core::document::landing_section::Landing::for_design(&d);
                 // Inertia as a box of the payload's mass: m·(a² + b²)/12 for random extents.
                 let m = d.payload.mass_kg;
@@ -589,6 +660,10 @@ fn rigid_design() -> impl Strategy<Value = Design> {
                     t.roll_deg,
                 ) = drift;
                 (t.pitch_rate_dps, t.roll_rate_dps, t.yaw_rate_dps) = rates;
+                if level {
+                    (t.pitch_deg, t.roll_deg) = (0.0, 0.0);
+                    (t.pitch_rate_dps, t.roll_rate_dps, t.yaw_rate_dps) = (0.0, 0.0, 0.0);
+                }
                 (l.ground.friction, l.ground.slope_deg, l.strips) = ground;
                 l.settle_time_s = 0.5;
                 l.canopy = canopy.map(|(area, wind, z, tau, release)| {
@@ -759,6 +834,17 @@ fn energy_books_of_a_soft_bag_balance_against_the_gas_enthalpy() {
     assert!(e.gas < 1e-7, "{:.3e}", e.gas);
     // The strict measure: 2e-4 of W when found (a 1 J stroke against 15 kJ of enthalpy).
     assert!(e.gas_of_w < 1e-3, "{:.3e}", e.gas_of_w);
+}
+
+/// Shrunk from `random_rigid_body_designs_keep_every_invariant`: a sealed bag beside a hinged
+/// lid (forward-difference Jacobian) lost 6.5e-19 kg of its gas to LU pivoting on the body's
+/// rows; a sealed bag keeps its gas to the bit.
+#[test]
+fn a_sealed_bag_beside_a_hinged_lid_keeps_its_gas() {
+    let d = regression("sealed-bag-beside-a-hinged-lid.ron");
+    let r = simulate(&d).unwrap();
+    check_run(&d, &r).unwrap();
+    assert_eq!(r.summary.bags[1].vented_mass_kg, 0.0);
 }
 
 /// Found by `random_designs_keep_every_invariant`: no work at all, so only the energy scales

@@ -6,13 +6,16 @@
 //! undoable edit.
 
 use crate::state::dispersion_worker::{DispersionJob, DispersionResult};
+use crate::state::{Command, Tool};
+use crate::tools::window::{ToolInput, ToolWindow};
 use crate::widgets::param::ERROR_COLOR;
 use crate::widgets::pick::clicked_point;
-use crate::widgets::progress::progress_row;
+use crate::widgets::progress::job_row;
 use airbag_core::Design;
 use airbag_core::document::io::{self, Format};
 use airbag_core::document::param::{ParamPath, Split};
 use airbag_core::study::dispersion::{DispersedParameter, DispersionSpec, Output, Status};
+use airbag_core::study::dispersion_defaults::default_parameters;
 use airbag_core::study::sampling::{Distribution, Sampling};
 use egui::{Color32, RichText, Ui};
 use egui_plot::{Bar, BarChart, Legend, Line, Plot, PlotPoint, PlotPoints, Points, VLine};
@@ -122,63 +125,6 @@ fn convert(d: &Distribution, kind: &str) -> Distribution {
     }
 }
 
-/// The default dispersed inputs for a design: those of impact speed, mass, the vents' c_D and
-/// the ISA elevation that it has, each an assumption stated in its description.
-pub fn defaults_for(design: &Design) -> Vec<DispersedParameter> {
-    let mut out = Vec::new();
-    let mut add = |path: &str, distribution: Distribution, description: &str| {
-        out.push(DispersedParameter {
-            path: path.into(),
-            distribution,
-            split: Split::Each,
-            description: description.into(),
-        });
-    };
-    let value = |path: &str| {
-        ParamPath::parse(path)
-            .ok()
-            .and_then(|p| p.values(design).first().copied())
-    };
-    let tn = |m: f64, s: f64, k: f64| Distribution::TruncatedNormal {
-        mean: m,
-        std_dev: s,
-        lower: m - k * s,
-        upper: m + k * s,
-    };
-    if let Some(v) = value("impact.speed_mps") {
-        add(
-            "impact.speed_mps",
-            tn(v, 0.05 * v, 3.0),
-            "Assumption: 5 % scatter of the impact speed, truncated at 3 sigma.",
-        );
-    }
-    if let Some(m) = value("payload.mass_kg") {
-        add(
-            "payload.mass_kg",
-            tn(m, 0.05 * m, 3.0),
-            "Assumption: 5 % scatter of the mass, truncated at 3 sigma.",
-        );
-    }
-    if let Some(c) = value("bags[*].vents[*].discharge") {
-        add(
-            "bags[*].vents[*].discharge",
-            tn(c, 0.025, 4.0),
-            "c_D known to +-0.05 (issue 13) as a 2-sigma band; one value for every vent.",
-        );
-    }
-    if let Some(a) = value("environment.ambient.altitude_m") {
-        add(
-            "environment.ambient.altitude_m",
-            Distribution::Uniform {
-                lower: a,
-                upper: a + 1500.0,
-            },
-            "Assumption: landing site 0 to 1500 m above the design's elevation, ISA.",
-        );
-    }
-    out
-}
-
 /// The dispersion window's state.
 pub struct DispersionView {
     /// The study being edited (its `design` is ignored: the window runs the current design).
@@ -210,19 +156,6 @@ impl Default for DispersionView {
     }
 }
 
-/// The design's limit for an output, for the histogram's limit line.
-fn limit_of(d: &Design, o: Output) -> Option<f64> {
-    let c = &d.criteria;
-    match o {
-        Output::PeakG => c.max_g,
-        Output::EndSpeed => c.max_end_speed_mps,
-        Output::EndHeight => c.max_end_height_m,
-        Output::TimeAboveThreshold => c.max_time_above_threshold_s,
-        Output::Dri => Some(c.max_dri.unwrap_or(airbag_core::sizing::crew::DRI_LIMIT)),
-        Output::PeakPressure | Output::Work => None,
-    }
-}
-
 /// The last two segments of a path, for compact labels.
 fn short(path: &str) -> String {
     let parts: Vec<&str> = path.split('.').collect();
@@ -244,13 +177,10 @@ impl DispersionView {
         }
     }
 
-    /// Draws the window's contents.
-    pub fn ui(&mut self, ui: &mut Ui, design: &Design) -> DispersionCommand {
-        if !self.initialised {
-            self.spec.parameters = defaults_for(design);
-            self.initialised = true;
-        }
-        if let Some(r) = self.job.as_mut().and_then(DispersionJob::poll) {
+    /// Takes in the study's result once it has ended (in the browser: runs its next slices);
+    /// call once a frame, whether the window is open or not.
+    pub fn poll(&mut self, ctx: &egui::Context) {
+        if let Some(r) = self.job.as_mut().and_then(|job| job.poll().done) {
             self.job = None;
             match r {
                 Ok(r) => self.result = Some(r),
@@ -258,8 +188,15 @@ impl DispersionView {
             }
         }
         if self.job.is_some() {
-            ui.ctx()
-                .request_repaint_after(std::time::Duration::from_millis(100));
+            ctx.request_repaint_after(std::time::Duration::from_millis(100));
+        }
+    }
+
+    /// Draws the window's contents.
+    pub fn ui(&mut self, ui: &mut Ui, design: &Design) -> DispersionCommand {
+        if !self.initialised {
+            self.spec.parameters = default_parameters(design);
+            self.initialised = true;
         }
         let mut command = DispersionCommand::None;
         self.spec_ui(ui, design);
@@ -278,7 +215,7 @@ impl DispersionView {
     fn spec_ui(&mut self, ui: &mut Ui, design: &Design) {
         ui.horizontal_wrapped(|ui| {
             if ui.button("From current design").clicked() {
-                self.spec.parameters = defaults_for(design);
+                self.spec.parameters = default_parameters(design);
             }
             if ui.button("TL Stream study (preset)").clicked() {
                 match io::parse::<DispersionSpec>(
@@ -386,7 +323,7 @@ impl DispersionView {
     fn run_ui(&mut self, ui: &mut Ui, design: &Design) {
         ui.horizontal(|ui| match &self.job {
             Some(job) => {
-                if progress_row(ui, job.done(), job.total, job.eta(), job.cancelling()) {
+                if job_row(ui, job) {
                     job.cancel();
                 }
             }
@@ -474,7 +411,7 @@ impl DispersionView {
             .enumerate()
             .map(|(k, n)| Bar::new(lo + (k as f64 + 0.5) * width, *n as f64).width(width))
             .collect();
-        let limit = limit_of(design, self.histogram);
+        let limit = self.histogram.limit(&design.criteria);
         Plot::new("dispersion_histogram")
             .height(200.0)
             .legend(Legend::default())
@@ -659,28 +596,36 @@ fn distribution_fields(ui: &mut Ui, path: &str, d: &mut Distribution) {
     }
 }
 
+impl ToolWindow for DispersionView {
+    type Command = DispersionCommand;
+    const TOOL: Tool = Tool::Dispersion;
+
+    fn name(&self) -> &'static str {
+        "Dispersion"
+    }
+
+    fn background(&mut self, ctx: &egui::Context) {
+        self.poll(ctx);
+    }
+
+    fn ui(&mut self, ui: &mut Ui, input: &ToolInput<'_>) -> DispersionCommand {
+        DispersionView::ui(self, ui, input.design)
+    }
+
+    fn commands(command: DispersionCommand) -> Vec<Command> {
+        match command {
+            DispersionCommand::Edit(d) => vec![Command::EditDesign(d)],
+            DispersionCommand::None => Vec::new(),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use airbag_core::document::presets::preset;
 
     #[test]
-    fn defaults_cover_the_tl_stream_inputs_and_conversions_keep_the_mean() {
-        let d = preset("tl-stream.ron").unwrap().unwrap();
-        let p = defaults_for(&d);
-        let paths: Vec<&str> = p.iter().map(|p| p.path.as_str()).collect();
-        assert_eq!(
-            paths,
-            [
-                "impact.speed_mps",
-                "payload.mass_kg",
-                "bags[*].vents[*].discharge",
-                "environment.ambient.altitude_m"
-            ]
-        );
-        for p in &p {
-            p.distribution.check().unwrap();
-        }
+    fn conversions_keep_the_mean_and_spread() {
         let n = Distribution::Normal {
             mean: 10.0,
             std_dev: 1.0,

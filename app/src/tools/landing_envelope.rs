@@ -6,8 +6,10 @@
 //! the design's drift to that boundary, as an undoable edit.
 
 use crate::state::landing_worker::EnvelopeJob;
+use crate::state::{Command, Tool};
 use crate::tools::envelope_plot::{self, EnvelopeData};
-use crate::widgets::progress::{format_duration, progress_row};
+use crate::tools::window::{ToolInput, ToolWindow};
+use crate::widgets::progress::{format_duration, job_row};
 use airbag_core::Design;
 use airbag_core::study::landing_envelope::{DirectionLimit, LandingEnvelope, LandingEnvelopeSpec};
 use egui::{RichText, Ui};
@@ -125,11 +127,12 @@ impl LandingEnvelopeView {
         self.job.is_some()
     }
 
-    /// Takes in the job's results.
-    fn poll(&mut self) {
+    /// Takes in the job's results (in the browser: runs its next slices); call once a frame,
+    /// whether the window is open or not.
+    pub fn poll(&mut self) {
         let Some(job) = &mut self.job else { return };
         let polled = job.poll();
-        self.directions.extend(polled.directions);
+        self.directions.extend(polled.parts);
         self.directions
             .sort_by(|a, b| a.direction_deg.total_cmp(&b.direction_deg));
         if let Some(done) = polled.done {
@@ -149,7 +152,6 @@ impl LandingEnvelopeView {
 
     /// Draws the window's contents for the current `design`.
     pub fn ui(&mut self, ui: &mut Ui, design: &Design) -> LandingEnvelopeCommand {
-        self.poll();
         let mut command = LandingEnvelopeCommand::None;
         if design.landing.is_none() {
             ui.label("The landing envelope needs the rigid-body landing model: tick \"Rigid-body landing\" in the editor's Landing attitude and wind section, or open tl-stream-drift.ron.");
@@ -232,7 +234,7 @@ impl LandingEnvelopeView {
         match job {
             Some(j) => {
                 ui.horizontal(|ui| {
-                    if progress_row(ui, j.done() as u64, j.total as u64, j.eta(), j.cancelling()) {
+                    if job_row(ui, j) {
                         j.cancel();
                     }
                     ui.label(format!("{} runs", j.runs()));
@@ -362,6 +364,30 @@ impl LandingEnvelopeView {
                     });
             });
         command
+    }
+}
+
+impl ToolWindow for LandingEnvelopeView {
+    type Command = LandingEnvelopeCommand;
+    const TOOL: Tool = Tool::LandingEnvelope;
+
+    fn name(&self) -> &'static str {
+        "Landing envelope"
+    }
+
+    fn background(&mut self, _ctx: &egui::Context) {
+        self.poll();
+    }
+
+    fn ui(&mut self, ui: &mut Ui, input: &ToolInput<'_>) -> LandingEnvelopeCommand {
+        LandingEnvelopeView::ui(self, ui, input.design)
+    }
+
+    fn commands(command: LandingEnvelopeCommand) -> Vec<Command> {
+        match command {
+            LandingEnvelopeCommand::Edit(d) => vec![Command::EditDesign(d)],
+            LandingEnvelopeCommand::None => Vec::new(),
+        }
     }
 }
 

@@ -8,12 +8,26 @@
 //! has `z` along the ground's normal and `x` along the aircraft's heading at touch-down. Pitch is
 //! positive nose-up, roll positive right wing down, yaw positive nose-left.
 
-use crate::document::design::Design;
-use crate::document::validate::{Checker, Problem, fmt_value};
+use crate::document::problem::{Checker, Problem, fmt_value};
+use crate::physics::bag::Bag;
 use serde::{Deserialize, Serialize};
 
 /// Largest number of strips a bag may be cut into.
 pub const MAX_STRIPS: usize = 256;
+
+/// A landing is at rest while its CG moves slower than this (m/s), 1 cm/s, and it turns
+/// slower than [`REST_RATE`], for [`REST_TIME`]: the run then ends, settled
+/// ([`Landing::settle_time_s`]). The one definition of rest; a landing cut off by its settling
+/// time while still moving faster is flagged in its summary.
+pub const REST_SPEED: f64 = 0.01;
+
+/// A landing is at rest while it turns slower than this (rad/s): 0.01 rad/s, 0.573°/s
+/// ([`REST_SPEED`]).
+pub const REST_RATE: f64 = 0.01;
+
+/// How long a landing must stay at rest ([`REST_SPEED`], [`REST_RATE`]) for the run to end,
+/// settled (s): 50 ms.
+pub const REST_TIME: f64 = 0.05;
 
 /// The rigid-body landing model's inputs, saved as `landing: Some((...))`. Omitted fields take
 /// the defaults below.
@@ -37,12 +51,13 @@ pub struct Landing {
     /// contact. Default empty.
     pub points: Vec<BodyPoint>,
     /// Strips each bag is cut into along its axis (–). Default 16: the TL Stream's drift case
-    /// moves by under 1e-3 against a 4× finer cut (README, "Landing dynamics").
+    /// moves by under 1e-3 against a 4× finer cut (docs/landing.md, "Strips").
     pub strips: usize,
     /// How long the landing is followed after the stroke ends, at most (s): pitch, roll,
     /// slide, strikes and tip-over are judged over the stroke and this time. The landing ends
-    /// earlier once the body has come to rest (CG under 1 cm/s and rotation under 0.6°/s for
-    /// 50 ms) or tipped past 90°. Default 1.5.
+    /// earlier once the body has come to rest (the CG under [`REST_SPEED`], 1 cm/s, and the
+    /// rotation under [`REST_RATE`], 0.01 rad/s = 0.573°/s, for [`REST_TIME`], 50 ms) or
+    /// tipped past 90°. Default 1.5.
     pub settle_time_s: f64,
     /// The rescue canopy still pulling after touch-down. Default `None`: the canopy is
     /// assumed gone at the first touch (collapsed or released), as the vertical model has it.
@@ -317,16 +332,16 @@ impl Default for Ground {
 }
 
 impl Landing {
-    /// A landing section for `d` with every bag mounted side by side across the fuselage
-    /// 0.3 m below the CG, axes along it, and inertia from the mass as a uniform 6 × 9 × 1.5 m
-    /// box (`I = m·(b² + c²)/12`): a start for editing, not data.
-    pub fn for_design(d: &Design) -> Self {
-        let m = d.payload.mass_kg;
-        let widths: Vec<f64> = d.bags.iter().map(|b| bag_width(&b.shape)).collect();
+    /// A landing section for a payload of `mass_kg` on `bags` with every bag mounted side by
+    /// side across the fuselage 0.3 m below the CG, axes along it, and inertia from the mass
+    /// as a uniform 6 × 9 × 1.5 m box (`I = m·(b² + c²)/12`): a start for editing, not data.
+    /// [`crate::document::design::Design`] has it for its own bags as `Landing::for_design`.
+    pub fn for_bags(mass_kg: f64, bags: &[Bag]) -> Self {
+        let m = mass_kg;
+        let widths: Vec<f64> = bags.iter().map(|b| bag_width(&b.shape)).collect();
         let total: f64 = widths.iter().sum();
         let mut y = total / 2.0;
-        let mounts = d
-            .bags
+        let mounts = bags
             .iter()
             .zip(&widths)
             .map(|(b, w)| {
@@ -397,11 +412,9 @@ pub fn bag_width(s: &crate::physics::shape::Shape) -> f64 {
 /// Upper bound on any body dimension (m).
 const MAX_SIZE_M: f64 = 1.0e3;
 
-/// Checks the landing section of `d` (`landing.…`); [`Design::validate`] calls it.
-pub fn validate_landing(d: &Design, out: &mut Vec<Problem>) {
-    let Some(l) = &d.landing else {
-        return;
-    };
+/// Checks a design's landing section `l` against its `bags` (`landing.…`);
+/// [`crate::document::design::Design::validate`] calls it, and checks the landing's criteria.
+pub fn validate_landing(l: &Landing, bags: &[Bag], out: &mut Vec<Problem>) {
     let mut c = Checker(Vec::new());
     let b = &l.body;
     let ok = c.positive_max("landing.body.ixx_kg_m2", b.ixx_kg_m2, 1e9, "kg·m²")
@@ -433,7 +446,7 @@ pub fn validate_landing(d: &Design, out: &mut Vec<Problem>) {
     }
     for (i, m) in l.mounts.iter().enumerate() {
         let p = format!("landing.mounts[{i}]");
-        if !d.bags.iter().any(|bag| bag.name == m.bag) {
+        if !bags.iter().any(|bag| bag.name == m.bag) {
             c.push(
                 format!("{p}.bag"),
                 format!("names no bag of the design: \"{}\"", m.bag),
@@ -449,7 +462,7 @@ pub fn validate_landing(d: &Design, out: &mut Vec<Problem>) {
         c.range((p.as_str(), "z_m"), m.z_m, -MAX_SIZE_M, MAX_SIZE_M, "m");
         c.range((p.as_str(), "axis_deg"), m.axis_deg, -360.0, 360.0, "°");
     }
-    for (i, bag) in d.bags.iter().enumerate() {
+    for (i, bag) in bags.iter().enumerate() {
         if l.mount(&bag.name).is_none() {
             c.push(
                 "landing.mounts",
@@ -566,22 +579,13 @@ pub fn validate_landing(d: &Design, out: &mut Vec<Problem>) {
             c.non_negative_max("landing.canopy.release_time_s", t, 1e4, "s");
         }
     }
-    let k = &d.criteria;
-    for (name, v) in [
-        ("max_pitch_deg", k.max_pitch_deg),
-        ("max_roll_deg", k.max_roll_deg),
-        ("max_seat_g", k.max_seat_g),
-    ] {
-        if let Some(v) = v {
-            c.positive_max(("criteria", name), v, 1e6, "");
-        }
-    }
     out.extend(c.0);
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::document::design::Design;
 
     #[test]
     fn default_section_for_the_default_design_validates() {

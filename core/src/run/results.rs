@@ -4,7 +4,7 @@ use crate::physics::orifice::FlowRegime;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 
-/// Why the stroke ended (NOTES.md note 7: the paper never defines "end"; this is our
+/// Why the stroke ended (docs/model.md, 'End of the stroke': the paper never defines "end"; this is our
 /// definition, reported with every result).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum EndReason {
@@ -573,94 +573,6 @@ pub struct CanopySummary {
     pub work_j: f64,
     /// When the riser release fired (s); `None`: it did not (none set, or after the end).
     pub released_time_s: Option<f64>,
-}
-
-impl Summary {
-    /// Every number of the summary with its field path (`peak_g`, `bags[0].vented_mass_kg`,
-    /// `checks[max_g].value`, ...), in declaration order; optional values only when present.
-    /// For properties over all of them ("every number is finite") and for comparing runs.
-    pub fn numbers(&self) -> Vec<(String, f64)> {
-        let mut out: Vec<(String, f64)> = [
-            ("peak_g", self.peak_g),
-            ("peak_g_time_s", self.peak_g_time_s),
-            ("min_g", self.min_g),
-            ("peak_pressure_pa", self.peak_pressure_pa),
-            ("peak_pressure_time_s", self.peak_pressure_time_s),
-            ("work_j", self.work_j),
-            ("ideal_work_j", self.ideal_work_j),
-            ("work_ratio", self.work_ratio),
-            ("efficiency", self.efficiency),
-            ("g_threshold", self.g_threshold),
-            ("time_above_threshold_s", self.time_above_threshold_s),
-            ("end_time_s", self.end_time_s),
-            ("end_height_m", self.end_height_m),
-            ("end_velocity_mps", self.end_velocity_mps),
-            ("stroke_m", self.stroke_m),
-            ("energy.work_j", self.energy.work_j),
-            (
-                "energy.payload_energy_lost_j",
-                self.energy.payload_energy_lost_j,
-            ),
-            ("energy.gas_work_j", self.energy.gas_work_j),
-        ]
-        .into_iter()
-        .map(|(k, v)| (k.to_owned(), v))
-        .collect();
-        if let Some(r) = self.rebound_speed_mps {
-            out.push(("rebound_speed_mps".into(), r));
-        }
-        for (i, b) in self.bags.iter().enumerate() {
-            let bag = format!("bags[{i}]");
-            out.push((format!("{bag}.peak_pressure_pa"), b.peak_pressure_pa));
-            out.push((
-                format!("{bag}.peak_pressure_time_s"),
-                b.peak_pressure_time_s,
-            ));
-            out.push((format!("{bag}.initial_gas_mass_kg"), b.initial_gas_mass_kg));
-            out.push((format!("{bag}.vented_mass_kg"), b.vented_mass_kg));
-            for (j, v) in b.vents.iter().enumerate() {
-                if let Some(t) = v.burst_time_s {
-                    out.push((format!("{bag}.vents[{j}].burst_time_s"), t));
-                }
-                out.push((format!("{bag}.vents[{j}].vented_mass_kg"), v.vented_mass_kg));
-            }
-        }
-        if let Some(l) = &self.landing {
-            for (k, v) in [
-                ("max_pitch_deg", l.max_pitch_deg),
-                ("max_pitch_time_s", l.max_pitch_time_s),
-                ("max_roll_deg", l.max_roll_deg),
-                ("max_roll_time_s", l.max_roll_time_s),
-                ("tip_margin_m", l.tip_margin_m),
-                ("slide_m", l.slide_m),
-                ("end_ground_speed_mps", l.end_ground_speed_mps),
-                ("seat_peak_g", l.seat_peak_g),
-                ("landing_end_time_s", l.landing_end_time_s),
-            ] {
-                out.push((k.to_owned(), v));
-            }
-            if let Some(s) = &l.strike {
-                out.push(("strike.time_s".into(), s.time_s));
-            }
-            if let Some(c) = &l.canopy {
-                out.push(("canopy.peak_force_n".into(), c.peak_force_n));
-                out.push(("canopy.peak_force_time_s".into(), c.peak_force_time_s));
-                out.push(("canopy.work_j".into(), c.work_j));
-                if let Some(t) = c.released_time_s {
-                    out.push(("canopy.released_time_s".into(), t));
-                }
-            }
-            for (i, s) in l.seats.iter().enumerate() {
-                out.push((format!("seats[{i}].peak_g"), s.peak_g));
-                out.push((format!("seats[{i}].peak_time_s"), s.peak_time_s));
-            }
-        }
-        for c in &self.checks {
-            out.push((format!("checks[{}].value", c.key), c.value));
-            out.push((format!("checks[{}].limit", c.key), c.limit));
-        }
-        out
-    }
 }
 
 /// A complete run.

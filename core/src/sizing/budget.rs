@@ -7,7 +7,7 @@
 //! unit, limit and the paper's figure. SI units inside (kg, m, m², m³, s, W, V, A); battery
 //! capacity is also given in ampere-hours because cells are sold that way.
 //!
-//! The paper's arithmetic, re-derived in `../shared/paper/NOTES.md` note 9: with ρ = 1.2 kg/m³,
+//! The paper's arithmetic, re-derived in docs/model.md, 'Inflation and weight arithmetic': with ρ = 1.2 kg/m³,
 //! D = 120 mm, P = 9631 W, T = 108 N, `v = P/T = 89 m/s` and `ṁ = ρ·S·v = 1.21 kg/s` (printed
 //! 1.1); 150 A for 60 s is 2.5 Ah; 18 cells of 60 g are 1.08 kg; one EDF unit is
 //! 0.7 + 1.08 + 0.15 = 1.93 kg (printed 1.95, from the rounded "less than 1.1 kg" pack), four
@@ -15,7 +15,7 @@
 //! folds; 2.7 kg of fabric on 37.55 m² is ≈ 72 g/m².
 
 pub use crate::document::budget_section::{
-    BagFans, Budget, Container, Fabric, Fan, Inflation, Power, validate_budget,
+    BagFans, Budget, Container, Fabric, Fan, Inflation, Power,
 };
 use crate::document::design::Design;
 use crate::document::validate::{Problem, Problems};
@@ -215,13 +215,13 @@ pub fn ambient_density(d: &Design) -> f64 {
 }
 
 /// Computes the weight budget of a design. The design is validated first (its own checks and
-/// [`validate_budget`]); every problem is returned rather than a wrong number.
+/// [`Design::validate_budget`]); every problem is returned rather than a wrong number.
 pub fn weight_budget(d: &Design) -> Result<BudgetReport, Problems> {
     let mut problems = match d.validate() {
         Ok(()) => Vec::new(),
         Err(p) => p.0,
     };
-    validate_budget(d, &mut problems);
+    d.validate_budget(&mut problems);
     dedup_problems(&mut problems);
     if !problems.is_empty() {
         return Err(Problems(problems));
@@ -305,7 +305,7 @@ fn compute(d: &Design) -> BudgetReport {
             "Fabric",
             format!("fabric mass ({})", fab.name),
             "m_f = A·ρ_A·(1 + k_s)",
-            "section 1.13; ρ_A from NOTES.md note 9",
+            "section 1.13; ρ_A from docs/model.md, 'Inflation and weight arithmetic'",
             fabric_mass,
             "kg",
         )
@@ -417,7 +417,7 @@ fn compute(d: &Design) -> BudgetReport {
             )
             .input("P", "fan power", f.power_w, "W")
             .input("T", "fan thrust", f.thrust_n, "N")
-            .note("not printed by the paper; NOTES.md note 9: 89 m/s"),
+            .note("not printed by the paper; docs/model.md, 'Inflation and weight arithmetic': 89 m/s"),
         );
         items.push(
             Item::new(
@@ -433,7 +433,7 @@ fn compute(d: &Design) -> BudgetReport {
             .input("D", "inner diameter", f.inner_diameter_m, "m")
             .input("v", "flow speed", v, "m/s")
             .paper(1.1)
-            .note("printed 1.1 kg/s; ρ·S·v with ρ = 1.2 kg/m³ is 1.21 kg/s (NOTES.md note 9)"),
+            .note("printed 1.1 kg/s; ρ·S·v with ρ = 1.2 kg/m³ is 1.21 kg/s (docs/model.md, 'Inflation and weight arithmetic')"),
         );
         fans.push(FanFlow {
             fan: f.name.clone(),
@@ -1035,8 +1035,8 @@ mod tests {
         let mut d = tl_stream();
         d.budget.covers_mass_kg = -1.0;
         let mut p = Vec::new();
-        validate_budget(&d, &mut p);
-        validate_budget(&d, &mut p);
+        d.validate_budget(&mut p);
+        d.validate_budget(&mut p);
         assert_eq!(p.len(), 2);
         dedup_problems(&mut p);
         assert_eq!(p.len(), 1);

@@ -35,8 +35,12 @@ pub fn sealed_box(area_m2: f64, h0_m: f64, mass_kg: f64, speed_mps: f64) -> Desi
 
 /// Closed-form end of the stroke of [`sealed_box`]: the height `h*` (m) where the payload
 /// stops, from the energy balance
-/// `½·m·v1² + m·g·(h0 − h) = p0·V0/(γ − 1)·((h0/h)^(γ−1) − 1) − p_atm·(V0 − V)`, `V = B·h`
-/// (adiabatic work of an ideal gas; `p0 = p_atm` at touch-down). Solved by bisection.
+/// `½·m·v1² + m·g·(h0 − h) = p_s·V_s/(γ − 1)·((h_s/h)^(γ−1) − 1) − p_atm·(V_s − V)`, `V = B·h`
+/// (adiabatic work of an ideal gas from `(p_s, V_s = B·h_s)`). A bag at or above ambient at
+/// touch-down starts taut, `(p_s, h_s) = (p0, h0)`; one below ambient (a negative initial gauge
+/// pressure) is slack ([`crate::physics::fabric::slack_state`]) and pushes nothing until the
+/// payload has pressed its envelope down to the volume its gas fills at ambient pressure:
+/// `(p_s, h_s) = (p_atm, h0·(p0/p_atm)^(1/γ))`. Solved by bisection.
 pub fn sealed_box_stroke(d: &Design) -> f64 {
     let (p_atm, _) = d.environment.ambient.conditions();
     let g = d.environment.gravity_mps2;
@@ -47,13 +51,18 @@ pub fn sealed_box_stroke(d: &Design) -> f64 {
     let h0 = bag.shape.initial_height();
     let b = bag.shape.dvdh(0.5 * h0);
     let p0 = p_atm + bag.gas.initial_gauge_pressure_pa;
-    let v0 = b * h0;
+    let (p_s, h_s) = if p0 >= p_atm {
+        (p0, h0)
+    } else {
+        (p_atm, h0 * (p0 / p_atm).powf(1.0 / gamma))
+    };
+    let v_s = b * h_s;
     let surplus = |h: f64| {
         let gas =
-            p0 * v0 / (gamma - 1.0) * ((h0 / h).powf(gamma - 1.0) - 1.0) - p_atm * (v0 - b * h);
+            p_s * v_s / (gamma - 1.0) * ((h_s / h).powf(gamma - 1.0) - 1.0) - p_atm * (v_s - b * h);
         gas - (0.5 * m * v1 * v1 + m * g * (h0 - h))
     };
-    let (mut lo, mut hi) = (1e-9 * h0, h0);
+    let (mut lo, mut hi) = (1e-9 * h0, h_s);
     for _ in 0..200 {
         let mid = 0.5 * (lo + hi);
         if surplus(mid) > 0.0 {
@@ -65,7 +74,7 @@ pub fn sealed_box_stroke(d: &Design) -> f64 {
     0.5 * (lo + hi)
 }
 
-/// Rigid-body test problem (issue 11, validations c and d): a `mass_kg` body resting in
+/// Rigid-body test problem (docs/validation.md, 'Rigid-body landing', checks c and d): a `mass_kg` body resting in
 /// equilibrium on two sealed boxes of `length_m` (along `x`) × 1 m × 0.6 m centred at
 /// `x = ±arm_m`, their tops `depth_m` below the CG, with pitch inertia `iyy_kg_m2`; friction
 /// `mu`. The boxes start at the height `h_c = h0·(p_atm/(p_atm + W/ΣA))^(1/γ)` where the gas
@@ -124,7 +133,7 @@ pub fn resting_height(d: &Design) -> f64 {
 /// `ω² = (Σ k_i·x_i² − W·c)/I_yy`, `k_i = γ·p_i·A_i²/V_i` (the sealed box's gas spring at
 /// absolute pressure `p_i`, volume `V_i`), `c` the CG's height above the boxes' tops. A pitch
 /// `θ` moves box `i` by `x_i·θ` and tilts its push, whose line of action then passes `c·θ`
-/// from the CG: the `−W·c` term (derived in README, "Landing dynamics").
+/// from the CG: the `−W·c` term (derived in docs/validation.md, "Rigid-body landing").
 pub fn pitch_frequency(d: &Design) -> f64 {
     let Some(l) = d.landing.as_ref() else {
         return f64::NAN;
@@ -147,7 +156,7 @@ pub fn pitch_frequency(d: &Design) -> f64 {
     ((kx2 - w * c) / l.body.iyy_kg_m2).sqrt()
 }
 
-/// Rigid-body test problem (issue 11, validation e): a `0.8 m`-tall, `1 m`-wide box of 100 kg
+/// Rigid-body test problem (docs/validation.md, 'Rigid-body landing', check e): a `0.8 m`-tall, `1 m`-wide box of 100 kg
 /// resting on its four bottom corners (airframe points), set rotating about its left bottom
 /// edge at `ratio` times the critical rate of [`tipping_critical_rate`]; its one small bag
 /// hangs inside the box, 5 cm above the ground, and rises as the box tips. Stiff corner contacts (1e8 N/m) with friction 1.
