@@ -190,19 +190,17 @@ fn reason(name: &str, key: &str) -> &'static str {
 const ATTAINABLE: &[(&str, &str, f64, &str)] = &[
     (
         "preset/tl-stream-drift.ron",
-        "max_pitch_time_s",
-        2e-3,
-        "The landing's attitude extremes are taken at the accepted steps, not located between \
-         them, and the drift's pitch has a flat maximum (it rocks nose-up and settles): the \
-         step that samples it highest moves with the step sequence, by 1.3e-4 s between 1e-11 \
-         and 1e-12. The largest pitch itself agrees to 1.8e-6.",
-    ),
-    (
-        "preset/tl-stream-drift.ron",
         "end_velocity_mps",
         2e-9,
         "The stroke stops: the end velocity is 0 by definition and its value (2e-10 m/s) is \
          the stop locator's residual, not a result that converges.",
+    ),
+    (
+        "preset/tl-stream-drift.ron",
+        "end_speed_mps",
+        2e-9,
+        "The body stops: the end ground speed is 0 by definition and its value (2e-10 m/s) \
+         is the stop locator's residual, as the end velocity's.",
     ),
 ];
 
