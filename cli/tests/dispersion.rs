@@ -93,6 +93,34 @@ fn dispersion_json_has_the_documented_keys() {
     assert!(v["convergence"].as_array().unwrap().len() >= 4);
 }
 
+/// The rigid-body wind-drift dispersion: every sample the same on one thread as on two, to
+/// the bit (the JSON carries each statistic with its full precision, and the worst samples).
+#[test]
+fn the_wind_dispersion_does_not_depend_on_the_thread_count() {
+    let run = |threads: &str| {
+        let v = json(&airbag(&[
+            "dispersion",
+            "presets/tl-stream-wind-dispersion.ron",
+            "--samples",
+            "12",
+            "--json",
+            "--threads",
+            threads,
+        ]));
+        without_timing(v)
+    };
+    let one = run("1");
+    assert_eq!(one["samples"], 12);
+    assert_eq!(one["ran"], 12, "{one}");
+    // Every sample ran (none invalid or failed), and the drift did disperse the outcome.
+    let p = &one["percentiles"]["peak_g"];
+    assert!(
+        p["p5"].as_f64().unwrap() < p["p95"].as_f64().unwrap(),
+        "{p}"
+    );
+    assert_eq!(one, run("2"));
+}
+
 #[test]
 fn shards_merge_into_the_single_run_and_slurm_variables_pick_the_shard() {
     let args = ["dispersion", SPEC, "--samples", "250", "--json"];

@@ -45,12 +45,13 @@ pub enum DispersionCommand {
 }
 
 /// The distribution kinds offered in the editor.
-const KINDS: [&str; 5] = [
+const KINDS: [&str; 6] = [
     "normal",
     "truncated normal",
     "uniform",
     "log-normal",
     "triangular",
+    "Weibull",
 ];
 
 fn kind_of(d: &Distribution) -> &'static str {
@@ -60,6 +61,7 @@ fn kind_of(d: &Distribution) -> &'static str {
         Distribution::Uniform { .. } => KINDS[2],
         Distribution::LogNormal { .. } => KINDS[3],
         Distribution::Triangular { .. } => KINDS[4],
+        Distribution::Weibull { .. } => KINDS[5],
         Distribution::List(_) => "list",
     }
 }
@@ -81,6 +83,9 @@ fn mean_spread(d: &Distribution) -> (f64, f64) {
             let (a, b, c) = (*lower, *upper, *mode);
             let var = (a * a + b * b + c * c - a * b - a * c - b * c) / 18.0;
             (d.mean(), var.sqrt())
+        }
+        Distribution::Weibull { scale, shape } => {
+            (d.mean(), Distribution::weibull_std_dev(*scale, *shape))
         }
         Distribution::List(v) => {
             let m = d.mean();
@@ -121,6 +126,7 @@ fn convert(d: &Distribution, kind: &str) -> Distribution {
             mode: m,
             upper: m + 6f64.sqrt() * s,
         },
+        "Weibull" => Distribution::weibull_with(m, s).unwrap_or_else(|| d.clone()),
         _ => d.clone(),
     }
 }
@@ -586,6 +592,10 @@ fn distribution_fields(ui: &mut Ui, path: &str, d: &mut Distribution) {
             field(ui, "from", lower);
             field(ui, "mode", mode);
             field(ui, "to", upper);
+        }
+        Distribution::Weibull { scale, shape } => {
+            field(ui, "scale", scale);
+            field(ui, "shape", shape);
         }
         Distribution::List(v) => {
             ui.label(format!("{} values (edit the spec file)", v.len()));

@@ -81,6 +81,16 @@ pub enum Distribution {
         /// Upper bound `b` (> a).
         upper: f64,
     },
+    /// Weibull with scale `λ` and shape `k`: `F(x) = 1 − exp(−(x/λ)^k)` for `x ≥ 0`,
+    /// `x = λ·(−ln(1 − u))^(1/k)`; mean `λ·Γ(1 + 1/k)`. The usual law of a site's wind speed
+    /// (Justus, Hargraves, Mikhail & Graber 1978, *J. Appl. Meteor.* 17:350); `k = 2` is the
+    /// Rayleigh law.
+    Weibull {
+        /// Scale `λ` (> 0), in the input's unit.
+        scale: f64,
+        /// Shape `k` (> 0, dimensionless).
+        shape: f64,
+    },
     /// One of these values, each equally likely: `x = values[⌊u·n⌋]`.
     List(Vec<f64>),
 }
@@ -183,6 +193,10 @@ impl Distribution {
                     ))
                 }
             }
+            Distribution::Weibull { scale, shape } => {
+                positive("scale", *scale)?;
+                positive("shape", *shape)
+            }
             Distribution::List(v) => {
                 if v.is_empty() {
                     return Err(("0".to_owned(), "the list is empty".to_owned()));
@@ -222,6 +236,7 @@ impl Distribution {
                     b - ((1.0 - u) * (b - a) * (b - c)).sqrt()
                 }
             }
+            Distribution::Weibull { scale, shape } => scale * (-(-u).ln_1p()).powf(1.0 / shape),
             Distribution::List(v) => {
                 let k = ((u * v.len() as f64) as usize).min(v.len().saturating_sub(1));
                 v.get(k).copied().unwrap_or(f64::NAN)
@@ -230,8 +245,8 @@ impl Distribution {
     }
 
     /// The distribution's mean (in the input's unit): `μ`; the truncated normal's
-    /// `μ + σ·(φ(α) − φ(β))/(Φ(β) − Φ(α))`; `(a+b)/2`; `e^(μ+σ²/2)`; `(a+b+c)/3`; the list's
-    /// average.
+    /// `μ + σ·(φ(α) − φ(β))/(Φ(β) − Φ(α))`; `(a+b)/2`; `e^(μ+σ²/2)`; `(a+b+c)/3`;
+    /// `λ·Γ(1 + 1/k)`; the list's average.
     pub fn mean(&self) -> f64 {
         let phi = |x: f64| (-x * x / 2.0).exp() / (2.0 * std::f64::consts::PI).sqrt();
         match self {
@@ -248,8 +263,44 @@ impl Distribution {
             Distribution::Uniform { lower, upper } => 0.5 * (lower + upper),
             Distribution::LogNormal { mu, sigma } => (mu + sigma * sigma / 2.0).exp(),
             Distribution::Triangular { lower, mode, upper } => (lower + mode + upper) / 3.0,
+            Distribution::Weibull { scale, shape } => scale * libm::tgamma(1.0 + 1.0 / shape),
             Distribution::List(v) => v.iter().sum::<f64>() / v.len().max(1) as f64,
         }
+    }
+}
+
+impl Distribution {
+    /// The standard deviation of the Weibull law of `scale` λ and `shape` k:
+    /// `λ·√(Γ(1 + 2/k) − Γ(1 + 1/k)²)`.
+    pub fn weibull_std_dev(scale: f64, shape: f64) -> f64 {
+        let g1 = libm::tgamma(1.0 + 1.0 / shape);
+        scale * (libm::tgamma(1.0 + 2.0 / shape) - g1 * g1).max(0.0).sqrt()
+    }
+
+    /// The Weibull law with this `mean` and `std_dev` (both > 0): its coefficient of variation
+    /// `σ/μ = √(Γ(1 + 2/k)/Γ(1 + 1/k)² − 1)` falls monotonically with the shape `k`, which is
+    /// found by bisection on `ln k` over `[0.2, 200]` (clamped there), then
+    /// `λ = μ/Γ(1 + 1/k)`. `None` unless both are positive and finite.
+    pub fn weibull_with(mean: f64, std_dev: f64) -> Option<Self> {
+        if !(mean > 0.0 && std_dev > 0.0 && mean.is_finite() && std_dev.is_finite()) {
+            return None;
+        }
+        let cv = std_dev / mean;
+        let cv_of = |k: f64| Self::weibull_std_dev(1.0, k) / libm::tgamma(1.0 + 1.0 / k);
+        let (mut lo, mut hi) = (0.2f64.ln(), 200f64.ln());
+        for _ in 0..100 {
+            let mid = 0.5 * (lo + hi);
+            if cv_of(mid.exp()) > cv {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let shape = (0.5 * (lo + hi)).exp();
+        Some(Distribution::Weibull {
+            scale: mean / libm::tgamma(1.0 + 1.0 / shape),
+            shape,
+        })
     }
 }
 
@@ -437,6 +488,10 @@ mod tests {
                 mode: 1.5,
                 upper: 4.0,
             },
+            Distribution::Weibull {
+                scale: 4.0,
+                shape: 2.0,
+            },
             Distribution::List(vec![1.0, 2.0, 6.0]),
         ];
         for d in ds {
@@ -457,6 +512,25 @@ mod tests {
         };
         assert!((tn.quantile(1e-300) + 0.5).abs() < 1e-12);
         assert!((tn.quantile(1.0 - 1e-16) - 2.0).abs() < 1e-9);
+        // The Rayleigh law (k = 2): mean λ·√π/2, median λ·√(ln 2).
+        let w = Distribution::Weibull {
+            scale: 4.0,
+            shape: 2.0,
+        };
+        assert!((w.mean() - 2.0 * std::f64::consts::PI.sqrt()).abs() < 1e-12);
+        assert!((w.quantile(0.5) - 4.0 * std::f64::consts::LN_2.sqrt()).abs() < 1e-12);
+        let e = Distribution::Weibull {
+            scale: 4.0,
+            shape: -1.0,
+        };
+        assert_eq!(e.check().unwrap_err().0, "shape");
+        let Some(Distribution::Weibull { scale, shape }) = Distribution::weibull_with(3.0, 1.2)
+        else {
+            panic!("no fit");
+        };
+        let fitted = Distribution::Weibull { scale, shape };
+        assert!((fitted.mean() - 3.0).abs() < 1e-9, "{fitted:?}");
+        assert!((Distribution::weibull_std_dev(scale, shape) - 1.2).abs() < 1e-9);
     }
 
     #[test]
