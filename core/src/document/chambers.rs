@@ -1,9 +1,9 @@
 //! A design's chambers: each bag's main chamber, then the inner bags in bag order, as the run
 //! numbers them; finding a link's sides; validating inner bags and links with field paths.
 
+use crate::document::bag_checks::{MAX_PRESSURE_PA, check_cd, check_gas, check_shape, check_vents};
 use crate::document::design::Design;
 use crate::document::problem::{Checker, fmt_value};
-use crate::document::validate::{MAX_PRESSURE_PA, check_cd, check_gas, check_shape, check_vents};
 use crate::physics::chamber::{ChamberRef, InnerBag};
 
 /// Why a rigid-body design refuses chambers.

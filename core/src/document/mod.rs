@@ -4,6 +4,7 @@
 //!
 //! Uses [`crate::physics`] (the parts a design is made of); nothing above it.
 
+pub mod bag_checks;
 pub mod budget_section;
 pub mod catalog;
 pub mod chambers;
