@@ -1,5 +1,6 @@
 //! The side view: the payload on its bags, to scale, compressing as the time cursor plays or
-//! is scrubbed. The bags are coloured by gauge pressure. A rigid-body run is drawn by
+//! is scrubbed. The bags, and the inner bags inside them, are coloured by gauge pressure; a
+//! link between chambers is a diamond on a line joining them, filled once open. A rigid-body run is drawn by
 //! [`crate::widgets::landing_view`] instead (side and front views with the attitude).
 
 use crate::state::Command;
@@ -236,6 +237,9 @@ fn draw(ui: &mut Ui, design: &Design, run: &Run, t: f64) {
     let used_w = total_w as f32 * scale;
     let mut left = rect.center().x - used_w / 2.0;
     let p_max = run.summary.peak_pressure_pa.max(1.0);
+    // Where each chamber's links attach (the run's chamber order).
+    let mut anchors = vec![None; design.chamber_count()];
+    let mut inner_k = design.bags.len();
     for (i, bag) in design.bags.iter().enumerate() {
         let bh0 = bag.shape.initial_height();
         let bh = h.min(bh0).max(0.0);
@@ -266,6 +270,37 @@ fn draw(ui: &mut Ui, design: &Design, run: &Run, t: f64) {
         for f in drawn {
             bag_paint::draw_flap(&painter, &f, text);
         }
+        let bag_mid = pos2(cx, ground_y - 0.5 * bh as f32 * scale);
+        anchors[i] = Some(bag_mid);
+        if let Some(inner) = &bag.inner {
+            // The inner bag stands on the ground inside its bag, coloured by its own pressure.
+            let ih = bag_paint::inner_height(inner, h);
+            let ip = bag_paint::chamber_pressure(run, inner_k, t);
+            let pts: Vec<Pos2> = bag_paint::outline_seen(&inner.shape, ih, 0.0)
+                .into_iter()
+                .map(|[x, y]| pos2(cx + x as f32 * scale, ground_y - y as f32 * scale))
+                .collect();
+            painter.add(Paint::convex_polygon(
+                pts,
+                pressure_color(ip, p_max),
+                Stroke::new(1.5, text),
+            ));
+            let top = ground_y - ih as f32 * scale;
+            let centre = pos2(cx, 0.5 * (ground_y + top));
+            painter.text(
+                centre,
+                Align2::CENTER_CENTER,
+                format!("{} {}", inner.name, Unit::KPA.format(ip)),
+                FontId::proportional(10.0),
+                text,
+            );
+            // The outer chamber's links attach above the inner bag.
+            anchors[i] = Some(pos2(cx, 0.5 * (top + ground_y - bh as f32 * scale)));
+            if let Some(a) = anchors.get_mut(inner_k) {
+                *a = Some(centre);
+            }
+            inner_k += 1;
+        }
         painter.text(
             pos2(cx, ground_y + 10.0),
             Align2::CENTER_TOP,
@@ -274,6 +309,16 @@ fn draw(ui: &mut Ui, design: &Design, run: &Run, t: f64) {
             text,
         );
         left += w + gap as f32 * scale;
+    }
+    for (k, l) in design.links.iter().enumerate() {
+        let at = |r| {
+            design
+                .chamber_index(r)
+                .and_then(|c| anchors.get(c).copied().flatten())
+        };
+        if let (Some(a), Some(b)) = (at(&l.a), at(&l.b)) {
+            bag_paint::draw_link(&painter, a, b, bag_paint::link_open(design, run, k, t));
+        }
     }
     // Payload block resting on the tallest bag.
     let block = layout.block(rect, used_w, h, block_h);

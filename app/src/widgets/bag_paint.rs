@@ -1,13 +1,16 @@
 //! The painting of a bag that the vertical side view (`animation`) and the rigid body's side
 //! and front views (`landing_view`) share: each shape's
 //! cross-section at a height, to scale, and its outline as seen from any direction, the
-//! pressure colour, and the hinged lids drawn on the bag's walls.
+//! pressure colour, the hinged lids drawn on the bag's walls, an inner bag inside its bag and
+//! the markers of the links between chambers.
 //!
 //! Lengths are metres in the bag's own frame (`x` across the view, `y` up from the bag's
 //! bottom) until a view maps them to the screen.
 
 use crate::widgets::sample;
 use airbag_core::document::landing_section::bag_length;
+use airbag_core::physics::chamber::InnerBag;
+use airbag_core::run::results::EventKind;
 use airbag_core::{Design, Run, Shape};
 use egui::{Align2, Color32, FontId, Painter, Pos2, Stroke, pos2, vec2};
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -203,6 +206,64 @@ pub fn pressure_color(p: f64, p_max: f64) -> Color32 {
     };
     let lerp = |a: f32, b: f32| (a + (b - a) * x) as u8;
     Color32::from_rgb(lerp(60.0, 235.0), lerp(110.0, 70.0), lerp(200.0, 50.0))
+}
+
+/// Gauge pressure of chamber `k` (the run's order: the bags' main chambers, then the inner
+/// bags) at time `t`, interpolated from the trace; 0 where the trace has none.
+pub fn chamber_pressure(run: &Run, k: usize, t: f64) -> f64 {
+    run.trace
+        .bags
+        .get(k)
+        .and_then(|b| sample::at(&run.trace.time_s, &b.gauge_pressure_pa, t))
+        .filter(|p| p.is_finite())
+        .unwrap_or(0.0)
+}
+
+/// The height an inner bag stands to under a payload at `h`: its inflated height until the
+/// payload reaches it, then the payload's.
+pub fn inner_height(inner: &InnerBag, h: f64) -> f64 {
+    h.min(inner.shape.initial_height()).max(0.0)
+}
+
+/// Whether link `k` of `design` is open at time `t`: from the start without a diaphragm, else
+/// from its burst event in `run`.
+pub fn link_open(design: &Design, run: &Run, k: usize, t: f64) -> bool {
+    match design.links.get(k) {
+        None => false,
+        Some(l) if l.burst_pressure_pa.is_none() => true,
+        Some(_) => run
+            .events
+            .iter()
+            .any(|e| e.kind == EventKind::LinkOpened && e.vent == Some(k) && e.t <= t),
+    }
+}
+
+/// Colour of a link's marker.
+const LINK_COLOR: Color32 = Color32::from_rgb(0x3f, 0xd0, 0xa0);
+
+/// Paints a link between the chambers at `a` and `b` (screen points): a thin line joining
+/// them and a diamond at its middle, filled when the link is open, hollow while its diaphragm
+/// holds.
+pub fn draw_link(painter: &Painter, a: Pos2, b: Pos2, open: bool) {
+    painter.line_segment([a, b], Stroke::new(1.0, LINK_COLOR.gamma_multiply(0.7)));
+    let m = a + (b - a) * 0.5;
+    let r = 5.0;
+    let pts = vec![
+        pos2(m.x, m.y - r),
+        pos2(m.x + r, m.y),
+        pos2(m.x, m.y + r),
+        pos2(m.x - r, m.y),
+    ];
+    let fill = if open {
+        LINK_COLOR
+    } else {
+        Color32::TRANSPARENT
+    };
+    painter.add(egui::Shape::convex_polygon(
+        pts,
+        fill,
+        Stroke::new(1.5, LINK_COLOR),
+    ));
 }
 
 /// Colour of a hinged lid's flap.

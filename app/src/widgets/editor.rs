@@ -1,15 +1,18 @@
 //! The design editor (left panel): every design parameter with a slider, an exact field, its
 //! unit, a tooltip saying what it does, and its validation message in place.
 
+use crate::widgets::discharge_row::discharge_row;
 use crate::widgets::landing_editor::{LandingEditor, sync_mounts};
+use crate::widgets::link_editor;
 use crate::widgets::param::Param;
 use crate::widgets::param::{ERROR_COLOR, entry_row, message_row};
 use crate::widgets::units::Unit;
-use airbag_core::document::catalog::{self, Entry, Scope, Slot};
+use airbag_core::document::catalog::{self, Entry, Scope};
 use airbag_core::physics::atmosphere::Ambient;
+use airbag_core::physics::chamber::{ChamberRef, InnerBag};
 use airbag_core::physics::fabric::Fabric;
 use airbag_core::physics::hinged_lid::LidAreaLaw;
-use airbag_core::{Bag, Design, DischargeModel, Impact, Problems, Shape, Vent};
+use airbag_core::{Bag, Design, DischargeModel, Gas, Impact, Problems, Shape, Vent};
 use egui::{CollapsingHeader, Grid, RichText, Ui};
 
 /// A change to the design's structure, applied after the editor has drawn its rows.
@@ -18,11 +21,28 @@ enum Structure {
     RemoveBag(usize),
     DuplicateBag(usize),
     MoveBag(usize, isize),
-    AddVent(usize, VentKind),
-    RemoveVent(usize, usize),
-    DuplicateVent(usize, usize),
+    AddVent(Owner, VentKind),
+    RemoveVent(Owner, usize),
+    DuplicateVent(Owner, usize),
     /// Replaces a variable vent by the hinged lid it describes ([`flap_like`]).
-    ConvertToHinged(usize, usize),
+    ConvertToHinged(Owner, usize),
+    /// Gives bag `i` an inner bag that fits inside it ([`default_inner`]).
+    AddInner(usize),
+    /// Removes bag `i`'s inner bag and the links to it.
+    RemoveInner(usize),
+}
+
+/// Whose vents a vent edit is about: bag `.0`'s own (`.1` false) or its inner bag's.
+type Owner = (usize, bool);
+
+/// The vents of `owner` in `bags`, if it exists.
+fn vents_of(bags: &mut [Bag], (i, inner): Owner) -> Option<&mut Vec<Vent>> {
+    let bag = bags.get_mut(i)?;
+    if inner {
+        bag.inner.as_mut().map(|n| &mut n.vents)
+    } else {
+        Some(&mut bag.vents)
+    }
 }
 
 /// The kind of vent an "add" button makes.
@@ -55,12 +75,12 @@ impl Default for Editor {
 mod tip {
     pub const NAME: &str =
         "A short name for the design, shown in plots' baselines and saved in the file.";
-    pub const CD: &str = "Discharge coefficient model of this vent: how much of the ideal orifice flow gets through. Higher c_D vents more: lower peak pressure.";
     pub const PAST_STOP: &str = "Run on past the first stop to measure the rebound (largest upward speed). Needed for the rebound criterion.";
     pub const AREA_LAW: &str = "How the flap's angle becomes an open area. Curtain: the gap between flap and seat (the free edge's strip and the two side triangles), capped at the orifice. Proportional: in proportion to the angle, full at the full-open angle (the law a variable vent implies).";
     pub const FULL_OPEN: &str = "Proportional law: the angle at which the orifice is fully open. Converting a variable vent sets it to the flap's opening limit.";
     pub const HINGED: &str = "A hinged lid with inertia: a flap on a torsion spring whose angle is part of the simulation. It lags, overshoots and can flutter. Defaults from this bag's first variable vent if it has one (its quasi-static twin), else a plausible square flap.";
     pub const CONVERT: &str = "Replace this variable vent by the hinged lid it describes: the same orifice, cracking at p_A-min, the spring that holds it full open at p_A-max (proportional area law), a square flap of 2 kg/m², damping 0.2 of critical (one undo step).";
+    pub const INNER: &str = "An anti-bottoming bag inside this bag, standing on the ground: sealed or with its own vents to the atmosphere. The payload reaches it late in the stroke; its higher pressure then stops the payload before the bag bottoms out. Its volume is taken out of the bag's (docs/model.md, 'Chambers and links').";
     pub const FABRIC: &str = "A fabric that stretches with pressure: the bag gains C·(p − p_atm) of volume, C = V₀·r·(5/2 − 2ν)/(E·t), as a thin closed cylinder (Roark). Off: inextensible, as in the paper. Switched on at E·t = 1e6 N/m (an assumption), ν = 0.3 and the shape's radius.";
     pub const FABRIC_FIGURES: &str = "Derived (read only): the membrane radius used, the bag's bulk stiffness K = E·t/(r·(5/2 − 2ν)) and the share of its volume it gains per kPa of gauge pressure (1 kPa / K).";
     pub const DERIVED: &str = "Derived from the flap (read only): its undamped natural frequency √(k/I)/2π; the variable vent it becomes as its mass vanishes (p_A-min = crack pressure, p_A-max = the pressure that holds it at full open; exact for the proportional law); and the angle at which the orifice is fully uncovered.";
@@ -140,7 +160,11 @@ fn global(ui: &mut Ui, e: &Entry, design: &mut Design, problems: Option<&Problem
 
 /// The rows of the bag entries under `prefix` (`shape.`, `gas.`) that bag `i` has.
 fn bag_rows(ui: &mut Ui, prefix: &str, i: usize, bag: &mut Bag, problems: Option<&Problems>) {
-    let name = bag.name.clone();
+    // An inner bag's rows carry its own name.
+    let name = match &bag.inner {
+        Some(n) if prefix.starts_with("inner.") => n.name.clone(),
+        _ => bag.name.clone(),
+    };
     for e in catalog::of_scope(Scope::Bag, prefix) {
         if let Some(slot) = e.bag_slot(bag) {
             let path = e.path_in(&format!("bags[{i}]"));
@@ -214,6 +238,14 @@ impl Editor {
                 }
             });
 
+        let links =
+            CollapsingHeader::new(format!("Links between chambers ({})", design.links.len()))
+                .id_salt("links_section")
+                .default_open(!design.links.is_empty())
+                .show(ui, |ui| link_editor::ui(ui, design, problems))
+                .body_returned
+                .flatten();
+
         CollapsingHeader::new("Landing attitude and wind")
             .id_salt("landing_section")
             .default_open(design.landing.is_some())
@@ -235,8 +267,19 @@ impl Editor {
             .default_open(true)
             .show(ui, |ui| criteria_ui(ui, design, problems));
 
+        // A bag renamed in place keeps its links.
+        if design.bags.len() == bag_names.len() {
+            for (old, bag) in bag_names.iter().zip(&design.bags) {
+                if *old != bag.name {
+                    link_editor::rename_bag(&mut design.links, old, &bag.name);
+                }
+            }
+        }
         for s in structure {
             apply(design, s);
+        }
+        if let Some(edit) = links {
+            link_editor::apply(design, edit);
         }
         // The landing section names bags: keep its mounts in step with them.
         if design.landing.is_some() && design.bags.iter().map(|b| &b.name).ne(bag_names.iter()) {
@@ -348,7 +391,9 @@ fn bag_ui(
                 ui.label("Name");
                 ui.add(egui::TextEdit::singleline(&mut bag.name).desired_width(120.0))
                     .accessible_name(format!("Bag {} name", i + 1))
-                    .on_hover_text("The bag's name, unique within the design (used in plots and results).");
+                    .on_hover_text(
+                        "The bag's name, unique within the design (used in plots and results).",
+                    );
                 if ui.small_button("⬆").on_hover_text("Move up").clicked() && i > 0 {
                     structure.push(Structure::MoveBag(i, -1));
                 }
@@ -374,11 +419,13 @@ fn bag_ui(
             if let Some(pr) = problems.and_then(|pr| pr.at(&format!("{p}.name"))) {
                 ui.colored_label(ERROR_COLOR, format!("⚠ {}", pr.message));
             }
-            shape_ui(ui, i, bag, problems);
+            shape_ui(ui, i, bag, false, problems);
             CollapsingHeader::new("Gas")
                 .id_salt(("gas", i))
                 .default_open(false)
-                .show(ui, |ui| grid(ui, "gas", |ui| bag_rows(ui, "gas.", i, bag, problems)));
+                .show(ui, |ui| {
+                    grid(ui, "gas", |ui| bag_rows(ui, "gas.", i, bag, problems))
+                });
             CollapsingHeader::new(if bag.fabric.is_some() {
                 "Fabric (compliant)"
             } else {
@@ -391,10 +438,28 @@ fn bag_ui(
             let nv = bag.vents.len();
             for (j, vent) in bag.vents.iter_mut().enumerate() {
                 ui.push_id(("vent", j), |ui| {
-                    vent_ui(ui, &p, &bag_name, i, j, nv, vent, problems, structure);
+                    vent_ui(
+                        ui,
+                        &p,
+                        &bag_name,
+                        (i, false),
+                        j,
+                        nv,
+                        vent,
+                        problems,
+                        structure,
+                    );
                 });
             }
-            ui.horizontal(|ui| {
+            add_vent_buttons(ui, (i, false), structure);
+            inner_ui(ui, i, bag, problems, structure);
+        });
+}
+
+/// The "add a vent" buttons of `owner`.
+fn add_vent_buttons(ui: &mut Ui, owner: Owner, structure: &mut Vec<Structure>) {
+    let i = owner;
+    ui.horizontal(|ui| {
                 if ui
                     .button("➕ Fixed vent")
                     .on_hover_text("A vent of fixed area that bursts open at a gauge pressure and stays open.")
@@ -417,7 +482,118 @@ fn bag_ui(
                     structure.push(Structure::AddVent(i, VentKind::Hinged));
                 }
             });
+}
+
+/// Bag `i`'s inner (anti-bottoming) bag: a button to add one, or its name, shape, gas and
+/// vents with a button to remove it.
+fn inner_ui(
+    ui: &mut Ui,
+    i: usize,
+    bag: &mut Bag,
+    problems: Option<&Problems>,
+    structure: &mut Vec<Structure>,
+) {
+    let p = format!("bags[{i}].inner");
+    let invalid = problems.is_some_and(|pr| pr.0.iter().any(|x| x.path.starts_with(&p)));
+    let title = match &bag.inner {
+        None => "Inner bag".to_owned(),
+        Some(n) => format!(
+            "{}Inner bag {} — {}, {:.3} m³",
+            if invalid { "⚠ " } else { "" },
+            n.name,
+            n.shape.kind_name(),
+            n.shape.initial_volume()
+        ),
+    };
+    CollapsingHeader::new(title)
+        .id_salt(("inner", i))
+        .default_open(bag.inner.is_some())
+        .show(ui, |ui| {
+            let outer = bag.name.clone();
+            let Some(inner) = bag.inner.as_mut() else {
+                if ui
+                    .button("➕ Inner bag")
+                    .on_hover_text(tip::INNER)
+                    .clicked()
+                {
+                    structure.push(Structure::AddInner(i));
+                }
+                return;
+            };
+            ui.horizontal(|ui| {
+                ui.label("Name");
+                ui.add(egui::TextEdit::singleline(&mut inner.name).desired_width(120.0))
+                    .accessible_name(format!("{outer} inner bag name"))
+                    .on_hover_text("The inner bag's name, unique among the bags and inner bags (used in plots and results).");
+                if ui
+                    .small_button("🗑")
+                    .accessible_name(format!("Remove {outer}'s inner bag"))
+                    .on_hover_text("Remove the inner bag (and the links to it)")
+                    .clicked()
+                {
+                    structure.push(Structure::RemoveInner(i));
+                }
+            });
+            for path in [p.clone(), format!("{p}.name")] {
+                if let Some(pr) = problems.and_then(|pr| pr.at(&path)) {
+                    ui.colored_label(ERROR_COLOR, format!("⚠ {}", pr.message));
+                }
+            }
+            shape_ui(ui, i, bag, true, problems);
+            grid(ui, "inner_gas", |ui| bag_rows(ui, "inner.gas.", i, bag, problems));
+            let Some(inner) = bag.inner.as_mut() else {
+                return;
+            };
+            let name = inner.name.clone();
+            let nv = inner.vents.len();
+            for (j, vent) in inner.vents.iter_mut().enumerate() {
+                ui.push_id(("inner_vent", j), |ui| {
+                    vent_ui(ui, &p, &name, (i, true), j, nv, vent, problems, structure);
+                });
+            }
+            add_vent_buttons(ui, (i, true), structure);
         });
+}
+
+/// Share of the bag's cross-section (its least volume per height over the inner bag's
+/// height) a new inner bag takes, and of its height.
+const INNER_SHARE: f64 = 0.4;
+
+/// The inner bag the "➕ Inner bag" button gives bag `i`: a sealed vertical cylinder
+/// [`INNER_SHARE`] of the bag's height and of its least cross-section below that (so it fits
+/// at every height), its gas the bag's at 5 kPa more gauge pressure, named after the bag.
+fn default_inner(design: &Design, i: usize) -> InnerBag {
+    let bag = &design.bags[i];
+    let h = INNER_SHARE * bag.shape.initial_height().max(0.01);
+    let least = (1..=32)
+        .map(|k| h * k as f64 / 32.0)
+        .map(|y| bag.shape.volume(y) / y)
+        .filter(|a| a.is_finite())
+        .fold(f64::INFINITY, f64::min);
+    let area = if least.is_finite() && least > 0.0 {
+        INNER_SHARE * least
+    } else {
+        0.01
+    };
+    let taken: Vec<&str> = design
+        .bags
+        .iter()
+        .flat_map(|b| {
+            std::iter::once(b.name.as_str()).chain(b.inner.as_ref().map(|n| n.name.as_str()))
+        })
+        .collect();
+    InnerBag {
+        name: unique_name(&format!("{} inner", bag.name), &taken),
+        shape: Shape::VerticalCylinder {
+            diameter_m: (4.0 * area / std::f64::consts::PI).sqrt(),
+            height_m: h,
+        },
+        gas: Gas {
+            initial_gauge_pressure_pa: bag.gas.initial_gauge_pressure_pa.max(0.0) + 5_000.0,
+            ..bag.gas.clone()
+        },
+        vents: Vec::new(),
+    }
 }
 
 /// Membrane stiffness of the fabric the "Compliant fabric" box switches on (N/m): a stiff
@@ -516,13 +692,23 @@ fn convert_shape(old: &Shape, kind: usize) -> Shape {
     }
 }
 
-fn shape_ui(ui: &mut Ui, i: usize, bag: &mut Bag, problems: Option<&Problems>) {
-    let sp = format!("bags[{i}].shape");
-    let shape = &mut bag.shape;
+/// The shape rows of bag `i`, or of its inner bag when `inner` (which it must have).
+fn shape_ui(ui: &mut Ui, i: usize, bag: &mut Bag, inner: bool, problems: Option<&Problems>) {
+    let (sp, prefix) = if inner {
+        (format!("bags[{i}].inner.shape"), "inner.shape.")
+    } else {
+        (format!("bags[{i}].shape"), "shape.")
+    };
+    let Some(shape) = (match (inner, bag.inner.as_mut()) {
+        (false, _) => Some(&mut bag.shape),
+        (true, n) => n.map(|n| &mut n.shape),
+    }) else {
+        return;
+    };
     ui.horizontal(|ui| {
         ui.label("Shape");
         let current = shape.kind_name();
-        egui::ComboBox::from_id_salt("shape_kind")
+        egui::ComboBox::from_id_salt(("shape_kind", inner))
             .selected_text(current)
             .show_ui(ui, |ui| {
                 for (k, (name, _)) in Shape::kinds().iter().enumerate() {
@@ -534,18 +720,28 @@ fn shape_ui(ui: &mut Ui, i: usize, bag: &mut Bag, problems: Option<&Problems>) {
             .response
             .on_hover_text("The bag's shape family. Each keeps its fabric section's perimeter as it is squashed (docs/model.md, 'Shape laws'); switching keeps the height.");
     });
-    grid(ui, "shape", |ui| {
-        bag_rows(ui, "shape.", i, bag, problems);
+    grid(ui, ("shape", inner), |ui| {
+        bag_rows(ui, prefix, i, bag, problems);
+        let (name, shape) = match (inner, bag.inner.as_mut()) {
+            (true, Some(n)) => (&n.name, &mut n.shape),
+            _ => (&bag.name, &mut bag.shape),
+        };
         if let Shape::Table {
             heights_m,
             volumes_m3,
             ..
-        } = &mut bag.shape
+        } = shape
         {
-            table_ui(ui, &sp, &bag.name, heights_m, volumes_m3, problems);
+            table_ui(ui, &sp, name, heights_m, volumes_m3, problems);
         }
     });
-    let shape = &bag.shape;
+    if let Some(p) = problems.and_then(|pr| pr.at(&sp)) {
+        ui.colored_label(ERROR_COLOR, format!("⚠ {}", p.message));
+    }
+    let shape = match (inner, &bag.inner) {
+        (true, Some(n)) => &n.shape,
+        _ => &bag.shape,
+    };
     let h0 = shape.initial_height();
     if h0.is_finite() && h0 > 0.0 {
         let footprint_differs = matches!(
@@ -652,7 +848,7 @@ fn vent_ui(
     ui: &mut Ui,
     p: &str,
     bag: &str,
-    i: usize,
+    i: Owner,
     j: usize,
     _n: usize,
     vent: &mut Vent,
@@ -792,55 +988,6 @@ fn area_law_rows(
     }
 }
 
-/// The discharge model combo and, for a constant, its value.
-fn discharge_row(
-    ui: &mut Ui,
-    name: &str,
-    path: &str,
-    model: &mut DischargeModel,
-    problems: Option<&Problems>,
-) {
-    ui.label("c_D model").on_hover_text(tip::CD);
-    let index = model.index();
-    egui::ComboBox::from_id_salt(("cd", name))
-        .selected_text(DischargeModel::NAMES[index])
-        .width(150.0)
-        .show_ui(ui, |ui| {
-            for (k, label) in DischargeModel::NAMES.iter().enumerate() {
-                if ui.selectable_label(k == index, *label).clicked() && k != index {
-                    *model = discharge_of(k, model);
-                }
-            }
-        })
-        .response
-        .on_hover_text(tip::CD);
-    ui.label("");
-    ui.end_row();
-    if let DischargeModel::Constant(cd) = model {
-        entry_row(
-            ui,
-            &catalog::DISCHARGE,
-            path,
-            name,
-            Slot::Value(cd),
-            problems,
-        );
-    }
-}
-
-/// The model with index `k` in [`DischargeModel::NAMES`], keeping a constant's value.
-fn discharge_of(k: usize, old: &DischargeModel) -> DischargeModel {
-    match k {
-        0 => DischargeModel::Constant(match old {
-            DischargeModel::Constant(c) => *c,
-            _ => 0.8,
-        }),
-        1 => DischargeModel::Browning,
-        2 => DischargeModel::PerryThinPlate,
-        _ => DischargeModel::PaperEq10,
-    }
-}
-
 fn environment_ui(ui: &mut Ui, design: &mut Design, problems: Option<&Problems>) {
     let env = &mut design.environment;
     let isa = matches!(env.ambient, Ambient::Isa { .. });
@@ -965,7 +1112,8 @@ fn apply(design: &mut Design, s: Structure) {
             bags.push(bag);
         }
         Structure::RemoveBag(i) if i < bags.len() && bags.len() > 1 => {
-            bags.remove(i);
+            let gone = bags.remove(i).name;
+            design.links.retain(|l| l.a.bag != gone && l.b.bag != gone);
         }
         Structure::DuplicateBag(i) if i < bags.len() => {
             let taken: Vec<&str> = bags.iter().map(|b| b.name.as_str()).collect();
@@ -979,8 +1127,10 @@ fn apply(design: &mut Design, s: Structure) {
                 bags.swap(i, j as usize);
             }
         }
-        Structure::AddVent(i, kind) if i < bags.len() => {
-            let vents = &mut bags[i].vents;
+        Structure::AddVent(owner, kind) => {
+            let Some(vents) = vents_of(bags, owner) else {
+                return;
+            };
             let taken: Vec<&str> = vents.iter().map(|v| v.name()).collect();
             let vent = match kind {
                 VentKind::Variable => {
@@ -996,20 +1146,37 @@ fn apply(design: &mut Design, s: Structure) {
             };
             vents.push(vent);
         }
-        Structure::ConvertToHinged(i, j) if i < bags.len() && j < bags[i].vents.len() => {
-            if let Some(flap) = flap_like(&bags[i].vents[j]) {
-                bags[i].vents[j] = flap;
+        Structure::ConvertToHinged(owner, j) => {
+            if let Some(vent) = vents_of(bags, owner).and_then(|v| v.get_mut(j))
+                && let Some(flap) = flap_like(vent)
+            {
+                *vent = flap;
             }
         }
-        Structure::RemoveVent(i, j) if i < bags.len() && j < bags[i].vents.len() => {
-            bags[i].vents.remove(j);
+        Structure::RemoveVent(owner, j) => {
+            if let Some(vents) = vents_of(bags, owner).filter(|v| j < v.len()) {
+                vents.remove(j);
+            }
         }
-        Structure::DuplicateVent(i, j) if i < bags.len() && j < bags[i].vents.len() => {
-            let vents = &mut bags[i].vents;
+        Structure::DuplicateVent(owner, j) => {
+            let Some(vents) = vents_of(bags, owner).filter(|v| j < v.len()) else {
+                return;
+            };
             let taken: Vec<&str> = vents.iter().map(|v| v.name()).collect();
             let mut vent = vents[j].clone();
             *vent.name_mut() = unique_name(&format!("{} copy", vent.name()), &taken);
             vents.insert(j + 1, vent);
+        }
+        Structure::AddInner(i) if i < bags.len() && bags[i].inner.is_none() => {
+            let inner = default_inner(design, i);
+            design.bags[i].inner = Some(inner);
+        }
+        Structure::RemoveInner(i) if i < bags.len() => {
+            let name = bags[i].name.clone();
+            bags[i].inner = None;
+            design
+                .links
+                .retain(|l| ![&l.a, &l.b].contains(&&ChamberRef::inner(&name)));
         }
         _ => {}
     }

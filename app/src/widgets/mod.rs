@@ -7,9 +7,11 @@
 
 pub mod animation;
 pub mod bag_paint;
+pub mod discharge_row;
 pub mod editor;
 pub mod landing_editor;
 pub mod landing_view;
+pub mod link_editor;
 pub mod param;
 pub mod pick;
 pub mod plots;

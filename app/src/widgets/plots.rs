@@ -434,8 +434,13 @@ fn references(curve: Curve, design: &Design) -> Vec<(String, f64, bool)> {
                     out.push((label, y, dashed));
                 }
             };
-            for bag in &design.bags {
-                for vent in &bag.vents {
+            // The bags' vents and their inner bags'.
+            let vents = design
+                .bags
+                .iter()
+                .flat_map(|b| b.vents.iter().chain(b.inner.iter().flat_map(|n| &n.vents)));
+            {
+                for vent in vents {
                     match vent {
                         Vent::Fixed {
                             open_pressure_pa, ..
@@ -525,7 +530,11 @@ fn references(curve: Curve, design: &Design) -> Vec<(String, f64, bool)> {
 /// before the limit, the angle at which its orifice is fully open (dashed), in degrees.
 fn lid_angle_references(design: &Design) -> Vec<(String, f64, bool)> {
     let mut out: Vec<(String, f64, bool)> = Vec::new();
-    for vent in design.bags.iter().flat_map(|b| &b.vents) {
+    let vents = design
+        .bags
+        .iter()
+        .flat_map(|b| b.vents.iter().chain(b.inner.iter().flat_map(|n| &n.vents)));
+    for vent in vents {
         let Some(flap) = vent.flap() else {
             continue;
         };

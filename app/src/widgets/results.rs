@@ -258,6 +258,48 @@ fn lid_angles(s: &Summary) -> Vec<(String, String)> {
 
 /// The per-bag and per-vent rows: each bag's peak and vented gas, each vent's opening, lid
 /// closings and widest angle.
+/// `chamber/vent` of vent `v` of chamber `c` (the run's order: the bags' main chambers, then
+/// the inner bags).
+fn chamber_vent_name(design: &Design, c: usize, v: usize) -> Option<String> {
+    let n = design.bags.len();
+    let (name, vents) = match design.bags.get(c) {
+        Some(bag) => (&bag.name, &bag.vents),
+        None => {
+            let owner = design.inner_owners().nth(c - n)?;
+            let inner = design.bags[owner].inner.as_ref()?;
+            (&inner.name, &inner.vents)
+        }
+    };
+    vents.get(v).map(|vent| format!("{name}/{}", vent.name()))
+}
+
+/// One row per link between chambers: when it opened, the net mass it passed from side A to
+/// side B and its peak mass flow.
+fn links_grid(ui: &mut Ui, design: &Design, s: &Summary) {
+    for (k, l) in s.links.iter().enumerate() {
+        let sides = design
+            .links
+            .get(k)
+            .map_or(String::new(), |d| format!(" ({} – {})", d.a, d.b));
+        let opened = match l.open_time_s {
+            Some(t) if t > 0.0 => format!("opened {}", Unit::MS.format(t)),
+            Some(_) => "open throughout".to_owned(),
+            None => "never opened".to_owned(),
+        };
+        row(
+            ui,
+            &format!("link {}{sides}", l.name),
+            format!(
+                "{opened}, net {} from A to B, peak flow {}",
+                Unit::si("kg").format(l.transferred_mass_kg),
+                Unit::KGPS.format(l.peak_mass_flow_kgps)
+            ),
+            None,
+            "What the link between two chambers did: when its diaphragm burst (or open from the start), the net gas mass it passed from side A to side B by the end of the run (negative: B to A) and its largest mass flow either way.",
+        );
+    }
+}
+
 fn bags_grid(ui: &mut Ui, s: &Summary) {
     let bag_of = |i: &Instance| match i.owner {
         Owner::Bag(b) | Owner::Vent(b, _) => b,
@@ -445,7 +487,10 @@ pub fn ui(ui: &mut Ui, input: &ResultsInput<'_>, baselines: &mut [Baseline]) -> 
             Grid::new("bags_grid")
                 .num_columns(2)
                 .striped(true)
-                .show(ui, |ui| bags_grid(ui, s));
+                .show(ui, |ui| {
+                    bags_grid(ui, s);
+                    links_grid(ui, design, s);
+                });
             let e = |o: &Output| o.read(s).unwrap_or(f64::NAN);
             ui.label(
                 RichText::new(format!(
@@ -469,15 +514,7 @@ pub fn ui(ui: &mut Ui, input: &ResultsInput<'_>, baselines: &mut [Baseline]) -> 
         .show(ui, |ui| {
             for e in &run.events {
                 let who = match (e.bag, e.vent) {
-                    (Some(b), Some(v)) => design
-                        .bags
-                        .get(b)
-                        .and_then(|bag| {
-                            bag.vents
-                                .get(v)
-                                .map(|vent| format!("{}/{}", bag.name, vent.name()))
-                        })
-                        .unwrap_or_default(),
+                    (Some(b), Some(v)) => chamber_vent_name(design, b, v).unwrap_or_default(),
                     _ => String::new(),
                 };
                 let what = match &e.kind {
