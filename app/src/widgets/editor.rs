@@ -1191,20 +1191,20 @@ mod tests {
         let mut d = airbag_core::document::presets::default_design();
         apply(&mut d, Structure::DuplicateBag(0));
         apply(&mut d, Structure::AddBag);
-        apply(&mut d, Structure::AddVent(0, VentKind::Variable));
-        apply(&mut d, Structure::DuplicateVent(0, 0));
+        apply(&mut d, Structure::AddVent((0, false), VentKind::Variable));
+        apply(&mut d, Structure::DuplicateVent((0, false), 0));
         assert_eq!(d.bags.len(), 5);
         assert_eq!(d.bags[1].name, "main copy");
         d.validate().unwrap();
         apply(&mut d, Structure::RemoveBag(99));
-        apply(&mut d, Structure::RemoveVent(0, 99));
+        apply(&mut d, Structure::RemoveVent((0, false), 99));
         assert_eq!(d.bags.len(), 5);
     }
 
     #[test]
     fn a_new_hinged_lid_is_the_twin_of_the_bags_variable_vent_or_a_plausible_flap() {
         let mut d = airbag_core::document::presets::default_design();
-        apply(&mut d, Structure::AddVent(0, VentKind::Hinged));
+        apply(&mut d, Structure::AddVent((0, false), VentKind::Hinged));
         let lid = d.bags[0]
             .vents
             .iter()
@@ -1221,8 +1221,8 @@ mod tests {
         d.validate().unwrap();
         // A bag with only a fixed vent gets a flap like the default variable vent's.
         d.bags[1].vents.retain(|v| matches!(v, Vent::Fixed { .. }));
-        apply(&mut d, Structure::AddVent(1, VentKind::Hinged));
-        apply(&mut d, Structure::AddVent(1, VentKind::Hinged));
+        apply(&mut d, Structure::AddVent((1, false), VentKind::Hinged));
+        apply(&mut d, Structure::AddVent((1, false), VentKind::Hinged));
         let names: Vec<&str> = d.bags[1].vents.iter().map(Vent::name).collect();
         assert_eq!(names[1..], ["flap", "flap 2"]);
         assert_eq!(d.bags[1].vents[1].max_area(), default_variable().max_area());
@@ -1240,16 +1240,16 @@ mod tests {
             .position(|v| matches!(v, Vent::Variable { .. }))
             .unwrap();
         let name = d.bags[0].vents[j].name().to_owned();
-        apply(&mut d, Structure::ConvertToHinged(0, j));
+        apply(&mut d, Structure::ConvertToHinged((0, false), j));
         assert!(matches!(d.bags[0].vents[j], Vent::Hinged { .. }));
         assert_eq!(d.bags[0].vents[j].name(), name);
         d.validate().unwrap();
         // Twice, or on a fixed vent, or out of range: nothing changes.
         let before = d.clone();
-        apply(&mut d, Structure::ConvertToHinged(0, j));
-        apply(&mut d, Structure::ConvertToHinged(0, 0));
-        apply(&mut d, Structure::ConvertToHinged(0, 99));
-        apply(&mut d, Structure::ConvertToHinged(99, 0));
+        apply(&mut d, Structure::ConvertToHinged((0, false), j));
+        apply(&mut d, Structure::ConvertToHinged((0, false), 0));
+        apply(&mut d, Structure::ConvertToHinged((0, false), 99));
+        apply(&mut d, Structure::ConvertToHinged((99, false), 0));
         assert_eq!(d, before);
     }
 
