@@ -71,7 +71,8 @@ impl Design {
             return;
         }
         let (h_in, h_out) = (inner.shape.initial_height(), outer.shape.initial_height());
-        if !(h_in < h_out) {
+        // NaN fails too: only a height strictly below its bag's passes.
+        if h_in.partial_cmp(&h_out) != Some(std::cmp::Ordering::Less) {
             c.push(
                 format!("{p}.shape"),
                 format!(
@@ -89,7 +90,7 @@ impl Design {
                 inner.shape.state(h).volume_m3,
                 outer.shape.state(h).volume_m3,
             );
-            if !(vi < vo) {
+            if vi.partial_cmp(&vo) != Some(std::cmp::Ordering::Less) {
                 c.push(
                     format!("{p}.shape"),
                     format!(
