@@ -185,9 +185,65 @@ fn reason(name: &str, key: &str) -> &'static str {
         .map_or("", |&(_, _, _, why)| why)
 }
 
+/// Why the Lee (1988) balloon-skirt cases are listed in [`ATTAINABLE`].
+const LEE_TABLE: &str = "The volume law is a table (a monotone cubic through points computed from the printed \
+         geometry) whose second derivative jumps at every point, where the steps are not cut; \
+         the 1e-11 and 1e-12 runs cross those jumps on different steps and agree to about \
+         1e-8 (a time to about 1e-7), the order of the value's error at its own tolerance.";
+
 /// The values that neither agree to 1e-9 nor resolve their error to a tenth: design, value,
 /// the agreement they meet (–), and why.
 const ATTAINABLE: &[(&str, &str, f64, &str)] = &[
+    ("reference/lee-1988-test-31.ron", "peak_g", 1e-08, LEE_TABLE),
+    (
+        "reference/lee-1988-test-31.ron",
+        "time_above_threshold_s",
+        3e-07,
+        LEE_TABLE,
+    ),
+    ("reference/lee-1988-test-37.ron", "peak_g", 3e-08, LEE_TABLE),
+    (
+        "reference/lee-1988-test-38.ron",
+        "bags[0].peak_pressure_pa",
+        3e-08,
+        LEE_TABLE,
+    ),
+    (
+        "reference/lee-1988-test-38.ron",
+        "peak_pressure_pa",
+        3e-08,
+        LEE_TABLE,
+    ),
+    (
+        "reference/lee-1988-test-39.ron",
+        "bags[0].peak_pressure_time_s",
+        5e-08,
+        LEE_TABLE,
+    ),
+    (
+        "reference/lee-1988-test-39.ron",
+        "peak_pressure_time_s",
+        5e-08,
+        LEE_TABLE,
+    ),
+    (
+        "reference/lee-1988-test-41.ron",
+        "bags[0].peak_pressure_time_s",
+        4e-08,
+        LEE_TABLE,
+    ),
+    (
+        "reference/lee-1988-test-41.ron",
+        "peak_g_time_s",
+        2e-08,
+        LEE_TABLE,
+    ),
+    (
+        "reference/lee-1988-test-41.ron",
+        "peak_pressure_time_s",
+        4e-08,
+        LEE_TABLE,
+    ),
     (
         "preset/tl-stream-drift.ron",
         "end_velocity_mps",
