@@ -139,7 +139,9 @@ pub fn sweep<'py>(
     for o in airbag_core::study::sweep::OUTPUTS {
         units.set_item(o.key, o.unit)?;
     }
-    units.set_item("objective", spec.objective.output().0.unit)?;
+    let objective_unit = airbag_core::study::measure::Measure::parse(spec.objective.measure().0)
+        .map_or("–", |m| m.unit());
+    units.set_item("objective", objective_unit)?;
     out.set_item("units", units)?;
     let flags = |f: fn(&airbag_core::study::sweep::Metrics) -> bool| -> Vec<bool> {
         metrics.iter().map(|m| m.is_some_and(f)).collect()

@@ -98,6 +98,16 @@ pub enum MeasureError {
 }
 
 impl Measure {
+    /// The SI unit of its value (`–` for a pure number or a fraction).
+    pub fn unit(&self) -> &'static str {
+        match self {
+            Measure::Output(q) => q.output.unit,
+            Measure::EnvelopeMinSpeed => "m/s",
+            Measure::BudgetMtowFraction => "–",
+            Measure::BudgetMass => "kg",
+        }
+    }
+
     /// Reads a key (see the module docs).
     pub fn parse(key: &str) -> Result<Self, MeasureError> {
         Ok(match key.trim() {
