@@ -161,9 +161,12 @@ mod tests {
             assert_eq!(decode(&f).unwrap(), design);
             let wrapped = format!("  #{}\n{}== ", &f[..40], &f[40..]);
             assert_eq!(decode(&wrapped).unwrap(), design);
-            // The budget: a preset is 1–3 kB of link text (the landing presets, with
-            // their rigid-body section, 3.5–4 kB).
-            let budget = if design.landing.is_some() { 4000 } else { 3000 };
+            // A preset is 1–3 kB of link text; a landing preset, with its rigid-body section,
+            // about 1 kB more than 1 kB per bag (three bags 3.5 kB, four 4.3 kB).
+            let budget = match design.landing {
+                Some(_) => 1000 + 1000 * design.bags.len(),
+                None => 3000,
+            };
             assert!(f.len() < budget, "{name}: {} characters", f.len());
             println!(
                 "{name}: RON {} B, fragment {} characters",
